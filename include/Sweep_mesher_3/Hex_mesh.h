@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The hexahedral mesh a sweep produces: flat arrays of points and of 8 node indices per hex in
+// VTK order (P0..P3 the bottom face counter-clockwise seen from above, P4..P7 above them),
+// with the per-node level and per-hex layer and volume that the writers carry as data.
+#ifndef SWEEP_MESHER_3_HEX_MESH_H
+#define SWEEP_MESHER_3_HEX_MESH_H
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+template <class Point_3_>
+struct Hex_mesh {
+  using Point_3 = Point_3_;
+  using Index = std::uint32_t;
+  using Hexahedron = std::array<Index, 8>;
+
+  std::vector<Point_3> points;
+  std::vector<Hexahedron> hexes;
+  std::vector<std::int32_t> node_level;  // per point: 0 on the source cap, r on the target cap
+  std::vector<std::int32_t> hex_layer;   // per hex: k for the hexes between levels k and k+1
+  std::vector<std::int32_t> hex_volume;  // per hex: the sweep volume of an assembly (0 alone)
+
+  std::size_t number_of_points() const { return points.size(); }
+  std::size_t number_of_hexes() const { return hexes.size(); }
+};
+
+} // namespace Sweep_mesher_3
+
+#endif

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The least-squares affine maps of the paper. In 2D, between the (u,v) loops of the caps,
+// eq. (4)-(14). In 3D, between the boundary loops of two levels in Knupp's shifted
+// co-ordinates, eq. (17)-(24), with a well-posed fit for loops that make (23) singular.
+#ifndef SWEEP_MESHER_3_LEAST_SQUARES_AFFINE_MAP_H
+#define SWEEP_MESHER_3_LEAST_SQUARES_AFFINE_MAP_H
+
+#include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/Sweep_traits_3.h>
+#include <CGAL/Kernel/global_functions.h>
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+// x -> A (x - from) + to, the form of eq. (14) and (24).
+template <class Kernel>
+struct Affine_map_2 {
+  using FT = typename Kernel::FT;
+  using Point_2 = typename Kernel::Point_2;
+  std::array<std::array<FT, 2>, 2> A;
+  Point_2 from, to;
+
+  Point_2 operator()(const Point_2& p) const {
+    const FT x = p.x() - from.x(), y = p.y() - from.y();
+    return Point_2(A[0][0] * x + A[0][1] * y + to.x(), A[1][0] * x + A[1][1] * y + to.y());
+  }
+};
+
+template <class Kernel>
+struct Affine_map_3 {
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  std::array<std::array<FT, 3>, 3> A;
+  Point_3 from, to;
+
+  Point_3 operator()(const Point_3& p) const {
+    const FT x = p.x() - from.x(), y = p.y() - from.y(), z = p.z() - from.z();
+    return Point_3(A[0][0] * x + A[0][1] * y + A[0][2] * z + to.x(),
+                   A[1][0] * x + A[1][1] * y + A[1][2] * z + to.y(),
+                   A[2][0] * x + A[2][1] * y + A[2][2] * z + to.z());
+  }
+};
+
+template <class Point>
+Point centroid_of(const std::vector<Point>& points) {
+  using FT = typename CGAL::Kernel_traits<Point>::Kernel::FT;
+  FT n(static_cast<int>(points.size()));
+  if constexpr (Point::Ambient_dimension::value == 2) {
+    FT x(0), y(0);
+    for (const auto& p : points) { x = x + p.x(); y = y + p.y(); }
+    return Point(x / n, y / n);
+  } else {
+    FT x(0), y(0), z(0);
+    for (const auto& p : points) { x = x + p.x(); y = y + p.y(); z = z + p.z(); }
+    return Point(x / n, y / n, z / n);
+  }
+}
+
+// Eq. (5)-(14): the affine map that fits source[i] -> target[i] best in the least-squares sense.
+// N of (13) in the basis (11) is built and solved as it stands. Throws degenerate_loops when N
+// is singular, i.e. all source points lie on one line.
+template <class Kernel>
+Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2>& source,
+                                      const std::vector<typename Kernel::Point_2>& target)
+{
+  using FT = typename Kernel::FT;
+  using Traits = Sweep_traits_3<Kernel>;
+  if (source.size() != target.size())
+    throw Sweep_error(Error_code::loop_mismatch,
+                      "least-squares map: " + std::to_string(source.size()) + " source points but " +
+                          std::to_string(target.size()) + " target points");
+  if (source.size() < 3)
+    throw Sweep_error(Error_code::degenerate_loops,
+                      "least-squares map: at least 3 boundary points are needed");
+  Affine_map_2<Kernel> map;
+  map.from = centroid_of(source);
+  map.to = centroid_of(target);
+
+  // h_1..h_4 of (11) evaluated at a centred source point (x, y): rows of the 2x4 matrix H(x,y)
+  // with H lambda = A u. Then N = sum H^T H and d = sum H^T u_T-bar.
+  typename Traits::template Matrix<4> N;
+  typename Traits::template Vector<4> d;
+  for (auto& row : N) row.fill(FT(0));
+  d.fill(FT(0));
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    const FT x = source[k].x() - map.from.x(), y = source[k].y() - map.from.y();
+    const FT tx = target[k].x() - map.to.x(), ty = target[k].y() - map.to.y();
+    const FT xx = x * x, xy = x * y, yy = y * y;
+    N[0][0] = N[0][0] + xx; N[0][1] = N[0][1] + xy; N[1][1] = N[1][1] + yy;
+    N[2][2] = N[2][2] + xx; N[2][3] = N[2][3] + xy; N[3][3] = N[3][3] + yy;
+    d[0] = d[0] + x * tx; d[1] = d[1] + y * tx; d[2] = d[2] + x * ty; d[3] = d[3] + y * ty;
+  }
+  N[1][0] = N[0][1];
+  N[3][2] = N[2][3];
+  const auto lambda = Traits::template solve<4>(N, d);
+  if (!lambda)
+    throw Sweep_error(Error_code::degenerate_loops,
+                      "least-squares map: the normal equations (13) are singular because all " +
+                          std::to_string(source.size()) +
+                          " source loop points lie on one line in (u,v)");
+  map.A = {{{(*lambda)[0], (*lambda)[1]}, {(*lambda)[2], (*lambda)[3]}}};
+  return map;
+}
+
+// How a level's map is fitted: the paper's fit in Knupp's co-ordinates (18) with a well-posed
+// fit where (23) is singular or nearly so, or always the well-posed fit.
+enum class Layer_fit { knupp, normal_constrained };
+
+template <class Kernel>
+struct Affine_fit_3_result {
+  Affine_map_3<Kernel> map;
+  bool used_normal_constrained_fit = false;  // true when Knupp's N of (23) was (nearly) singular
+};
+
+namespace internal {
+
+// Newell's normal of each loop, summed: the area vector of the loops (holes run opposite to
+// the outer loop, so theirs subtracts).
+template <class Kernel>
+std::array<double, 3> area_vector(const std::vector<typename Kernel::Point_3>& points,
+                                  const std::vector<std::size_t>& loop_sizes)
+{
+  std::array<double, 3> n{0, 0, 0};
+  std::size_t begin = 0;
+  for (std::size_t size : loop_sizes) {
+    for (std::size_t i = 0; i < size; ++i) {
+      const auto& p = points[begin + i];
+      const auto& q = points[begin + (i + 1) % size];
+      const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y()), pz = CGAL::to_double(p.z());
+      const double qx = CGAL::to_double(q.x()), qy = CGAL::to_double(q.y()), qz = CGAL::to_double(q.z());
+      n[0] += (py - qy) * (pz + qz);
+      n[1] += (pz - qz) * (px + qx);
+      n[2] += (px - qx) * (py + qy);
+    }
+    begin += size;
+  }
+  return n;
+}
+
+// The centred fit x -> B (x - c0) + ck with the extra condition B nu0 = nuk, where nu is the
+// unit area vector scaled to the loops' RMS radius, weighted like all m points together. For
+// planar loops this fixes what the points leave free (the normal direction) and nothing else.
+template <class Kernel>
+Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::Point_3>& from,
+                                            const std::vector<typename Kernel::Point_3>& to,
+                                            const std::vector<std::size_t>& loop_sizes)
+{
+  using FT = typename Kernel::FT;
+  using Traits = Sweep_traits_3<Kernel>;
+  Affine_map_3<Kernel> map;
+  map.from = centroid_of(from);
+  map.to = centroid_of(to);
+  const auto scaled_normal = [&](const std::vector<typename Kernel::Point_3>& pts,
+                                 const typename Kernel::Point_3& c) {
+    const auto n = area_vector<Kernel>(pts, loop_sizes);
+    double spread = 0;
+    for (const auto& p : pts) spread += CGAL::to_double(CGAL::squared_distance(p, c));
+    const double rms = std::sqrt(spread / double(pts.size()));
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(length > 0) || !(rms > 0))
+      throw Sweep_error(Error_code::degenerate_loops,
+                        "3D least-squares map: the level's loops enclose no area");
+    const double s = rms / length;
+    return std::array<FT, 3>{FT(n[0] * s), FT(n[1] * s), FT(n[2] * s)};
+  };
+  const auto nu0 = scaled_normal(from, map.from);
+  const auto nuk = scaled_normal(to, map.to);
+  const FT weight(static_cast<int>(from.size()));
+
+  // Row r of B solves G b_r = e_r with G = sum x x^T + w nu0 nu0^T (3x3, the block of N).
+  typename Traits::template Matrix<3> G;
+  std::array<typename Traits::template Vector<3>, 3> rhs;
+  for (auto& row : G) row.fill(FT(0));
+  for (auto& r : rhs) r.fill(FT(0));
+  for (std::size_t k = 0; k < from.size(); ++k) {
+    const std::array<FT, 3> x{from[k].x() - map.from.x(), from[k].y() - map.from.y(),
+                              from[k].z() - map.from.z()};
+    const std::array<FT, 3> y{to[k].x() - map.to.x(), to[k].y() - map.to.y(), to[k].z() - map.to.z()};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) G[i][j] = G[i][j] + x[i] * x[j];
+      for (int r = 0; r < 3; ++r) rhs[r][i] = rhs[r][i] + y[r] * x[i];
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) G[i][j] = G[i][j] + weight * nu0[i] * nu0[j];
+    for (int r = 0; r < 3; ++r) rhs[r][i] = rhs[r][i] + weight * nuk[r] * nu0[i];
+  }
+  for (int r = 0; r < 3; ++r) {
+    const auto row = Traits::template solve<3>(G, rhs[r]);
+    if (!row)
+      throw Sweep_error(Error_code::degenerate_loops,
+                        "3D least-squares map: the level's boundary points lie on one line");
+    map.A[r] = {(*row)[0], (*row)[1], (*row)[2]};
+  }
+  return map;
+}
+
+} // namespace internal
+
+// The map from the loops `from` (level 0 or r) to the loops `to` (level k), both the
+// concatenation of the same loops with sizes `loop_sizes`. With Layer_fit::knupp, eq. (18)-(24)
+// in the basis (22), N of (23) solved as a 9x9 system; when that N is singular (exact FT) or its
+// 3x3 block has a condition number above 1e10 (inexact FT), the normal-constrained fit instead.
+template <class Kernel>
+Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::Point_3>& from,
+                                             const std::vector<typename Kernel::Point_3>& to,
+                                             const std::vector<std::size_t>& loop_sizes,
+                                             Layer_fit method = Layer_fit::knupp)
+{
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  using Traits = Sweep_traits_3<Kernel>;
+  if (from.size() != to.size() || from.size() < 3)
+    throw Sweep_error(Error_code::loop_mismatch,
+                      "3D least-squares map: " + std::to_string(from.size()) + " source points and " +
+                          std::to_string(to.size()) + " target points");
+  Affine_fit_3_result<Kernel> result;
+  if (method == Layer_fit::knupp) {
+    const Point_3 c0 = centroid_of(from), ck = centroid_of(to);
+    // (18): x0-bar = x0 - (2 c0 - ck), xk-bar = xk - c0.
+    const FT sx = FT(2) * c0.x() - ck.x(), sy = FT(2) * c0.y() - ck.y(), sz = FT(2) * c0.z() - ck.z();
+    typename Traits::template Matrix<3> G;
+    for (auto& row : G) row.fill(FT(0));
+    typename Traits::template Vector<9> d;
+    d.fill(FT(0));
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const std::array<FT, 3> x{from[k].x() - sx, from[k].y() - sy, from[k].z() - sz};
+      const std::array<FT, 3> y{to[k].x() - c0.x(), to[k].y() - c0.y(), to[k].z() - c0.z()};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) G[i][j] = G[i][j] + x[i] * x[j];
+      // d_i = <h_i, Phi-bar>: h_{3r+j}(x) has x_j in row r.
+      for (int r = 0; r < 3; ++r)
+        for (int j = 0; j < 3; ++j) d[3 * r + j] = d[3 * r + j] + x[j] * y[r];
+    }
+    bool well_conditioned;
+    if constexpr (Traits::is_exact) {
+      well_conditioned = true;  // decided by the exact solve below
+    } else {
+      Eigen::Matrix3d g;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) g(i, j) = CGAL::to_double(G[i][j]);
+      const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(g, Eigen::EigenvaluesOnly).eigenvalues();
+      well_conditioned = ev(0) > 1e-10 * ev(2);
+    }
+    if (well_conditioned) {
+      // N_{ij} = <h_i, h_j>: block diagonal with three copies of G in the ordering of (22).
+      typename Traits::template Matrix<9> N;
+      for (auto& row : N) row.fill(FT(0));
+      for (int r = 0; r < 3; ++r)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) N[3 * r + i][3 * r + j] = G[i][j];
+      if (const auto lambda = Traits::template solve<9>(N, d)) {
+        for (int r = 0; r < 3; ++r)
+          for (int j = 0; j < 3; ++j) result.map.A[r][j] = (*lambda)[3 * r + j];
+        // (24): A (x0 - 2 c0 + ck) + c0.
+        result.map.from = Point_3(sx, sy, sz);
+        result.map.to = c0;
+        return result;
+      }
+    }
+    result.used_normal_constrained_fit = true;
+  }
+  result.map = internal::normal_constrained_fit<Kernel>(from, to, loop_sizes);
+  return result;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif

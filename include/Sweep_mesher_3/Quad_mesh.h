@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Quad meshes of cap surfaces: a CGAL::Surface_mesh whose vertices carry their parametric
+// co-ordinates in the property "v:uv" (the pre-images of eq. (15)), and its boundary loops.
+#ifndef SWEEP_MESHER_3_QUAD_MESH_H
+#define SWEEP_MESHER_3_QUAD_MESH_H
+
+#include <Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Surface_mesh.h>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+template <class Kernel>
+using Quad_mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
+
+template <class Kernel>
+using Uv_map = typename Quad_mesh<Kernel>::template Property_map<
+    typename Quad_mesh<Kernel>::Vertex_index, typename Kernel::Point_2>;
+
+// The "v:uv" map of `mesh`, added (at the origin) if absent.
+template <class Kernel>
+Uv_map<Kernel> uv_map(Quad_mesh<Kernel>& mesh) {
+  return mesh.template add_property_map<typename Quad_mesh<Kernel>::Vertex_index,
+                                        typename Kernel::Point_2>("v:uv", CGAL::ORIGIN).first;
+}
+
+template <class Kernel>
+Uv_map<Kernel> uv_map(const Quad_mesh<Kernel>& mesh) {
+  auto found = mesh.template property_map<typename Quad_mesh<Kernel>::Vertex_index,
+                                          typename Kernel::Point_2>("v:uv");
+  if (!found.second)
+    throw Sweep_error(Error_code::invalid_mesh, "the quad mesh has no (u,v) map \"v:uv\"");
+  return found.first;
+}
+
+// Throws unless every face is a quadrilateral.
+template <class Kernel>
+void check_all_quads(const Quad_mesh<Kernel>& mesh, const std::string& what = "the quad mesh") {
+  if (mesh.number_of_faces() == 0)
+    throw Sweep_error(Error_code::invalid_mesh, what + " has no faces");
+  for (auto f : mesh.faces()) {
+    const auto n = mesh.degree(f);
+    if (n != 4)
+      throw Sweep_error(Error_code::invalid_mesh,
+                        what + ": face " + std::to_string(std::size_t(f)) + " has " +
+                            std::to_string(n) + " vertices, a quadrilateral was expected");
+  }
+}
+
+// The boundary loops of `mesh`, each an ordered sequence of vertices that walks the boundary
+// with the mesh on its left (counter-clockwise for the outer loop of a mesh whose faces are
+// counter-clockwise in (u,v)).
+template <class Kernel>
+std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>>
+boundary_loops(const Quad_mesh<Kernel>& mesh) {
+  using Halfedge = typename Quad_mesh<Kernel>::Halfedge_index;
+  std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>> loops;
+  std::vector<bool> visited(mesh.number_of_halfedges(), false);
+  for (Halfedge start : mesh.halfedges()) {
+    if (!mesh.is_border(start) || visited[std::size_t(start)]) continue;
+    std::vector<typename Quad_mesh<Kernel>::Vertex_index> loop;
+    Halfedge h = start;
+    do {
+      visited[std::size_t(h)] = true;
+      // A border halfedge has the face on the other side: walking opposite() keeps it on the left.
+      loop.push_back(mesh.target(h));
+      h = mesh.prev(h);
+      if (loop.size() > mesh.number_of_vertices())
+        throw Sweep_error(Error_code::invalid_mesh,
+                          "the quad mesh has a non-manifold boundary (a vertex on two loops)");
+    } while (h != start);
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+// For each loop of (u,v) nodes, the mesh vertices at those nodes in the same order (found by
+// equal (u,v), to `tolerance` times the loops' extent for inexact numbers, exactly for exact
+// ones). Throws, naming the loop and node, when a mesh boundary loop does not match.
+template <class Kernel>
+std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>>
+match_boundary_loops(const Quad_mesh<Kernel>& mesh,
+                     const std::vector<std::vector<typename Kernel::Point_2>>& loops,
+                     double tolerance = 1e-9);
+
+} // namespace Sweep_mesher_3
+
+#include <Sweep_mesher_3/internal/match_boundary_loops_impl.h>
+
+#endif

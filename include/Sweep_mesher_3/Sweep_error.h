@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The exception every step throws on bad input: a category a program can switch on and a
+// message that names what is wrong.
+#ifndef SWEEP_MESHER_3_SWEEP_ERROR_H
+#define SWEEP_MESHER_3_SWEEP_ERROR_H
+
+#include <stdexcept>
+#include <string>
+
+namespace Sweep_mesher_3 {
+
+enum class Error_code {
+  invalid_argument,     // a parameter out of range (layers < 1, NaN, ...)
+  loop_mismatch,        // source and target loops do not correspond
+  degenerate_loops,     // least-squares normal equations singular (all points on a line)
+  invalid_mesh,         // a quad mesh that is not what a step needs
+  invalid_surface,      // a surface that folds or leaves its domain
+  inverted_output,      // the result would hold inverted elements
+  io_error,             // a file that cannot be read or written
+  parse_error           // a file whose content is malformed
+};
+
+class Sweep_error : public std::runtime_error {
+public:
+  Sweep_error(Error_code code, const std::string& message)
+    : std::runtime_error(message), code_(code) {}
+  Error_code code() const { return code_; }
+private:
+  Error_code code_;
+};
+
+} // namespace Sweep_mesher_3
+
+#endif
