@@ -8,6 +8,7 @@
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <CGAL/Kernel/global_functions.h>
+#include <CGAL/squared_distance_3.h>
 #include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Step 2 of the sweep, Section 2: the target cap mesh with the source mesh's connectivity.
+// Interior nodes are phi_T(psi0(u_S)), eq. (15), with psi0 the least-squares affine map of the
+// (u,v) loops, eq. (14); boundary nodes are the target loop nodes. Beside it, the classic
+// procedure: a 3D least-squares map of the loops, then closest-point projection by Newton.
+#ifndef SWEEP_MESHER_3_PROJECT_CAP_MESH_H
+#define SWEEP_MESHER_3_PROJECT_CAP_MESH_H
+
+#include <Sweep_mesher_3/Cap_3.h>
+#include <Sweep_mesher_3/Least_squares_affine_map.h>
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/Quad_mesh.h>
+#include <Sweep_mesher_3/Sweep_options.h>
+#include <cmath>
+#include <string>
+
+namespace Sweep_mesher_3 {
+
+namespace internal {
+
+// Minimises |phi(u,v) - p|^2 by Gauss-Newton steps with step halving, from (u,v) = start.
+template <class Kernel, class Surface>
+typename Kernel::Point_2 closest_point_uv(const Surface& surface, const typename Kernel::Point_3& p,
+                                          typename Kernel::Point_2 start, double tolerance,
+                                          int max_iterations)
+{
+  using FT = typename Kernel::FT;
+  using Point_2 = typename Kernel::Point_2;
+  double u = CGAL::to_double(start.x()), v = CGAL::to_double(start.y());
+  const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y()), pz = CGAL::to_double(p.z());
+  const auto residual = [&](double uu, double vv, double r[3]) {
+    const auto q = surface(FT(uu), FT(vv));
+    r[0] = CGAL::to_double(q.x()) - px;
+    r[1] = CGAL::to_double(q.y()) - py;
+    r[2] = CGAL::to_double(q.z()) - pz;
+    return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  };
+  double r[3];
+  double f = residual(u, v, r);
+  for (int it = 0; it < max_iterations; ++it) {
+    const auto su = surface.du(FT(u), FT(v));
+    const auto sv = surface.dv(FT(u), FT(v));
+    const double a[3] = {CGAL::to_double(su.x()), CGAL::to_double(su.y()), CGAL::to_double(su.z())};
+    const double b[3] = {CGAL::to_double(sv.x()), CGAL::to_double(sv.y()), CGAL::to_double(sv.z())};
+    const double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    const double ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const double bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    const double ga = a[0] * r[0] + a[1] * r[1] + a[2] * r[2];
+    const double gb = b[0] * r[0] + b[1] * r[1] + b[2] * r[2];
+    const double det = aa * bb - ab * ab;
+    if (!(det > 0)) break;
+    const double du = -(bb * ga - ab * gb) / det, dv = -(aa * gb - ab * ga) / det;
+    double step = 1.0, r2[3], f2 = f;
+    while (step > 1e-6) {
+      f2 = residual(u + step * du, v + step * dv, r2);
+      if (f2 <= f) break;
+      step *= 0.5;
+    }
+    if (f2 > f) break;
+    u += step * du;
+    v += step * dv;
+    f = f2;
+    r[0] = r2[0]; r[1] = r2[1]; r[2] = r2[2];
+    if (std::abs(step * du) + std::abs(step * dv) <= tolerance * (1 + std::abs(u) + std::abs(v))) break;
+  }
+  return Point_2(FT(u), FT(v));
+}
+
+} // namespace internal
+
+// The target cap mesh: the connectivity of `source_mesh` (whose boundary runs through
+// `source_loops`, matched node by node), vertices in (u,v) ("v:uv") and on `target_surface`.
+// Named parameters: cap_projection (Cap_projection::least_squares_uv, the default, or
+// closest_point), newton_tolerance (1e-12), newton_max_iterations (50).
+template <class Kernel, class Surface, class NamedParameters = No_parameters>
+Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
+                                   const std::vector<std::vector<typename Kernel::Point_2>>& source_loops,
+                                   const std::vector<std::vector<typename Kernel::Point_2>>& target_loops,
+                                   const Surface& target_surface, const NamedParameters& np = {})
+{
+  using Point_2 = typename Kernel::Point_2;
+  using Point_3 = typename Kernel::Point_3;
+  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
+  const auto method =
+      internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);
+
+  check_loop_correspondence<Kernel>(source_loops, target_loops);
+  check_all_quads<Kernel>(source_mesh, "the source cap mesh");
+  const auto matched = match_boundary_loops<Kernel>(source_mesh, source_loops);
+  const auto source_uv = uv_map<Kernel>(source_mesh);
+
+  Quad_mesh<Kernel> target = source_mesh;  // same connectivity and vertex indices
+  auto target_uv = uv_map<Kernel>(target);
+  std::vector<bool> on_boundary(source_mesh.number_of_vertices(), false);
+  for (std::size_t l = 0; l < matched.size(); ++l)
+    for (std::size_t i = 0; i < matched[l].size(); ++i) {
+      const Vertex v = matched[l][i];
+      on_boundary[std::size_t(v)] = true;
+      target_uv[v] = target_loops[l][i];
+      target.point(v) = target_surface(target_loops[l][i].x(), target_loops[l][i].y());
+    }
+
+  if (method == Cap_projection::least_squares_uv) {
+    std::vector<Point_2> from, to;
+    for (std::size_t l = 0; l < source_loops.size(); ++l) {
+      from.insert(from.end(), source_loops[l].begin(), source_loops[l].end());
+      to.insert(to.end(), target_loops[l].begin(), target_loops[l].end());
+    }
+    const auto psi0 = fit_affine_map_2<Kernel>(from, to);
+    for (Vertex v : source_mesh.vertices()) {
+      if (on_boundary[std::size_t(v)]) continue;
+      const Point_2 uv = psi0(source_uv[v]);
+      target_uv[v] = uv;
+      target.point(v) = target_surface(uv.x(), uv.y());
+    }
+  } else {
+    const double tolerance = internal::get_parameter<internal_np::newton_tolerance_t>(np, 1e-12);
+    const int iterations = internal::get_parameter<internal_np::newton_max_iterations_t>(np, 50);
+    std::vector<Point_3> from, to;
+    std::vector<std::size_t> sizes;
+    std::vector<Point_2> target_nodes;
+    for (std::size_t l = 0; l < matched.size(); ++l) {
+      sizes.push_back(matched[l].size());
+      for (std::size_t i = 0; i < matched[l].size(); ++i) {
+        from.push_back(source_mesh.point(matched[l][i]));
+        to.push_back(target.point(matched[l][i]));
+        target_nodes.push_back(target_loops[l][i]);
+      }
+    }
+    const auto map = fit_affine_map_3<Kernel>(from, to, sizes, Layer_fit::normal_constrained).map;
+    const Point_2 start = centroid_of(target_nodes);
+    for (Vertex v : source_mesh.vertices()) {
+      if (on_boundary[std::size_t(v)]) continue;
+      const Point_3 guess = map(source_mesh.point(v));
+      const Point_2 uv = internal::closest_point_uv<Kernel>(target_surface, guess, start, tolerance, iterations);
+      target_uv[v] = uv;
+      target.point(v) = target_surface(uv.x(), uv.y());
+    }
+  }
+  return target;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
