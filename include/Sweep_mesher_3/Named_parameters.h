@@ -15,7 +15,6 @@
   X(edge_nodes)                          \
   X(layer_fit)                           \
   X(blend_weight)                        \
-  X(orient_with_exact_predicates)        \
   X(compute_quality)                     \
   X(newton_tolerance)                    \
   X(newton_max_iterations)               \

@@ -20,6 +20,7 @@ public:
   using Point_function = std::function<Point_3(const FT&, const FT&)>;
   using Vector_function = std::function<Vector_3(const FT&, const FT&)>;
 
+  Function_surface_3() = default;  // empty until assigned; calling it throws std::bad_function_call
   Function_surface_3(Point_function phi, const Parameter_domain<FT>& domain,
                      Vector_function du = {}, Vector_function dv = {})
     : phi_(std::move(phi)), du_(std::move(du)), dv_(std::move(dv)), domain_(domain) {}
@@ -43,7 +44,7 @@ private:
 
   Point_function phi_;
   Vector_function du_, dv_;
-  Parameter_domain<FT> domain_;
+  Parameter_domain<FT> domain_{FT(0), FT(1), FT(0), FT(1)};
 };
 
 // Wraps any ParametricSurface_3 model (including a Function_surface_3) behind one type, so that

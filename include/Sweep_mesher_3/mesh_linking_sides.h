@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Step 3 of the sweep, Section 3: structured meshes of the linking sides by transfinite
+// interpolation in each side's (s,t), with the nodes of the edges along the sweep placed by
+// the edge mesher that follows the opposite edge (or equidistant, or at t = t_k). The rows of
+// these grids are the boundary loops X_k of the levels, k = 0..r (Fig. 2b).
+#ifndef SWEEP_MESHER_3_MESH_LINKING_SIDES_H
+#define SWEEP_MESHER_3_MESH_LINKING_SIDES_H
+
+#include <Sweep_mesher_3/Sweep_options.h>
+#include <Sweep_mesher_3/Sweep_volume_3.h>
+#include <Sweep_mesher_3/internal/transfinite.h>
+#include <CGAL/Kernel/global_functions.h>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+template <class Kernel>
+struct Level_loops {
+  using Point_3 = typename Kernel::Point_3;
+  std::vector<std::size_t> loop_sizes;          // nodes per loop, loops concatenated below
+  std::vector<std::vector<Point_3>> points;     // points[k][i]: node i of the loops of level k
+  std::vector<std::vector<double>> edge_t;      // per edge along the sweep (a chain's first node): t_k
+  std::vector<double> arc_length_fraction;      // per level: mean arc-length fraction along those edges
+  std::size_t folded_side_quads = 0;            // grid quads not positively oriented in (s,t)
+  // The linking sides' quads, each as four (level, loop node) pairs, counter-clockwise seen from
+  // outside for the outer loop: side after side, row after row.
+  std::vector<std::array<std::pair<int, std::size_t>, 4>> side_quads;
+
+  const Point_3& node(const std::pair<int, std::size_t>& n) const { return points[n.first][n.second]; }
+};
+
+namespace internal {
+
+// An edge along the sweep sampled densely in double, with its cumulative arc length.
+struct Sampled_curve {
+  std::vector<double> t, x, y, z, length;
+
+  template <class F>
+  Sampled_curve(const F& point_at, std::size_t samples) {
+    t.resize(samples + 1);
+    x.resize(samples + 1); y.resize(samples + 1); z.resize(samples + 1);
+    length.assign(samples + 1, 0.0);
+    for (std::size_t j = 0; j <= samples; ++j) {
+      t[j] = double(j) / double(samples);
+      const auto p = point_at(t[j]);
+      x[j] = CGAL::to_double(p.x()); y[j] = CGAL::to_double(p.y()); z[j] = CGAL::to_double(p.z());
+      if (j > 0) length[j] = length[j - 1] + std::sqrt(sq(x[j] - x[j - 1]) + sq(y[j] - y[j - 1]) + sq(z[j] - z[j - 1]));
+    }
+  }
+  static double sq(double a) { return a * a; }
+  double total() const { return length.back(); }
+
+  // The parameter at arc length `s` (linear between samples).
+  double t_at_length(double s) const {
+    if (s <= 0) return 0;
+    if (s >= total()) return 1;
+    const auto it = std::lower_bound(length.begin(), length.end(), s);
+    const std::size_t j = std::size_t(it - length.begin());
+    const double a = (s - length[j - 1]) / (length[j] - length[j - 1]);
+    return t[j - 1] + a * (t[j] - t[j - 1]);
+  }
+  double length_at_t(double tt) const {
+    const double pos = tt * double(t.size() - 1);
+    const std::size_t j = std::min<std::size_t>(std::size_t(pos), t.size() - 2);
+    const double a = pos - double(j);
+    return length[j] + a * (length[j + 1] - length[j]);
+  }
+};
+
+// The edge mesher of Section 3: for each node of the followed edge, the parameter of the point
+// of `curve` nearest to it, searched forward from the previous node's (so that joining
+// segments cannot cross), refined by golden-section search between the neighbouring samples.
+template <class F>
+std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
+                                 const std::vector<std::array<double, 3>>& followed)
+{
+  const std::size_t r = followed.size() - 1;
+  std::vector<double> result(r + 1, 0.0);
+  result[r] = 1.0;
+  std::size_t previous = 0;
+  const std::size_t last = curve.t.size() - 1;
+  for (std::size_t k = 1; k < r; ++k) {
+    const auto& d = followed[k];
+    const auto distance2 = [&](std::size_t j) {
+      return Sampled_curve::sq(curve.x[j] - d[0]) + Sampled_curve::sq(curve.y[j] - d[1]) +
+             Sampled_curve::sq(curve.z[j] - d[2]);
+    };
+    std::size_t best = previous;
+    double best_d = distance2(previous);
+    for (std::size_t j = previous + 1; j < last; ++j) {
+      const double dj = distance2(j);
+      if (dj < best_d) { best_d = dj; best = j; }
+    }
+    double lo = curve.t[best > previous ? best - 1 : previous];
+    double hi = curve.t[std::min(best + 1, last)];
+    lo = std::max(lo, result[k - 1]);
+    const auto exact_distance2 = [&](double tt) {
+      const auto p = point_at(tt);
+      return Sampled_curve::sq(CGAL::to_double(p.x()) - d[0]) + Sampled_curve::sq(CGAL::to_double(p.y()) - d[1]) +
+             Sampled_curve::sq(CGAL::to_double(p.z()) - d[2]);
+    };
+    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
+    double fa = exact_distance2(a), fb = exact_distance2(b);
+    for (int it = 0; it < 40 && hi - lo > 1e-13; ++it) {
+      if (fa < fb) { hi = b; b = a; fb = fa; a = hi - golden * (hi - lo); fa = exact_distance2(a); }
+      else { lo = a; a = b; fa = fb; b = lo + golden * (hi - lo); fb = exact_distance2(b); }
+    }
+    result[k] = std::min(std::max(0.5 * (lo + hi), result[k - 1]), 1.0);
+    previous = best;
+  }
+  return result;
+}
+
+} // namespace internal
+
+// The level loops of `volume`. `source_points` and `target_points` are the 3D nodes of the cap
+// meshes' boundaries, loops concatenated in the order of the caps' loops: levels 0 and r are
+// these exactly, so that the hexes conform to the caps.
+template <class Kernel>
+Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
+                                       const std::vector<typename Kernel::Point_3>& source_points,
+                                       const std::vector<typename Kernel::Point_3>& target_points,
+                                       Edge_nodes mode = Edge_nodes::follow)
+{
+  using FT = typename Kernel::FT;
+  using Point_2 = typename Kernel::Point_2;
+  using Point_3 = typename Kernel::Point_3;
+  const auto fail = [](const std::string& what) {
+    throw Sweep_error(Error_code::invalid_argument, "linking sides: " + what);
+  };
+  const int r = volume.levels.layers();
+  const std::vector<FT> levels = volume.levels.template levels<FT>();
+  const auto& loops = volume.source.loops;
+  if (volume.chain_starts.size() != loops.size() || volume.sides.size() != loops.size())
+    fail("the volume has " + std::to_string(loops.size()) + " loops but chains for " +
+         std::to_string(volume.chain_starts.size()) + " and sides for " + std::to_string(volume.sides.size()));
+
+  Level_loops<Kernel> result;
+  std::size_t total = 0;
+  for (const auto& loop : loops) { result.loop_sizes.push_back(loop.size()); total += loop.size(); }
+  if (source_points.size() != total || target_points.size() != total)
+    fail("the cap meshes have " + std::to_string(source_points.size()) + " and " +
+         std::to_string(target_points.size()) + " boundary nodes, the loops " + std::to_string(total));
+
+  // Edges along the sweep: the first node of every chain, curve t -> side(0, t).
+  struct Edge { std::size_t loop, chain; };
+  std::vector<Edge> edges;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& starts = volume.chain_starts[l];
+    if (starts.empty() || starts[0] != 0) fail("loop " + std::to_string(l) + ": the first chain must start at node 0");
+    if (volume.sides[l].size() != starts.size())
+      fail("loop " + std::to_string(l) + " has " + std::to_string(starts.size()) + " chains but " +
+           std::to_string(volume.sides[l].size()) + " sides");
+    for (std::size_t c = 0; c < starts.size(); ++c) {
+      const std::size_t end = c + 1 < starts.size() ? starts[c + 1] : loops[l].size();
+      if (end <= starts[c] || end > loops[l].size())
+        fail("loop " + std::to_string(l) + ": chain starts must increase inside the loop");
+      const auto& side = volume.sides[l][c];
+      const std::size_t nodes = end - starts[c] + 1;
+      if (side.source_s.size() != nodes || side.target_s.size() != nodes)
+        fail("loop " + std::to_string(l) + ", side " + std::to_string(c) + ": " + std::to_string(nodes) +
+             " s values expected at each end, got " + std::to_string(side.source_s.size()) + " and " +
+             std::to_string(side.target_s.size()));
+      for (const auto* s : {&side.source_s, &side.target_s}) {
+        if (s->front() != FT(0) || s->back() != FT(1))
+          fail("loop " + std::to_string(l) + ", side " + std::to_string(c) + ": s must run from 0 to 1");
+        for (std::size_t i = 1; i < s->size(); ++i)
+          if (!((*s)[i - 1] < (*s)[i]))
+            fail("loop " + std::to_string(l) + ", side " + std::to_string(c) + ": s must increase");
+      }
+      edges.push_back({l, c});
+    }
+  }
+
+  // t_k on every edge along the sweep.
+  const std::size_t samples = std::max<std::size_t>(256, std::min<std::size_t>(16 * std::size_t(r), 20000));
+  std::vector<std::vector<FT>> edge_t(edges.size(), levels);
+  result.edge_t.assign(edges.size(), std::vector<double>(r + 1));
+  result.arc_length_fraction.assign(r + 1, 0.0);
+  std::vector<double> fractions(r + 1);
+  for (int k = 0; k <= r; ++k) fractions[k] = CGAL::to_double(levels[k]);
+  {
+    std::vector<internal::Sampled_curve> curves;
+    const auto edge_curve = [&](const Edge& e) {
+      return [&volume, e](double t) { return volume.sides[e.loop][e.chain].surface(FT(0), FT(t)); };
+    };
+    for (const Edge& e : edges) curves.emplace_back(edge_curve(e), samples);
+
+    std::vector<std::array<double, 3>> followed;
+    if (mode == Edge_nodes::follow) {
+      // The followed edge: the volume's spine if it has one, else the first edge; its nodes
+      // lie by the level distribution over its arc length.
+      std::vector<double> driver_t(r + 1);
+      if (volume.spine) {
+        const internal::Sampled_curve spine(volume.spine, samples);
+        for (int k = 0; k <= r; ++k) driver_t[k] = spine.t_at_length(fractions[k] * spine.total());
+        for (int k = 0; k <= r; ++k) {
+          const Point_3 p = volume.spine(driver_t[k]);
+          followed.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+        }
+      } else {
+        for (int k = 0; k <= r; ++k) driver_t[k] = curves[0].t_at_length(fractions[k] * curves[0].total());
+        for (int k = 0; k <= r; ++k) {
+          const Point_3 p = edge_curve(edges[0])(driver_t[k]);
+          followed.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+        }
+      }
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const auto& curve = curves[e];
+      if (!(curve.total() > 0))
+        fail("the edge along the sweep at loop " + std::to_string(edges[e].loop) + ", side " +
+             std::to_string(edges[e].chain) + " has zero length");
+      std::vector<double> t(r + 1);
+      if (mode == Edge_nodes::parameter) {
+        for (int k = 0; k <= r; ++k) t[k] = fractions[k];
+      } else if (mode == Edge_nodes::equidistant) {
+        for (int k = 0; k <= r; ++k) t[k] = curve.t_at_length(fractions[k] * curve.total());
+      } else {
+        t = internal::follow_nodes(edge_curve(edges[e]), curve, followed);
+      }
+      for (int k = 0; k <= r; ++k) {
+        if (mode != Edge_nodes::parameter) edge_t[e][k] = FT(t[k]);
+        result.edge_t[e][k] = t[k];
+        result.arc_length_fraction[k] += curve.length_at_t(t[k]) / curve.total() / double(edges.size());
+      }
+      for (int k = 1; k <= r; ++k)
+        if (!(edge_t[e][k - 1] < edge_t[e][k]))
+          fail("the nodes on the edge along the sweep at loop " + std::to_string(edges[e].loop) + ", side " +
+               std::to_string(edges[e].chain) + " do not advance at level " + std::to_string(k) +
+               " (the edge it follows runs elsewhere)");
+    }
+    result.arc_length_fraction.front() = 0.0;
+    result.arc_length_fraction.back() = 1.0;
+  }
+
+  // The grids: row k of side (l, c) from its two edges' t_k and its two ends' s values.
+  result.points.assign(r + 1, std::vector<Point_3>(total));
+  result.points[0] = source_points;
+  result.points[r] = target_points;
+  std::size_t offset = 0, edge_index = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& starts = volume.chain_starts[l];
+    const std::size_t m = loops[l].size();
+    for (std::size_t c = 0; c < starts.size(); ++c) {
+      const auto& side = volume.sides[l][c];
+      const auto& left = edge_t[edge_index + c];
+      const auto& right = edge_t[edge_index + (c + 1) % starts.size()];
+      const std::size_t nodes = side.source_s.size();
+      std::vector<Point_2> previous_row, row(nodes);
+      for (int k = 0; k <= r; ++k) {
+        for (std::size_t i = 0; i < nodes; ++i) {
+          FT s, t;
+          internal::transfinite_parameters(side.source_s[i], side.target_s[i], left[k], right[k], s, t);
+          if (k == 0) t = FT(0);
+          if (k == r) t = FT(1);
+          if (i == 0) { s = FT(0); t = left[k]; }
+          if (i + 1 == nodes) { s = FT(1); t = right[k]; }
+          row[i] = Point_2(s, t);
+          // The chain's last node is the next chain's first: that side places it.
+          if (0 < k && k < r && i + 1 < nodes) result.points[k][offset + (starts[c] + i) % m] = side.surface(s, t);
+        }
+        if (k > 0) {
+          for (std::size_t i = 0; i + 1 < nodes; ++i) {
+            const Point_2 q[4] = {previous_row[i], previous_row[i + 1], row[i + 1], row[i]};
+            bool positive = true;
+            for (int a = 0; a < 4; ++a)
+              positive = positive && CGAL::orientation(q[(a + 3) % 4], q[a], q[(a + 1) % 4]) == CGAL::LEFT_TURN;
+            if (!positive) ++result.folded_side_quads;
+            const std::size_t g0 = offset + (starts[c] + i) % m, g1 = offset + (starts[c] + i + 1) % m;
+            result.side_quads.push_back({{{k - 1, g0}, {k - 1, g1}, {k, g1}, {k, g0}}});
+          }
+        }
+        previous_row = row;
+      }
+    }
+    offset += m;
+    edge_index += starts.size();
+  }
+  return result;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif

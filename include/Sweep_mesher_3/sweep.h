@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one call that runs the sweep: the target cap mesh (step 2), the linking sides (step 3),
+// the inner levels (step 4), the hexahedra, positively oriented in VTK order by exact
+// orientation predicates, and their quality report (step 5).
+#ifndef SWEEP_MESHER_3_SWEEP_H
+#define SWEEP_MESHER_3_SWEEP_H
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/Sweep_volume_3.h>
+#include <Sweep_mesher_3/generate_layers.h>
+#include <Sweep_mesher_3/mesh_linking_sides.h>
+#include <Sweep_mesher_3/project_cap_mesh.h>
+#include <Sweep_mesher_3/quality.h>
+#include <chrono>
+#include <limits>
+
+namespace Sweep_mesher_3 {
+
+struct Sweep_statistics {
+  std::size_t folded_side_quads = 0;       // linking-side quads not positively oriented in (s,t)
+  double min_side_quad_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  std::size_t normal_constrained_fits = 0;  // level maps that fell back from Knupp's fit
+  bool reversed_source_faces = false;       // the source faces ran against the sweep
+  double seconds_target = 0, seconds_sides = 0, seconds_layers = 0, seconds_hexes = 0, seconds_quality = 0;
+  double seconds_meshing() const { return seconds_target + seconds_sides + seconds_layers + seconds_hexes; }
+};
+
+template <class Kernel>
+struct Sweep_result {
+  Hex_mesh<typename Kernel::Point_3> mesh;
+  Quad_mesh<Kernel> target_mesh;
+  Level_loops<Kernel> level_loops;
+  Quality_report report;  // left empty with compute_quality(false)
+  Sweep_statistics statistics;
+};
+
+// Sweeps `source_mesh` (a quad mesh of volume.source whose boundary runs through its loops)
+// through `volume`. Named parameters: cap_projection (Cap_projection::least_squares_uv),
+// edge_nodes (Edge_nodes::follow), layer_fit (Layer_fit::knupp), blend_weight
+// (Blend_weight::level_ratio), threads (0: all cores), compute_quality (true).
+template <class Kernel, class NamedParameters = No_parameters>
+Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,
+                           const NamedParameters& np = {})
+{
+  using Point_3 = typename Kernel::Point_3;
+  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  Sweep_result<Kernel> result;
+  auto& stats = result.statistics;
+
+  // Step 2.
+  auto start = Clock::now();
+  result.target_mesh = project_cap_mesh<Kernel>(
+      source_mesh, volume.source.loops, volume.target.loops, volume.target.surface,
+      parameters::cap_projection(internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv)));
+  const auto matched = match_boundary_loops<Kernel>(source_mesh, volume.source.loops);
+  // Compact node numbers: v's position among the mesh's vertices.
+  std::vector<std::size_t> index(source_mesh.number_of_vertices() + source_mesh.number_of_removed_vertices(), 0);
+  std::vector<Point_3> source_nodes, target_nodes;
+  for (Vertex v : source_mesh.vertices()) {
+    index[std::size_t(v)] = source_nodes.size();
+    source_nodes.push_back(source_mesh.point(v));
+    target_nodes.push_back(result.target_mesh.point(v));
+  }
+  std::vector<std::size_t> loop_slot(source_nodes.size(), not_on_a_loop);
+  std::vector<Point_3> source_loop_points, target_loop_points;
+  for (const auto& loop : matched)
+    for (Vertex v : loop) {
+      loop_slot[index[std::size_t(v)]] = source_loop_points.size();
+      source_loop_points.push_back(source_mesh.point(v));
+      target_loop_points.push_back(result.target_mesh.point(v));
+    }
+  stats.seconds_target = seconds_since(start);
+
+  // Step 3.
+  start = Clock::now();
+  result.level_loops = mesh_linking_sides<Kernel>(
+      volume, source_loop_points, target_loop_points,
+      internal::get_parameter<internal_np::edge_nodes_t>(np, Edge_nodes::follow));
+  stats.folded_side_quads = result.level_loops.folded_side_quads;
+  stats.seconds_sides = seconds_since(start);
+
+  // Step 4.
+  start = Clock::now();
+  auto& mesh = result.mesh;
+  const auto layer_statistics = generate_layers<Kernel>(
+      result.level_loops, source_nodes, target_nodes, loop_slot,
+      internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp),
+      internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio),
+      internal::get_parameter<internal_np::threads_t>(np, 0u), mesh.points);
+  stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
+  stats.seconds_layers = seconds_since(start);
+
+  // Step 5: hexes between consecutive levels, the source face's orientation decided once for
+  // all by the majority of exact orientation tests of the first layer's corner 0.
+  start = Clock::now();
+  const int r = volume.levels.layers();
+  const std::size_t n = source_nodes.size();
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  quads.reserve(source_mesh.number_of_faces());
+  for (auto f : source_mesh.faces()) {
+    std::array<std::uint32_t, 4> q;
+    int i = 0;
+    for (Vertex v : CGAL::vertices_around_face(source_mesh.halfedge(f), source_mesh))
+      q[i++] = std::uint32_t(index[std::size_t(v)]);
+    quads.push_back(q);
+  }
+  long balance = 0;
+  for (const auto& q : quads) {
+    const auto o = CGAL::orientation(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[3]], mesh.points[n + q[0]]);
+    balance += o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
+  }
+  stats.reversed_source_faces = balance < 0;
+  if (stats.reversed_source_faces)
+    for (auto& q : quads) std::swap(q[1], q[3]);
+
+  if (std::size_t(r + 1) * n > std::numeric_limits<std::uint32_t>::max())
+    throw Sweep_error(Error_code::invalid_argument, "the sweep would have more than 2^32 nodes");
+  mesh.node_level.resize(mesh.points.size());
+  for (int k = 0; k <= r; ++k)
+    std::fill(mesh.node_level.begin() + std::size_t(k) * n, mesh.node_level.begin() + std::size_t(k + 1) * n, k);
+  mesh.hexes.resize(std::size_t(r) * quads.size());
+  mesh.hex_layer.resize(mesh.hexes.size());
+  mesh.hex_volume.assign(mesh.hexes.size(), 0);
+  for (int k = 0; k < r; ++k) {
+    const std::uint32_t below = std::uint32_t(std::size_t(k) * n), above = std::uint32_t(std::size_t(k + 1) * n);
+    auto* out = mesh.hexes.data() + std::size_t(k) * quads.size();
+    for (const auto& q : quads)
+      *out++ = {below + q[0], below + q[1], below + q[2], below + q[3],
+                above + q[0], above + q[1], above + q[2], above + q[3]};
+    std::fill(mesh.hex_layer.begin() + std::size_t(k) * quads.size(),
+              mesh.hex_layer.begin() + std::size_t(k + 1) * quads.size(), k);
+  }
+  stats.seconds_hexes = seconds_since(start);
+
+  if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
+    start = Clock::now();
+    result.report = quality_report<Kernel>(mesh);
+    result.report.seconds = stats.seconds_meshing();
+    double side_min = std::numeric_limits<double>::infinity();
+    for (const auto& quad : result.level_loops.side_quads) {
+      const std::array<Point_3, 4> corners{result.level_loops.node(quad[0]), result.level_loops.node(quad[1]),
+                                           result.level_loops.node(quad[2]), result.level_loops.node(quad[3])};
+      side_min = std::min(side_min, quad_quality(corners).scaled_jacobian);
+    }
+    if (!result.level_loops.side_quads.empty()) stats.min_side_quad_scaled_jacobian = side_min;
+    stats.seconds_quality = seconds_since(start);
+  }
+  return result;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The sweep from a volume description to hexes: exact positions for affine volumes, the
+// well-posed fit where Knupp's normal equations are singular, conformity, orientation and
+// the extrusion identity of the scaled Jacobian.
+#include <Sweep_mesher_3/mesh_cap_structured.h>
+#include <Sweep_mesher_3/sweep.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+
+using namespace Sweep_mesher_3;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+
+namespace {
+
+// The volume X(u, v, t) over the unit square (u, v) in [0,1]^2 and t in [0,1], its loop split
+// into four chains of n segments, and its source cap mesh (n x n, by TFI).
+template <class K>
+struct Box_volume {
+  using FT = typename K::FT;
+  using Point_2 = typename K::Point_2;
+  using Point_3 = typename K::Point_3;
+  std::function<Point_3(const FT&, const FT&, const FT&)> X;
+  Sweep_volume_3<K> volume;
+  Quad_mesh<K> source_mesh;
+
+  Box_volume(std::function<Point_3(const FT&, const FT&, const FT&)> x, int n, Level_distribution levels)
+    : X(std::move(x))
+  {
+    std::vector<Point_2> loop;
+    const auto corner = [](int c) { return std::array<int, 2>{{c == 1 || c == 2, c >= 2}}; };
+    for (int c = 0; c < 4; ++c) {
+      const auto a = corner(c), b = corner((c + 1) % 4);
+      for (int i = 0; i < n; ++i) {
+        const FT s = FT(i) / FT(n);
+        loop.push_back(Point_2(FT(a[0]) + s * FT(b[0] - a[0]), FT(a[1]) + s * FT(b[1] - a[1])));
+      }
+    }
+    const Parameter_domain<FT> domain{FT(-1), FT(2), FT(-1), FT(2)};
+    const auto fx = X;
+    volume.source.surface = Function_surface_3<K>([fx](const FT& u, const FT& v) { return fx(u, v, FT(0)); }, domain);
+    volume.target.surface = Function_surface_3<K>([fx](const FT& u, const FT& v) { return fx(u, v, FT(1)); }, domain);
+    volume.source.loops = volume.target.loops = {loop};
+    volume.chain_starts = {{0, std::size_t(n), std::size_t(2 * n), std::size_t(3 * n)}};
+    volume.sides.resize(1);
+    std::vector<FT> s_values;
+    for (int i = 0; i <= n; ++i) s_values.push_back(FT(i) / FT(n));
+    for (int c = 0; c < 4; ++c) {
+      const auto a = corner(c), b = corner((c + 1) % 4);
+      Function_surface_3<K> side(
+          [fx, a, b](const FT& s, const FT& t) {
+            return fx(FT(a[0]) + s * FT(b[0] - a[0]), FT(a[1]) + s * FT(b[1] - a[1]), t);
+          },
+          {FT(0), FT(1), FT(0), FT(1)});
+      volume.sides[0].push_back({side, s_values, s_values});
+    }
+    volume.levels = levels;
+    source_mesh = mesh_cap_structured<K>(volume.source.surface, loop, {0, std::size_t(n), std::size_t(2 * n), std::size_t(3 * n)});
+  }
+};
+
+// A volume whose every level is an affine image of the source: scaled by 1 + t, sheared,
+// moved and lifted.
+template <class K>
+typename K::Point_3 affine_levels(const typename K::FT& u, const typename K::FT& v, const typename K::FT& t) {
+  using FT = typename K::FT;
+  const FT scale = FT(1) + t;
+  return typename K::Point_3(scale * (u + FT(1) / FT(5) * v) + FT(1) / FT(2) * t, scale * v + FT(3) / FT(10) * t,
+                             FT(2) * t + FT(1) / FT(10) * u);
+}
+
+// The VTK faces of a hexahedron, each listed counter-clockwise seen from outside.
+constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+// Every face shared by at most two hexes, shared faces listed in opposite directions; returns
+// the number of boundary faces.
+template <class P>
+std::size_t check_conformity(const Hex_mesh<P>& mesh) {
+  std::map<std::array<std::uint32_t, 4>, std::vector<std::array<std::uint32_t, 4>>> faces;
+  for (const auto& h : mesh.hexes)
+    for (const auto& f : hex_faces) {
+      std::array<std::uint32_t, 4> face{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+      auto key = face;
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(face);
+    }
+  std::size_t boundary = 0;
+  for (const auto& [key, list] : faces) {
+    EXPECT_LE(list.size(), 2u);
+    if (list.size() == 1) ++boundary;
+    if (list.size() == 2) {
+      // Opposite orientation: the second, read backwards, is a rotation of the first.
+      auto reversed = list[1];
+      std::reverse(reversed.begin(), reversed.end());
+      bool rotation = false;
+      for (int s = 0; s < 4; ++s) {
+        std::rotate(reversed.begin(), reversed.begin() + 1, reversed.end());
+        rotation = rotation || reversed == list[0];
+      }
+      EXPECT_TRUE(rotation);
+    }
+  }
+  return boundary;
+}
+
+} // namespace
+
+template <class K>
+class Affine_sweep : public ::testing::Test {};
+using Kernels = ::testing::Types<Epick, Epeck>;
+TYPED_TEST_SUITE(Affine_sweep, Kernels);
+
+TYPED_TEST(Affine_sweep, InnerNodesAreAtTheirAnalyticPositions) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  const int n = 4, r = 5;
+  Box_volume<K> box(affine_levels<K>, n, Level_distribution::uniform(r));
+  const auto result = sweep<K>(box.volume, box.source_mesh, parameters::edge_nodes(Edge_nodes::parameter));
+  const auto& mesh = result.mesh;
+  ASSERT_EQ(mesh.hexes.size(), std::size_t(n * n * r));
+  ASSERT_EQ(mesh.points.size(), std::size_t((n + 1) * (n + 1) * (r + 1)));
+  const auto uv = uv_map<K>(box.source_mesh);
+  const std::size_t nodes = box.source_mesh.number_of_vertices();
+  std::size_t v_index = 0;
+  for (auto v : box.source_mesh.vertices()) {
+    for (int k = 0; k <= r; ++k) {
+      const auto expected = box.X(uv[v].x(), uv[v].y(), FT(k) / FT(r));
+      const auto& actual = mesh.points[std::size_t(k) * nodes + v_index];
+      if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(actual, expected) << "node " << v_index << " level " << k;
+      else EXPECT_LT(std::sqrt(CGAL::squared_distance(actual, expected)), 1e-12) << "node " << v_index << " level " << k;
+    }
+    ++v_index;
+  }
+  EXPECT_EQ(result.report.inverted, 0u);
+  EXPECT_EQ(result.statistics.folded_side_quads, 0u);
+  EXPECT_EQ(result.statistics.normal_constrained_fits, 0u);
+  EXPECT_EQ(check_conformity(mesh), std::size_t(2 * n * n + 4 * n * r));
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) EXPECT_EQ(mesh.hex_layer[h], int(h / (n * n)));
+}
+
+TYPED_TEST(Affine_sweep, HexesArePositiveWhicheverWayTheSourceFacesRun) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  using Point_3 = typename K::Point_3;
+  // Mirrored in z: the source faces, counter-clockwise in (u,v), now run against the sweep.
+  Box_volume<K> box([](const FT& u, const FT& v, const FT& t) { return Point_3(u, v, -t); }, 3,
+                    Level_distribution::uniform(2));
+  const auto result = sweep<K>(box.volume, box.source_mesh);
+  EXPECT_TRUE(result.statistics.reversed_source_faces);
+  EXPECT_EQ(result.report.inverted, 0u);
+  EXPECT_NEAR(result.report.min_scaled_jacobian, 1.0, 1e-12);
+  for (const auto& h : result.mesh.hexes) {
+    std::array<Point_3, 8> p;
+    for (int i = 0; i < 8; ++i) p[i] = result.mesh.points[h[i]];
+    EXPECT_FALSE(is_inverted<K>(p));
+  }
+}
+
+// Planar loops whose centroids differ only within their plane make N of (23) singular: the
+// fit must say so and fall back to the well-posed fit, which is exact on the plane.
+TYPED_TEST(Affine_sweep, SingularKnuppSystemFallsBackToTheNormalConstrainedFit) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  using Point_3 = typename K::Point_3;
+  std::vector<Point_3> from, to;
+  const auto turn = [](const Point_3& p) {  // a quarter turn in the plane z = 0 and a shift in x
+    return Point_3(-p.y() + FT(3), p.x(), p.z());
+  };
+  for (const auto& p : {Point_3(0, 0, 0), Point_3(2, 0, 0), Point_3(2, 1, 0), Point_3(0, 1, 0)}) {
+    from.push_back(p);
+    to.push_back(turn(p));
+  }
+  const auto fit = fit_affine_map_3<K>(from, to, {4}, Layer_fit::knupp);
+  EXPECT_TRUE(fit.used_normal_constrained_fit);
+  for (const auto& p : {Point_3(FT(1) / FT(3), FT(1) / FT(2), 0), Point_3(5, -2, 0)}) {
+    if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(fit.map(p), turn(p));
+    else EXPECT_LT(std::sqrt(CGAL::squared_distance(fit.map(p), turn(p))), 1e-12);
+  }
+  // The unit normal goes to the unit normal (both loops have the same size here).
+  const Point_3 up = fit.map(Point_3(FT(1), FT(1) / FT(2), FT(1)));
+  EXPECT_NEAR(CGAL::to_double(up.z()), 1.0, 1e-12);
+}
+
+// A first layer a millionth of the sweep's length makes (23) nearly singular in double: the
+// sweep detects it, uses the well-posed fit and still puts every node where it belongs.
+TEST(Sweep, NearlySingularFirstLayerIsDetectedAndStaysExactForAffineLevels) {
+  using K = Epick;
+  std::vector<double> levels{0.0, 1e-7, 1e-3, 0.2, 0.6, 1.0};
+  Box_volume<K> box(affine_levels<K>, 4, Level_distribution::given(levels));
+  const auto result = sweep<K>(box.volume, box.source_mesh, parameters::edge_nodes(Edge_nodes::parameter));
+  EXPECT_GT(result.statistics.normal_constrained_fits, 0u);
+  EXPECT_EQ(result.report.inverted, 0u);
+  const auto uv = uv_map<K>(box.source_mesh);
+  const std::size_t nodes = box.source_mesh.number_of_vertices();
+  std::size_t i = 0;
+  for (auto v : box.source_mesh.vertices()) {
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(result.mesh.points[k * nodes + i], box.X(uv[v].x(), uv[v].y(), levels[k]))), 1e-12);
+    ++i;
+  }
+}
+
+// A straight sweep of a planar quad mesh along a direction at angle alpha from its normal:
+// each hex's corner scaled Jacobians are its quad's times cos(alpha) (quality_metrics.md). The
+// hex measure also takes the centre, sin of the angle between the quad's mid-lines, times
+// cos(alpha), which on a non-parallelogram quad can be the smaller of the two.
+TEST(Sweep, ObliqueExtrusionScalesTheScaledJacobianByTheCosine) {
+  using K = Epick;
+  using Point_3 = K::Point_3;
+  using Vector_3 = K::Vector_3;
+  for (double alpha : {0.0, 0.3, 0.9}) {
+    const auto X = [alpha](double u, double v, double t) {
+      const double x = u + 0.4 * v + 0.3 * u * v, y = v - 0.2 * u;
+      return Point_3(x + 1.5 * t * std::sin(alpha), y, 1.5 * t * std::cos(alpha));
+    };
+    Box_volume<K> box(X, 5, Level_distribution::uniform(3));
+    // Levels at t = t_k stay parallel to the source; the edge mesher would tilt them
+    // towards the sweep direction's normal.
+    const auto result = sweep<K>(box.volume, box.source_mesh, parameters::edge_nodes(Edge_nodes::parameter));
+    double min_quad = 1, min_expected = 1;
+    for (auto f : box.source_mesh.faces()) {
+      std::array<Point_3, 4> q;
+      int i = 0;
+      for (auto v : CGAL::vertices_around_face(box.source_mesh.halfedge(f), box.source_mesh)) q[i++] = box.source_mesh.point(v);
+      const double corners = quad_quality(q).scaled_jacobian;
+      const Vector_3 x1 = (q[1] - q[0]) + (q[2] - q[3]), x2 = (q[3] - q[0]) + (q[2] - q[1]);
+      const double centre = std::sqrt(CGAL::cross_product(x1, x2).squared_length() / x1.squared_length() / x2.squared_length());
+      min_quad = std::min(min_quad, corners);
+      min_expected = std::min(min_expected, std::min(corners, centre) * std::cos(alpha));
+    }
+    EXPECT_LT(min_quad, 0.95);  // a real distortion
+    EXPECT_NEAR(result.report.min_scaled_jacobian, min_expected, 1e-12) << "alpha " << alpha;
+    EXPECT_NEAR(result.report.min_scaled_jacobian, min_quad * std::cos(alpha), 1e-5) << "alpha " << alpha;
+  }
+}
+
+TEST(Sweep, BadVolumesGetErrorsThatNameTheProblem) {
+  using K = Epick;
+  Box_volume<K> box(affine_levels<K>, 3, Level_distribution::uniform(2));
+  auto wrong_s = box.volume;
+  wrong_s.sides[0][1].source_s.pop_back();
+  try {
+    sweep<K>(wrong_s, box.source_mesh);
+    FAIL();
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(std::string(e.what()), "linking sides: loop 0, side 1: 4 s values expected at each end, got 3 and 4");
+  }
+  auto fewer_sides = box.volume;
+  fewer_sides.sides[0].pop_back();
+  EXPECT_THROW(sweep<K>(fewer_sides, box.source_mesh), Sweep_error);
+  auto other_target = box.volume;
+  other_target.target.loops[0].pop_back();
+  try {
+    sweep<K>(other_target, box.source_mesh);
+    FAIL();
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::loop_mismatch);
+  }
+}
