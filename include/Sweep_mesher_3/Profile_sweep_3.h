@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The CAD "sweep" feature as a Sweep_volume_3: a planar profile (p, q) carried along a path by
+// its rotation-minimising frame turned by a twist law, X(t,p,q) = c(t) + p N'(t) + q B'(t),
+// the profile scaled and blended towards a target profile along t, caps planar or lifted.
+#ifndef SWEEP_MESHER_3_PROFILE_SWEEP_3_H
+#define SWEEP_MESHER_3_PROFILE_SWEEP_3_H
+
+#include <Sweep_mesher_3/Sweep_volume_3.h>
+#include <Sweep_mesher_3/paths/Rotation_minimizing_frame.h>
+#include <Sweep_mesher_3/paths/Sweep_path.h>
+#include <Sweep_mesher_3/paths/Sweep_profile.h>
+#include <memory>
+#include <optional>
+
+namespace Sweep_mesher_3 {
+
+// What a profile sweep is made of. Laws are functions of t in [0,1]; empty ones are neutral.
+struct Profile_sweep_3 {
+  using Vector_3 = Path_kernel::Vector_3;
+  using Law = std::function<double(double)>;
+  using Height = std::function<double(double, double)>;
+
+  Sweep_path path;
+  Profile source;
+  // A target of the same piece structure: P_t(s) = (1 - w(t)) P_source(s) + w(t) P_target(s).
+  std::optional<Profile> target;
+  Law blend;  // w(t); empty: w = t
+  Law scale;  // the profile scaled about (p,q) = (0,0); empty: 1
+  Law twist;  // theta(t), radians, turning (N, B) about T; empty: 0
+  // N at t = 0 (projected orthogonal to the tangent); empty: chosen.
+  std::optional<Vector_3> initial_normal;
+  // Caps lifted along T off their planes: h(p, q), with (p, q) the profile co-ordinates at
+  // t = 0 and at t = 1; empty: planar. The linking sides carry (1 - t) h_S + t h_T.
+  Height source_height, target_height;
+  double element_size = 0;  // for pieces whose node count is 0, by arc length
+  bool even_loops = false;  // make every loop's segment count even (unstructured cap meshing)
+  Level_distribution levels = Level_distribution::uniform(1);
+  std::size_t frame_samples = 2048;
+};
+
+inline Profile_sweep_3::Law linear_law(double at_0, double at_1) {
+  return [at_0, at_1](double t) { return (1 - t) * at_0 + t * at_1; };
+}
+
+enum class Sweep_end { source, target };
+
+// The sweep's geometry in double precision, validated, loops oriented (outer counter-
+// clockwise, holes clockwise in (p,q)) and discretized. Sweep volumes share one.
+class Profile_sweep_map {
+public:
+  using Point_2 = Path_kernel::Point_2;
+  using Point_3 = Path_kernel::Point_3;
+  using Vector_3 = Path_kernel::Vector_3;
+  using Frame = Rotation_minimizing_frame::Frame;
+
+  explicit Profile_sweep_map(const Profile_sweep_3& sweep)
+    : d_(sweep), rmf_(checked_path(sweep.path), sweep.initial_normal, sweep.frame_samples)
+  {
+    check_laws();
+    orient_and_check_profiles();
+    discretize();
+  }
+
+  const Profile_sweep_3& description() const { return d_; }
+  const Sweep_path& path() const { return d_.path; }
+  const Rotation_minimizing_frame& rotation_minimizing_frame() const { return rmf_; }
+
+  double twist(double t) const { return d_.twist ? d_.twist(t) : 0.0; }
+  double scale(double t) const { return d_.scale ? d_.scale(t) : 1.0; }
+  double blend(double t) const { return d_.blend ? d_.blend(t) : t; }
+
+  // The rotation-minimising frame turned by the twist: (T, N', B').
+  Frame frame(double t) const {
+    const Frame f = rmf_(t);
+    if (!d_.twist) return f;
+    const double c = std::cos(twist(t)), s = std::sin(twist(t));
+    return Frame{f.T, c * f.N + s * f.B, c * f.B - s * f.N};
+  }
+
+  // c(t) + p N' + q B' + height T.
+  Point_3 point(double t, double p, double q, double height = 0) const {
+    const Frame f = frame(t);
+    const Point_3 c = d_.path.point(t);
+    return Point_3(c.x() + p * f.N.x() + q * f.B.x() + height * f.T.x(),
+                   c.y() + p * f.N.y() + q * f.B.y() + height * f.T.y(),
+                   c.z() + p * f.N.z() + q * f.B.z() + height * f.T.z());
+  }
+
+  std::size_t number_of_loops() const { return source_.size(); }
+  std::size_t number_of_pieces(std::size_t loop) const { return source_.at(loop).size(); }
+  // Whether loop `loop` was reversed to orient it: its pieces are then the user's in reverse
+  // order, each run backwards.
+  bool reversed(std::size_t loop) const { return reversed_.at(loop); }
+  const Profile_loop& loop(std::size_t l, Sweep_end end) const {
+    return end == Sweep_end::target && target_.size() ? target_.at(l) : source_.at(l);
+  }
+
+  // The profile at t: P_t(s) = scale(t) ((1 - w) P_source(s) + w P_target(s)).
+  Point_2 profile_point(std::size_t l, std::size_t c, double s, double t) const {
+    const Point_2 a = source_[l].pieces()[c](s);
+    const double k = scale(t);
+    if (target_.empty()) return Point_2(k * a.x(), k * a.y());
+    const Point_2 b = target_[l].pieces()[c](s);
+    const double w = blend(t);
+    return Point_2(k * ((1 - w) * a.x() + w * b.x()), k * ((1 - w) * a.y() + w * b.y()));
+  }
+
+  // The lift along T at t: (1 - t) h_S(p,q) + t h_T(p,q).
+  double height(double t, double p, double q) const {
+    double h = 0;
+    if (d_.source_height) h = (1 - t) * d_.source_height(p, q);
+    if (d_.target_height) h = h + t * d_.target_height(p, q);
+    return h;
+  }
+
+  // Linking side of piece c of loop l at (s, t).
+  Point_3 side_point(std::size_t l, std::size_t c, double s, double t) const {
+    const Point_2 p = profile_point(l, c, s, t);
+    return point(t, p.x(), p.y(), height(t, p.x(), p.y()));
+  }
+  // The caps, (u, v) = (p, q) at t = 0 and t = 1.
+  Point_3 cap_point(Sweep_end end, double u, double v) const {
+    if (end == Sweep_end::source) return point(0.0, u, v, d_.source_height ? d_.source_height(u, v) : 0.0);
+    return point(1.0, u, v, d_.target_height ? d_.target_height(u, v) : 0.0);
+  }
+
+  // The s of the nodes of piece c of loop l, from 0 to 1 (the next piece's first node).
+  const std::vector<double>& node_parameters(std::size_t l, std::size_t c, Sweep_end end) const {
+    return (end == Sweep_end::source ? source_s_ : target_s_).at(l).at(c);
+  }
+  // The loop's nodes in (p, q), the (u,v) of that cap; each piece's last node left to the next.
+  std::vector<Point_2> loop_nodes(std::size_t l, Sweep_end end) const {
+    const double t = end == Sweep_end::source ? 0.0 : 1.0;
+    std::vector<Point_2> nodes;
+    for (std::size_t c = 0; c < number_of_pieces(l); ++c) {
+      const auto& s = node_parameters(l, c, end);
+      for (std::size_t k = 0; k + 1 < s.size(); ++k) nodes.push_back(profile_point(l, c, s[k], t));
+    }
+    return nodes;
+  }
+  std::vector<std::size_t> chain_starts(std::size_t l) const {
+    std::vector<std::size_t> starts;
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < number_of_pieces(l); ++c) {
+      starts.push_back(n);
+      n += source_s_[l][c].size() - 1;
+    }
+    return starts;
+  }
+
+private:
+  [[noreturn]] static void fail(const std::string& m, Error_code code = Error_code::invalid_argument) {
+    throw Sweep_error(code, "profile sweep: " + m);
+  }
+  static std::string loop_name(std::size_t l) { return l == 0 ? "the outer loop" : "hole loop " + std::to_string(l); }
+
+  static const Sweep_path& checked_path(const Sweep_path& path) {
+    if (path.empty()) fail("no path");
+    if (!(path.length() > 0) || !std::isfinite(path.length())) fail("the path's length is zero or not finite");
+    return path;
+  }
+
+  void check_laws() const {
+    for (int k = 0; k <= 16; ++k) {
+      const double t = k / 16.0;
+      if (!std::isfinite(twist(t))) fail("the twist law is NaN or infinite at t = " + std::to_string(t));
+      if (!std::isfinite(blend(t))) fail("the blend law is NaN or infinite at t = " + std::to_string(t));
+      if (!(scale(t) > 0) || !std::isfinite(scale(t)))
+        fail("the scale law must be positive and finite, it is " + std::to_string(scale(t)) + " at t = " + std::to_string(t));
+    }
+    if (d_.element_size < 0 || !std::isfinite(d_.element_size)) fail("the element size must be a positive number");
+  }
+
+  // Outer loop counter-clockwise, holes clockwise (Cap_3's convention), the target alike.
+  void orient_and_check_profiles() {
+    source_ = d_.source.loops;
+    if (source_.empty()) fail("the source profile has no loop");
+    if (d_.target) {
+      target_ = d_.target->loops;
+      if (target_.size() != source_.size())
+        fail("the blend target has " + std::to_string(target_.size()) + " loops, the source " +
+             std::to_string(source_.size()), Error_code::loop_mismatch);
+      for (std::size_t l = 0; l < source_.size(); ++l)
+        if (target_[l].size() != source_[l].size())
+          fail(loop_name(l) + " of the blend target has " + std::to_string(target_[l].size()) +
+               " pieces, the source's " + std::to_string(source_[l].size()) + "; a blend needs the same pieces",
+               Error_code::loop_mismatch);
+    }
+    reversed_.assign(source_.size(), false);
+    for (std::size_t l = 0; l < source_.size(); ++l) {
+      const double area = source_[l].signed_area();
+      if (!(std::abs(area) > 0)) fail(loop_name(l) + " of the source profile encloses no area");
+      const bool want_positive = l == 0;
+      if ((area > 0) != want_positive) {
+        reversed_[l] = true;
+        source_[l] = source_[l].reversed();
+        if (!target_.empty()) target_[l] = target_[l].reversed();
+      }
+      if (!target_.empty() && (target_[l].signed_area() > 0) != want_positive)
+        fail(loop_name(l) + " of the blend target runs the other way round from the source's",
+             Error_code::loop_mismatch);
+    }
+  }
+
+  // Node counts per piece (given, or from the element size; the same at both ends), then the
+  // node parameters at each end.
+  void discretize() {
+    source_s_.resize(source_.size());
+    target_s_.resize(source_.size());
+    for (std::size_t l = 0; l < source_.size(); ++l) {
+      const std::size_t pieces = source_[l].size();
+      std::vector<std::size_t> count(pieces);
+      std::vector<bool> given(pieces);
+      std::vector<double> mean_length(pieces);
+      for (std::size_t c = 0; c < pieces; ++c) {
+        const Profile_piece& a = source_[l].pieces()[c];
+        const Profile_piece& b = loop(l, Sweep_end::target).pieces()[c];
+        const std::size_t na = a.nodes.segments, nb = target_.empty() ? na : b.nodes.segments;
+        const std::string name = loop_name(l) + ", piece " + std::to_string(c);
+        if (na > 0 && nb > 0 && na != nb)
+          fail(name + ": the source has " + std::to_string(na) + " segments, the blend target " + std::to_string(nb) +
+               "; both ends need the same count", Error_code::loop_mismatch);
+        mean_length[c] = 0.5 * (scale(0) * a.length() + scale(1) * b.length());
+        given[c] = na > 0 || nb > 0;
+        if (given[c]) count[c] = std::max(na, nb);
+        else if (d_.element_size > 0) count[c] = std::max<std::size_t>(1, std::size_t(std::lround(mean_length[c] / d_.element_size)));
+        else fail(name + " has no node count and the sweep no element size");
+      }
+      std::size_t total = 0;
+      for (auto n : count) total += n;
+      if (d_.even_loops && total % 2 == 1) {
+        // One more segment where the segments are longest, preferring counts not given.
+        std::size_t best = pieces;
+        for (int pass = 0; pass < 2 && best == pieces; ++pass)
+          for (std::size_t c = 0; c < pieces; ++c)
+            if ((pass == 1 || !given[c]) &&
+                (best == pieces || mean_length[c] / count[c] > mean_length[best] / count[best]))
+              best = c;
+        ++count[best];
+        total += 1;
+      }
+      if (total < 3) fail(loop_name(l) + " has " + std::to_string(total) + " segments; at least 3 are needed");
+      for (std::size_t c = 0; c < pieces; ++c) {
+        const Profile_piece& a = source_[l].pieces()[c];
+        source_s_[l].push_back(a.node_parameters(count[c]));
+        if (target_.empty()) target_s_[l].push_back(source_s_[l].back());
+        else {
+          const Profile_piece& b = target_[l].pieces()[c];
+          target_s_[l].push_back(b.nodes.spacing == Node_spacing::as_source ? source_s_[l].back()
+                                                                            : b.node_parameters(count[c]));
+        }
+        for (const auto end : {Sweep_end::source, Sweep_end::target}) {
+          const double t = end == Sweep_end::source ? 0.0 : 1.0;
+          for (double s : node_parameters(l, c, end)) {
+            const Point_2 p = profile_point(l, c, s, t);
+            const double h = height(t, p.x(), p.y());
+            if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(h))
+              fail(loop_name(l) + ", piece " + std::to_string(c) + ": a NaN or infinite node or cap height at t = " +
+                   std::to_string(t));
+          }
+        }
+      }
+    }
+  }
+
+  Profile_sweep_3 d_;
+  Rotation_minimizing_frame rmf_;
+  std::vector<Profile_loop> source_, target_;  // oriented; target_ empty without a blend
+  std::vector<bool> reversed_;
+  std::vector<std::vector<std::vector<double>>> source_s_, target_s_;
+};
+
+namespace internal {
+
+template <class Kernel>
+typename Kernel::Point_3 to_kernel(const Path_kernel::Point_3& p) {
+  using FT = typename Kernel::FT;
+  return typename Kernel::Point_3(FT(p.x()), FT(p.y()), FT(p.z()));
+}
+template <class Kernel>
+typename Kernel::Vector_3 to_kernel(const Path_kernel::Vector_3& v) {
+  using FT = typename Kernel::FT;
+  return typename Kernel::Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
+}
+
+// The cap's loops in (u,v) and a bounding box of the loops (densely sampled) with a margin.
+template <class Kernel>
+std::pair<std::vector<std::vector<typename Kernel::Point_2>>, Parameter_domain<typename Kernel::FT>>
+cap_loops(const Profile_sweep_map& map, Sweep_end end) {
+  using FT = typename Kernel::FT;
+  std::vector<std::vector<typename Kernel::Point_2>> loops;
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  const double t = end == Sweep_end::source ? 0.0 : 1.0;
+  for (std::size_t l = 0; l < map.number_of_loops(); ++l) {
+    loops.emplace_back();
+    for (const auto& p : map.loop_nodes(l, end)) loops.back().emplace_back(FT(p.x()), FT(p.y()));
+    for (std::size_t c = 0; c < map.number_of_pieces(l); ++c)
+      for (int k = 0; k <= 128; ++k) {
+        const auto p = map.profile_point(l, c, k / 128.0, t);
+        lo[0] = std::min(lo[0], p.x()), hi[0] = std::max(hi[0], p.x());
+        lo[1] = std::min(lo[1], p.y()), hi[1] = std::max(hi[1], p.y());
+      }
+  }
+  const double margin = 0.1 * std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  return {loops, Parameter_domain<FT>{FT(lo[0] - margin), FT(hi[0] + margin), FT(lo[1] - margin), FT(hi[1] + margin)}};
+}
+
+} // namespace internal
+
+// The Sweep_volume_3 of a profile sweep: caps with (u,v) = (p,q), one linking side per profile
+// piece on [0,1]^2 (s along the piece, t along the path), the path as spine. Planar caps have
+// analytic derivatives; lifted caps and the sides use Function_surface_3's central differences.
+template <class Kernel>
+Sweep_volume_3<Kernel> make_sweep_volume(std::shared_ptr<const Profile_sweep_map> map) {
+  using FT = typename Kernel::FT;
+  using Vector_3 = typename Kernel::Vector_3;
+  using Surface = Function_surface_3<Kernel>;
+  const auto cap = [&map](Sweep_end end) {
+    auto [loops, domain] = internal::cap_loops<Kernel>(*map, end);
+    const bool lifted = end == Sweep_end::source ? bool(map->description().source_height)
+                                                 : bool(map->description().target_height);
+    const auto f = map->frame(end == Sweep_end::source ? 0.0 : 1.0);
+    typename Surface::Vector_function du, dv;
+    if (!lifted) {
+      const Vector_3 n = internal::to_kernel<Kernel>(f.N), b = internal::to_kernel<Kernel>(f.B);
+      du = [n](const FT&, const FT&) { return n; };
+      dv = [b](const FT&, const FT&) { return b; };
+    }
+    Surface s([map, end](const FT& u, const FT& v) {
+      return internal::to_kernel<Kernel>(map->cap_point(end, CGAL::to_double(u), CGAL::to_double(v)));
+    }, domain, du, dv);
+    return Cap_3<Kernel, Surface>{s, loops};
+  };
+  Sweep_volume_3<Kernel> volume{cap(Sweep_end::source), cap(Sweep_end::target), {}, {}, map->description().levels, {}};
+  for (std::size_t l = 0; l < map->number_of_loops(); ++l) {
+    volume.chain_starts.push_back(map->chain_starts(l));
+    volume.sides.emplace_back();
+    for (std::size_t c = 0; c < map->number_of_pieces(l); ++c) {
+      Surface s([map, l, c](const FT& s, const FT& t) {
+        return internal::to_kernel<Kernel>(map->side_point(l, c, CGAL::to_double(s), CGAL::to_double(t)));
+      }, Parameter_domain<FT>{FT(0), FT(1), FT(0), FT(1)});
+      std::vector<FT> source_s, target_s;
+      for (double x : map->node_parameters(l, c, Sweep_end::source)) source_s.push_back(FT(x));
+      for (double x : map->node_parameters(l, c, Sweep_end::target)) target_s.push_back(FT(x));
+      volume.sides.back().push_back(Linking_side_3<Kernel>{s, source_s, target_s});
+    }
+  }
+  volume.spine = [map](double t) { return internal::to_kernel<Kernel>(map->path().point(t)); };
+  check_loop_correspondence<Kernel>(volume.source.loops, volume.target.loops);
+  return volume;
+}
+
+template <class Kernel>
+Sweep_volume_3<Kernel> make_sweep_volume(const Profile_sweep_3& sweep) {
+  return make_sweep_volume<Kernel>(std::make_shared<const Profile_sweep_map>(sweep));
+}
+
+} // namespace Sweep_mesher_3
+
+#endif

@@ -1,0 +1,576 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Profile sweeps: arc-length paths, the rotation-minimising frame, twist, profile laws and node
+// distributions, the consistency of the Sweep_volume_3 they build, and the built-in cases.
+#include <Sweep_mesher_3/Builtin_cases.h>
+#include <Sweep_mesher_3/Profile_sweep_3.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+
+using namespace Sweep_mesher_3;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using P2 = Path_kernel::Point_2;
+using P3 = Path_kernel::Point_3;
+using V3 = Path_kernel::Vector_3;
+
+namespace {
+
+const double pi = std::acos(-1.0);
+
+double norm(const V3& v) { return std::sqrt(v.squared_length()); }
+double dist(const P3& a, const P3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+template <class P>
+double dist3(const P& a, const P& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+
+// Throws Sweep_error with `code` and a message containing `part`.
+template <class F>
+void expect_error(F f, Error_code code, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no Sweep_error, expected one mentioning \"" << part << "\"";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+// |c'(t)| by central differences equals the length everywhere; tangent() is its direction.
+void expect_arc_length_parameterized(const Sweep_path& c, double tolerance) {
+  const double h = 1e-6, L = c.length();
+  for (int k = 0; k <= 50; ++k) {
+    const double t = 0.001 + 0.998 * k / 50.0;
+    const V3 d = (c.point(t + h) - c.point(t - h)) / (2 * h);
+    EXPECT_NEAR(norm(d) / L, 1.0, tolerance) << "t = " << t;
+    EXPECT_NEAR(d * c.tangent(t) / norm(d), 1.0, 1e-9) << "t = " << t;
+    EXPECT_NEAR(norm(c.tangent(t)), 1.0, 1e-14);
+  }
+  double chords = 0;
+  for (int k = 0; k < 4000; ++k) chords += dist(c.point(k / 4000.0), c.point((k + 1) / 4000.0));
+  EXPECT_NEAR(chords / L, 1.0, 1e-6);
+}
+
+void expect_orthonormal(const Rotation_minimizing_frame::Frame& f, const std::string& where) {
+  EXPECT_NEAR(norm(f.T), 1, 1e-12) << where;
+  EXPECT_NEAR(norm(f.N), 1, 1e-12) << where;
+  EXPECT_NEAR(f.T * f.N, 0, 1e-12) << where;
+  EXPECT_LT(norm(f.B - CGAL::cross_product(f.T, f.N)), 1e-12) << where;
+}
+
+// Every property a mesher relies on: cap nodes are the sides' ends, neighbouring sides share
+// their edges along the sweep, loops correspond, holes run the other way.
+template <class Kernel>
+void expect_consistent_volume(const Sweep_volume_3<Kernel>& v, const std::string& name) {
+  using FT = typename Kernel::FT;
+  SCOPED_TRACE(name);
+  ASSERT_NO_THROW(check_loop_correspondence<Kernel>(v.source.loops, v.target.loops));
+  ASSERT_EQ(v.sides.size(), v.source.loops.size());
+  ASSERT_EQ(v.chain_starts.size(), v.source.loops.size());
+  for (std::size_t l = 0; l < v.sides.size(); ++l) {
+    const auto& loop_s = v.source.loops[l];
+    const auto& loop_t = v.target.loops[l];
+    const std::size_t chains = v.sides[l].size();
+    ASSERT_EQ(v.chain_starts[l].size(), chains);
+    EXPECT_EQ(v.chain_starts[l][0], 0u);
+    const double area = CGAL::to_double(twice_signed_area<Kernel>(loop_s));
+    EXPECT_TRUE(l == 0 ? area > 0 : area < 0) << "loop " << l << " area " << area;
+    for (std::size_t c = 0; c < chains; ++c) {
+      const auto& side = v.sides[l][c];
+      const std::size_t first = v.chain_starts[l][c];
+      const std::size_t next = c + 1 < chains ? v.chain_starts[l][c + 1] : loop_s.size();
+      ASSERT_EQ(side.source_s.size(), next - first + 1);
+      ASSERT_EQ(side.target_s.size(), next - first + 1);
+      EXPECT_TRUE(side.source_s.front() == FT(0) && side.source_s.back() == FT(1));
+      EXPECT_TRUE(side.target_s.front() == FT(0) && side.target_s.back() == FT(1));
+      for (std::size_t k = 0; k < side.source_s.size(); ++k) {
+        if (k > 0) {
+          EXPECT_TRUE(side.source_s[k - 1] < side.source_s[k]);
+          EXPECT_TRUE(side.target_s[k - 1] < side.target_s[k]);
+        }
+        const std::size_t node = (first + k) % loop_s.size();
+        const auto& uv_s = loop_s[node];
+        const auto& uv_t = loop_t[node];
+        EXPECT_LT(dist3(side.surface(side.source_s[k], FT(0)), v.source.surface(uv_s.x(), uv_s.y())), 1e-12)
+            << "loop " << l << " chain " << c << " node " << k;
+        EXPECT_LT(dist3(side.surface(side.target_s[k], FT(1)), v.target.surface(uv_t.x(), uv_t.y())), 1e-12)
+            << "loop " << l << " chain " << c << " node " << k;
+        EXPECT_TRUE(v.source.surface.domain().contains(uv_s.x(), uv_s.y()));
+        EXPECT_TRUE(v.target.surface.domain().contains(uv_t.x(), uv_t.y()));
+      }
+      const auto& following = v.sides[l][(c + 1) % chains];
+      for (double t : {0.0, 0.13, 0.5, 0.77, 1.0})
+        EXPECT_LT(dist3(side.surface(FT(1), FT(t)), following.surface(FT(0), FT(t))), 1e-12)
+            << "loop " << l << " chain " << c << " t " << t;
+    }
+  }
+  const auto p0 = v.sides[0][0].surface(FT(0), FT(0));
+  EXPECT_TRUE(std::isfinite(CGAL::to_double(p0.x())));
+}
+
+Profile_sweep_3 straight_square(std::size_t n, double length) {
+  Profile_sweep_3 s;
+  s.path = Sweep_path::segment(P3(0, 0, 0), P3(0, 0, length));
+  s.source = Profile(Profile_loop::polygon({P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}, Node_distribution::uniform(n)));
+  s.initial_normal = V3(1, 0, 0);
+  return s;
+}
+
+} // namespace
+
+TEST(Sweep_path, every_kind_is_parameterized_by_arc_length) {
+  const Sweep_path seg = Sweep_path::segment(P3(1, 2, 3), P3(4, 6, 3));
+  EXPECT_DOUBLE_EQ(seg.length(), 5);
+  EXPECT_EQ(seg.point(0), P3(1, 2, 3));
+  EXPECT_EQ(seg.point(1), P3(4, 6, 3));
+  expect_arc_length_parameterized(seg, 1e-9);
+
+  const Sweep_path arc = Sweep_path::arc(P3(0, 0, 0), P3(2, 0, 0), V3(0, 0, 1), pi / 2);
+  EXPECT_NEAR(arc.length(), pi, 1e-14);
+  EXPECT_LT(dist(arc.point(1), P3(0, 2, 0)), 1e-15);
+  EXPECT_LT(dist(arc.point(0.5), P3(std::sqrt(2.0), std::sqrt(2.0), 0)), 1e-15);
+  expect_arc_length_parameterized(arc, 1e-8);
+
+  // (2 cos(pi t/2), 2 sin(pi t/2), 3t), the elliptic case's helix.
+  const Sweep_path helix = Sweep_path::helix(P3(0, 0, 0), V3(0, 0, 1), P3(2, 0, 0), 12, pi / 2);
+  EXPECT_NEAR(helix.length(), std::sqrt(pi * pi + 9), 1e-13);
+  for (double t : {0.0, 0.3, 1.0})
+    EXPECT_LT(dist(helix.point(t), P3(2 * std::cos(pi * t / 2), 2 * std::sin(pi * t / 2), 3 * t)), 1e-14);
+  expect_arc_length_parameterized(helix, 1e-8);
+
+  // A natural spline through 9 points of a quarter circle of radius 1: passes through them,
+  // its length close to pi/2, constant speed after the re-parameterization.
+  std::vector<P3> points;
+  for (int k = 0; k <= 8; ++k) points.emplace_back(std::cos(pi / 2 * k / 8), std::sin(pi / 2 * k / 8), 0.1 * k);
+  const Sweep_path spline = Sweep_path::spline(points);
+  EXPECT_LT(dist(spline.point(0), points.front()), 1e-14);
+  EXPECT_LT(dist(spline.point(1), points.back()), 1e-12);
+  for (const P3& p : points) {
+    double best = 1e9;
+    for (int k = 0; k <= 20000; ++k) best = std::min(best, dist(spline.point(k / 20000.0), p));
+    EXPECT_LT(best, 1e-4);
+  }
+  EXPECT_NEAR(spline.length(), std::sqrt(pi * pi / 4 + 0.64), 2e-3);
+  expect_arc_length_parameterized(spline, 1e-7);
+
+  // Two points: the straight segment.
+  const Sweep_path two = Sweep_path::spline({P3(0, 0, 0), P3(2, 0, 0)});
+  EXPECT_NEAR(two.length(), 2, 1e-13);
+  EXPECT_LT(dist(two.point(0.25), P3(0.5, 0, 0)), 1e-13);
+}
+
+TEST(Sweep_path, omega_matches_cases_md) {
+  const Sweep_path omega = internal::omega_path();
+  const double a = std::sqrt(1.32), phi = std::atan2(0.8, a);
+  EXPECT_NEAR(omega.length(), 2 * (2.2 - a) + 2 * 0.4 * (pi / 2 + phi) + (pi + 2 * phi), 1e-12);
+  EXPECT_LT(dist(omega.point(0), P3(-2.2, 0, 0)), 1e-15);
+  EXPECT_LT(dist(omega.point(1), P3(2.2, 0, 0)), 1e-12);
+  EXPECT_LT(dist(omega.point(0.5), P3(0, 0, 2.2)), 1e-12);  // the top, by symmetry
+  double top = -1, y = 0;
+  for (int k = 0; k <= 10000; ++k) {
+    const P3 p = omega.point(k / 10000.0);
+    top = std::max(top, p.z());
+    y = std::max(y, std::abs(p.y()));
+  }
+  EXPECT_NEAR(top, 2.2, 1e-7);
+  EXPECT_EQ(y, 0);
+  const auto joints = omega.joints();
+  ASSERT_EQ(joints.size(), 4u);
+  const P3 expected[4] = {P3(-a, 0, 0), P3(-0.821, 0, 0.629), P3(0.821, 0, 0.629), P3(a, 0, 0)};
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_LT(dist(omega.point(joints[j]), expected[j]), 1e-3) << "joint " << j;
+    // Tangent continuity: the tangents either side of each joint agree.
+    EXPECT_LT(norm(omega.tangent(joints[j] - 1e-12) - omega.tangent(joints[j] + 1e-12)), 1e-9) << "joint " << j;
+  }
+  EXPECT_NEAR(dist(omega.point(joints[1]), P3(-a, 0, 0.4)), 0.4, 1e-12);
+  EXPECT_NEAR(dist(omega.point(joints[1]), P3(0, 0, 1.2)), 1.0, 1e-12);
+  expect_arc_length_parameterized(omega, 1e-8);
+}
+
+TEST(Rotation_minimizing_frame, orthonormal_and_constant_binormal_on_a_planar_path) {
+  const Rotation_minimizing_frame rmf(internal::omega_path(), V3(0, 0, 1), 1024);
+  for (int k = 0; k <= 997; ++k) {
+    const double t = k / 997.0;
+    const auto f = rmf(t);
+    expect_orthonormal(f, "t = " + std::to_string(t));
+    EXPECT_LT(norm(f.B - V3(0, -1, 0)), 1e-12) << "t = " << t;
+  }
+}
+
+TEST(Rotation_minimizing_frame, rotates_against_the_torsion_on_a_helix) {
+  // Radius r, rise c per radian: torsion c / (r^2 + c^2). Relative to the Frenet frame, an
+  // RMF turns by -torsion * arc length.
+  const double r = 2, pitch = 12, c = pitch / (2 * pi), turn = 1.5 * pi;
+  const Sweep_path helix = Sweep_path::helix(P3(0, 0, 0), V3(0, 0, 1), P3(r, 0, 0), pitch, turn);
+  const Rotation_minimizing_frame rmf(helix, V3(0, 1, 1), 512);
+  const double torsion = c / (r * r + c * c);
+  double first = 0;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = k / 300.0, phi = turn * t;
+    const auto f = rmf(t);
+    expect_orthonormal(f, "t = " + std::to_string(t));
+    const V3 normal(-std::cos(phi), -std::sin(phi), 0);
+    const V3 binormal = CGAL::cross_product(f.T, normal);
+    const double angle = std::atan2(f.N * binormal, f.N * normal);
+    if (k == 0) first = angle;
+    double turned = angle - first;
+    turned -= 2 * pi * std::round((turned + torsion * helix.length() * t) / (2 * pi));
+    EXPECT_NEAR(turned, -torsion * helix.length() * t, 1e-8) << "t = " << t;
+  }
+  // Between samples too: dN/dt has no component along B (no rotation about T).
+  for (double t : {0.1234, 0.5001, 0.87654}) {
+    const double h = 1e-5;
+    const V3 dn = (rmf(t + h).N - rmf(t - h).N) / (2 * h);
+    EXPECT_NEAR(dn * rmf(t).B, 0, 1e-7) << "t = " << t;
+  }
+}
+
+TEST(Rotation_minimizing_frame, initial_normal_is_projected_and_frame_is_continuous) {
+  std::vector<P3> pts = {P3(0, 0, 0), P3(1, 0.2, 0.1), P3(2, 1, 0.5), P3(2.5, 2, 1.5), P3(2, 3, 2)};
+  const Rotation_minimizing_frame rmf(Sweep_path::spline(pts), V3(0.3, 0, 1), 256);
+  const auto f0 = rmf(0);
+  const V3 n = V3(0.3, 0, 1) - (V3(0.3, 0, 1) * f0.T) * f0.T;
+  EXPECT_LT(norm(f0.N - n / norm(n)), 1e-12);
+  // Across a sample (t = 100/256) and between samples, no jump.
+  for (double t : {100.0 / 256, 0.5, 0.37}) {
+    EXPECT_LT(norm(rmf(t - 1e-10).N - rmf(t + 1e-10).N), 1e-8) << "t = " << t;
+    expect_orthonormal(rmf(t), "spline");
+  }
+  // A chosen normal when none is given.
+  expect_orthonormal(Rotation_minimizing_frame(Sweep_path::spline(pts))(0.3), "chosen");
+}
+
+TEST(Profile_sweep, twist_at_one_equals_the_angle) {
+  const Profile_sweep_map map(builtin_profile_sweep("elliptic"));
+  const auto rmf = map.rotation_minimizing_frame()(1.0);
+  const auto f = map.frame(1.0);
+  EXPECT_NEAR(std::atan2(f.N * rmf.B, f.N * rmf.N), pi / 2, 1e-14);
+  EXPECT_NEAR(norm(f.T - rmf.T), 0, 1e-15);
+  const auto f0 = map.frame(0.0), r0 = map.rotation_minimizing_frame()(0.0);
+  EXPECT_LT(norm(f0.N - r0.N), 1e-15);
+  // A user twist function, quadratic.
+  Profile_sweep_3 s = straight_square(2, 1);
+  s.twist = [](double t) { return 0.7 * t * t; };
+  const Profile_sweep_map m(s);
+  EXPECT_NEAR(std::atan2(m.frame(0.5).N.y(), m.frame(0.5).N.x()), 0.7 * 0.25, 1e-14);
+  EXPECT_LT(dist(m.point(1, 1, 0), P3(std::cos(0.7), std::sin(0.7), 1)), 1e-14);
+}
+
+TEST(Profile_sweep, elliptic_profile_is_a_circle_half_way) {
+  const Profile_sweep_map map(builtin_profile_sweep("elliptic"));
+  for (int k = 0; k < 50; ++k) {
+    const double s = k / 50.0;
+    const P2 p = map.profile_point(0, 0, s, 0.5);
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.75, 1e-14) << "s = " << s;
+    // In 3D: 0.75 from c(0.5), orthogonal to T.
+    const P3 x = map.side_point(0, 0, s, 0.5);
+    const P3 c = map.path().point(0.5);
+    EXPECT_NEAR(dist(x, c), 0.75, 1e-13);
+    EXPECT_NEAR((x - c) * map.frame(0.5).T, 0, 1e-13);
+  }
+  // The ends are the source and target ellipses, the target the source turned 90 degrees.
+  EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0, 0), P2(1, 0)), 1e-28);
+  EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0.25, 0), P2(0, 0.5)), 1e-28);
+  EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0.25, 1), P2(0, 1)), 1e-28);
+  // Nodes uniform in arc length at both ends, hence at different s.
+  for (const auto end : {Sweep_end::source, Sweep_end::target}) {
+    const auto nodes = map.loop_nodes(0, end);
+    double lo = 1e9, hi = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const double d = std::sqrt(CGAL::squared_distance(nodes[i], nodes[(i + 1) % nodes.size()]));
+      lo = std::min(lo, d), hi = std::max(hi, d);
+    }
+    EXPECT_LT(hi / lo, 1.02);
+  }
+  EXPECT_NE(map.node_parameters(0, 0, Sweep_end::source)[5], map.node_parameters(0, 0, Sweep_end::target)[5]);
+  // Node_spacing::as_source puts the target nodes at the source's s: the affine image here.
+  Profile_sweep_3 d = builtin_profile_sweep("elliptic");
+  d.target = Profile(Profile_loop({Profile_piece::ellipse(P2(0, 0), 0.5, 1, Node_distribution::as_source())}));
+  const Profile_sweep_map same(d);
+  EXPECT_EQ(same.node_parameters(0, 0, Sweep_end::source), same.node_parameters(0, 0, Sweep_end::target));
+  const auto s0 = same.loop_nodes(0, Sweep_end::source), s1 = same.loop_nodes(0, Sweep_end::target);
+  for (std::size_t i = 0; i < s0.size(); ++i) {
+    EXPECT_NEAR(s1[i].x(), 0.5 * s0[i].x(), 1e-15);
+    EXPECT_NEAR(s1[i].y(), 2 * s0[i].y(), 1e-15);
+  }
+}
+
+TEST(Profile_sweep, nonplanar_caps_heights_and_vertical_sides) {
+  const auto c = builtin_case<Epick>("nonplanar_caps");
+  const auto& v = c.volume;
+  for (double u : {-1.0, -0.3, 0.0, 0.55, 1.0})
+    for (double w : {-1.0, 0.2, 1.0}) {
+      const auto ps = v.source.surface(u, w);
+      EXPECT_NEAR(ps.x(), u, 1e-15);
+      EXPECT_NEAR(ps.y(), w, 1e-15);
+      EXPECT_NEAR(ps.z(), 0.25 * (u * u - w * w), 1e-15);
+      const auto pt = v.target.surface(u, w);
+      EXPECT_NEAR(pt.x(), u, 1e-15);
+      EXPECT_NEAR(pt.y(), w, 1e-15);
+      EXPECT_NEAR(pt.z(), 2 + 0.15 * (2 - u * u - w * w), 1e-15);
+    }
+  // The target cap's derivative (central differences) matches the height's gradient.
+  const auto du = v.target.surface.du(0.4, -0.2);
+  EXPECT_NEAR(du.z(), -0.3 * 0.4, 1e-8);
+  for (const auto& side : v.sides[0])
+    for (double s : {0.0, 0.3, 0.9}) {
+      const auto a = side.surface(s, 0), b = side.surface(s, 0.6), d = side.surface(s, 1);
+      EXPECT_NEAR(a.x(), b.x(), 1e-15);
+      EXPECT_NEAR(a.y(), d.y(), 1e-15);
+      EXPECT_LT(a.z(), b.z());
+    }
+  EXPECT_EQ(v.source.loops[0].size(), 44u);
+  EXPECT_EQ(v.levels.layers(), 6);
+}
+
+TEST(Profile_sweep, graded_box_source_grades_and_target_is_uniform) {
+  const auto c = builtin_case<Epick>("graded_box");
+  const auto& s = c.volume.source.loops[0];
+  const auto& t = c.volume.target.loops[0];
+  ASSERT_EQ(s.size(), 60u);
+  ASSERT_EQ(t.size(), 60u);
+  EXPECT_EQ(s[0], Epick::Point_2(0, 0));
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(s[c.cap_corners[k]], t[c.cap_corners[k]]);
+  EXPECT_EQ(s[c.cap_corners[1]], Epick::Point_2(2, 0));
+  EXPECT_EQ(s[c.cap_corners[2]], Epick::Point_2(2, 1));
+  EXPECT_EQ(s[c.cap_corners[3]], Epick::Point_2(0, 1));
+  const auto seg = [](const std::vector<Epick::Point_2>& loop, std::size_t i) {
+    return std::sqrt(CGAL::squared_distance(loop[i], loop[(i + 1) % loop.size()]));
+  };
+  // Edges leaving (0,0) grow by 1.25 per segment, edges arriving shrink by 1.25.
+  for (std::size_t i = 0; i + 1 < 60; ++i) {
+    const bool edge_end = i == 19 || i == 29 || i == 49;
+    if (edge_end) continue;
+    const double ratio = seg(s, i + 1) / seg(s, i);
+    EXPECT_NEAR(ratio, i < 30 ? 1.25 : 0.8, 1e-9) << "segment " << i;
+    EXPECT_NEAR(seg(t, i), 0.1, 1e-12) << "segment " << i;
+  }
+  EXPECT_NEAR(seg(s, 0), 2 * 0.25 / (std::pow(1.25, 20) - 1), 1e-12);
+  // Opposite edges carry the same grading: the TFI mesh lines are straight.
+  for (std::size_t k = 0; k <= 20; ++k) EXPECT_NEAR(s[k].x(), s[(50 - k) % 60].x(), 1e-12);
+  for (std::size_t k = 0; k <= 10; ++k) EXPECT_NEAR(s[20 + k].y(), s[(60 - k) % 60].y(), 1e-12);
+  EXPECT_TRUE(c.structured_cap);
+}
+
+TEST(Profile_sweep, loops_are_oriented_and_keep_their_first_node) {
+  // Outer clockwise and hole counter-clockwise as given: both reversed.
+  Profile_sweep_3 s;
+  s.path = Sweep_path::segment(P3(0, 0, 0), P3(0, 0, 1));
+  s.initial_normal = V3(1, 0, 0);
+  // The first edge refined towards (-1,-1): it stays so when run backwards.
+  s.source = Profile(Profile_loop::polygon({P2(-1, -1), P2(-1, 1), P2(1, 1), P2(1, -1)},
+                                           {Node_distribution::graded(3, 2), Node_distribution::uniform(3),
+                                            Node_distribution::uniform(3), Node_distribution::uniform(3)}),
+                     {Profile_loop({Profile_piece::circle(P2(0, 0), 0.4, Node_distribution::uniform(8))})});
+  const Profile_sweep_map map(s);
+  EXPECT_TRUE(map.reversed(0));
+  EXPECT_TRUE(map.reversed(1));
+  const auto outer = map.loop_nodes(0, Sweep_end::source);
+  ASSERT_EQ(outer.size(), 12u);
+  EXPECT_EQ(outer[0], P2(-1, -1));
+  EXPECT_EQ(outer[3], P2(1, -1));  // now counter-clockwise
+  EXPECT_EQ(outer[9], P2(-1, 1));
+  EXPECT_NEAR(outer[10].y(), -1.0 / 7, 1e-15);
+  EXPECT_NEAR(outer[11].y(), -5.0 / 7, 1e-15);
+  const auto hole = map.loop_nodes(1, Sweep_end::source);
+  EXPECT_EQ(hole[0], P2(0.4, 0));
+  EXPECT_LT(hole[2].y(), 0);  // clockwise: from (0.4, 0) down first
+  const auto v = make_sweep_volume<Epick>(s);
+  expect_consistent_volume(v, "reversed");
+  EXPECT_GT(CGAL::to_double(twice_signed_area<Epick>(v.source.loops[0])), 0);
+  EXPECT_LT(CGAL::to_double(twice_signed_area<Epick>(v.source.loops[1])), 0);
+}
+
+TEST(Profile_sweep, element_size_and_even_loops) {
+  Profile_sweep_3 s = straight_square(0, 1);
+  s.source = Profile(Profile_loop::polygon({P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)},
+                                           {Node_distribution::uniform(), Node_distribution::uniform(3),
+                                            Node_distribution::uniform(), Node_distribution::uniform(4)}));
+  s.element_size = 0.2;
+  Profile_sweep_map odd(s);
+  EXPECT_EQ(odd.loop_nodes(0, Sweep_end::source).size(), 17u);
+  s.even_loops = true;
+  Profile_sweep_map even(s);
+  EXPECT_EQ(even.loop_nodes(0, Sweep_end::source).size(), 18u);
+  EXPECT_EQ(even.node_parameters(0, 1, Sweep_end::source).size(), 4u);  // given counts kept
+  EXPECT_EQ(even.node_parameters(0, 3, Sweep_end::source).size(), 5u);
+  s.element_size = 0;
+  expect_error([&] { Profile_sweep_map m(s); }, Error_code::invalid_argument, "no node count");
+  // Polar piece spread by arc length: equal chords (to the table's accuracy).
+  Profile_sweep_3 p = straight_square(1, 1);
+  p.source = Profile(Profile_loop({Profile_piece::polar(P2(0, 0), [](double f) { return 1 + 0.3 * std::cos(3 * f); },
+                                                        Node_distribution::uniform(60))}));
+  const auto nodes = Profile_sweep_map(p).loop_nodes(0, Sweep_end::source);
+  double lo = 1e9, hi = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double d = std::sqrt(CGAL::squared_distance(nodes[i], nodes[(i + 1) % nodes.size()]));
+    lo = std::min(lo, d), hi = std::max(hi, d);
+  }
+  EXPECT_LT(hi / lo, 1.01);
+}
+
+TEST(Profile_sweep, scale_and_blend_laws) {
+  Profile_sweep_3 s = straight_square(4, 2);
+  s.scale = linear_law(1, 0.5);
+  s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(2, 0), P2(2, 2), P2(0, 2)}, Node_distribution::uniform(4)));
+  s.blend = [](double t) { return t * t; };
+  const Profile_sweep_map map(s);
+  // At t = 0.5: scale 0.75, w = 0.25, so corner (1,1) -> 0.75 * 1.25 (1,1).
+  const P2 p = map.profile_point(0, 1, 1.0, 0.5);
+  EXPECT_NEAR(p.x(), 0.9375, 1e-15);
+  EXPECT_NEAR(p.y(), 0.9375, 1e-15);
+  // The target cap's loop is the target profile scaled by scale(1).
+  const auto target = map.loop_nodes(0, Sweep_end::target);
+  EXPECT_EQ(target[8], P2(1, 1));
+  expect_consistent_volume(make_sweep_volume<Epick>(s), "scaled blend");
+}
+
+TEST(Builtin_cases, every_case_constructs_consistently_and_near_the_paper_count) {
+  const auto names = builtin_case_names();
+  EXPECT_EQ(names.front(), "twisted_squares");
+  EXPECT_EQ(names.size(), 10u);
+  for (const auto& name : names) {
+    const auto c = builtin_case<Epick>(name);
+    EXPECT_EQ(c.name, name);
+    EXPECT_FALSE(c.about.empty());
+    expect_consistent_volume(c.volume, name);
+    const auto& loops = c.volume.source.loops;
+    const int layers = c.volume.levels.layers();
+    if (c.structured_cap) {
+      ASSERT_EQ(loops.size(), 1u);
+      const std::size_t n = loops[0].size();
+      const auto& k = c.cap_corners;
+      EXPECT_TRUE(k[0] < k[1] && k[1] < k[2] && k[2] < k[3] && k[3] < n) << name;
+      EXPECT_EQ(k[2] - k[1], n - k[3] + k[0]) << name;  // opposite sides: the same counts
+      EXPECT_EQ(k[1] - k[0], k[3] - k[2]) << name;
+      const std::size_t hexes = (k[1] - k[0]) * (k[2] - k[1]) * std::size_t(layers);
+      if (c.paper_hexes) {
+        EXPECT_EQ(hexes, c.paper_hexes) << name;
+      }
+      // The loop turns left at the four corners and nowhere else.
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& a = loops[0][(i + n - 1) % n];
+        const auto& b = loops[0][i];
+        const auto& d = loops[0][(i + 1) % n];
+        const double turn = CGAL::to_double((b.x() - a.x()) * (d.y() - b.y()) - (b.y() - a.y()) * (d.x() - b.x()));
+        const bool corner = std::find(k.begin(), k.end(), i) != k.end();
+        if (corner) EXPECT_GT(turn, 1e-8) << name << " node " << i;
+        else EXPECT_NEAR(turn, 0, 1e-14) << name << " node " << i;
+      }
+    } else {
+      EXPECT_GT(c.element_size, 0) << name;
+      for (const auto& loop : loops) EXPECT_EQ(loop.size() % 2, 0u) << name;
+      double area = 0;
+      for (const auto& loop : loops) area += 0.5 * twice_signed_area<Epick>(loop);
+      const double estimate = area / (c.element_size * c.element_size) * layers;
+      EXPECT_NEAR(estimate / double(c.paper_hexes), 1.0, 0.1) << name << ": about " << estimate << " hexes";
+      // Boundary spacing close to the element size.
+      const double perimeter_nodes = double(loops[0].size());
+      double perimeter = 0;
+      for (std::size_t i = 0; i < loops[0].size(); ++i)
+        perimeter += std::sqrt(CGAL::squared_distance(loops[0][i], loops[0][(i + 1) % loops[0].size()]));
+      EXPECT_NEAR(perimeter / perimeter_nodes / c.element_size, 1.0, 0.1) << name;
+    }
+    // The spine is the path through the caps' (u,v) origins (lifted by h_T(0,0) = 0.3 in
+    // nonplanar_caps).
+    const auto& v = c.volume;
+    EXPECT_LT(dist3(v.spine(0), v.source.surface(0, 0)), 1e-12) << name;
+    EXPECT_NEAR(dist3(v.spine(1), v.target.surface(0, 0)), name == "nonplanar_caps" ? 0.3 : 0.0, 1e-12) << name;
+  }
+  EXPECT_EQ(builtin_case<Epick>("omega_equidistant").edge_nodes, Edge_nodes::equidistant);
+  EXPECT_EQ(builtin_case<Epick>("omega").edge_nodes, Edge_nodes::follow);
+  // twisted_block: the square [0,1]^2 at z = 0, turned a quarter about its centre at z = 2.
+  const auto block = builtin_case<Epick>("twisted_block");
+  const auto& uv = block.volume.source.loops[0][block.cap_corners[1]];
+  const auto corner = block.volume.source.surface(uv.x(), uv.y());
+  EXPECT_LT(dist3(corner, Epick::Point_3(1, 0, 0)), 1e-15);
+  const auto top = block.volume.target.surface(uv.x(), uv.y());
+  EXPECT_LT(dist3(top, Epick::Point_3(1, 1, 2)), 1e-12);
+}
+
+TEST(Builtin_cases, exact_kernel_straight_extrusion_is_exact) {
+  Profile_sweep_3 s = straight_square(4, 1);
+  s.levels = Level_distribution::uniform(4);
+  const auto v = make_sweep_volume<Epeck>(s);
+  expect_consistent_volume(v, "Epeck extrusion");
+  using FT = Epeck::FT;
+  const auto& side = v.sides[0][0];
+  EXPECT_TRUE(side.surface(FT(0.25), FT(0.5)) == Epeck::Point_3(FT(0.25), FT(0), FT(0.5)));
+  const auto& uv = v.source.loops[0][5];
+  EXPECT_TRUE(v.source.surface(uv.x(), uv.y()) == v.sides[0][1].surface(v.sides[0][1].source_s[1], FT(0)));
+  EXPECT_TRUE(v.source.surface.du(FT(0.3), FT(0.2)) == Epeck::Vector_3(1, 0, 0));
+  EXPECT_TRUE(v.source.surface.dv(FT(0.3), FT(0.2)) == Epeck::Vector_3(0, 1, 0));
+  expect_consistent_volume(builtin_case<Epeck>("twisted_squares").volume, "Epeck twisted_squares");
+}
+
+TEST(Errors, bad_paths_profiles_and_names_are_reported) {
+  const double nan = std::nan("");
+  expect_error([] { builtin_case<Epick>("no_such_case"); }, Error_code::invalid_argument, "no_such_case");
+  expect_error([] { builtin_case<Epick>("no_such_case"); }, Error_code::invalid_argument, "concave_target");
+  expect_error([&] { Sweep_path::segment(P3(0, 0, 0), P3(nan, 0, 1)); }, Error_code::invalid_argument, "NaN");
+  expect_error([] { Sweep_path::segment(P3(1, 1, 1), P3(1, 1, 1)); }, Error_code::invalid_argument, "zero length");
+  expect_error([] { Sweep_path::spline({P3(1, 1, 1)}); }, Error_code::invalid_argument, "at least 2 points");
+  expect_error([] { Sweep_path::spline({P3(0, 0, 0), P3(1, 0, 0), P3(1, 0, 0)}); }, Error_code::invalid_argument,
+               "coincide");
+  expect_error([&] { Sweep_path::spline({P3(0, 0, 0), P3(1, nan, 0)}); }, Error_code::invalid_argument, "point 1");
+  expect_error([] {
+    Sweep_path::composite({Sweep_path::segment(P3(0, 0, 0), P3(1, 0, 0)), Sweep_path::segment(P3(1, 0.1, 0), P3(2, 0, 0))});
+  }, Error_code::invalid_argument, "piece 0 ends at");
+  expect_error([] { Sweep_path::arc(P3(0, 0, 0), P3(1, 0, 1), V3(0, 0, 1), 1); }, Error_code::invalid_argument,
+               "not orthogonal");
+  expect_error([] { Sweep_path::arc(P3(0, 0, 0), P3(1, 0, 0), V3(0, 0, 1), 0); }, Error_code::invalid_argument,
+               "zero angle");
+  expect_error([] { Sweep_path::helix(P3(0, 0, 0), V3(0, 0, 1), P3(0, 0, 3), 1, 1); }, Error_code::invalid_argument,
+               "radius is zero");
+  expect_error([] { Rotation_minimizing_frame(Sweep_path::segment(P3(0, 0, 0), P3(0, 0, 1)), V3(0, 0, 2)); },
+               Error_code::invalid_argument, "parallel");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(2, 1);
+    s.path = Sweep_path();
+    Profile_sweep_map m(s);
+  }, Error_code::invalid_argument, "no path");
+  // Profiles.
+  expect_error([] { Profile_loop({Profile_piece::segment(P2(0, 0), P2(1, 0)), Profile_piece::segment(P2(1, 0), P2(0, 1))}); },
+               Error_code::invalid_argument, "not closed");
+  expect_error([&] { Profile_loop::polygon({P2(0, 0), P2(1, nan), P2(0, 1)}); }, Error_code::invalid_argument, "NaN");
+  expect_error([] { Profile_piece::circle(P2(0, 0), 0); }, Error_code::invalid_argument, "zero length");
+  expect_error([] { Profile_piece::polar(P2(0, 0), [](double) { return std::nan(""); }); }, Error_code::invalid_argument,
+               "NaN");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.target = Profile(Profile_loop({Profile_piece::circle(P2(0.5, 0.5), 0.5, Node_distribution::uniform(16))}));
+    Profile_sweep_map m(s);
+  }, Error_code::loop_mismatch, "1 pieces, the source's 4");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}, Node_distribution::uniform(5)));
+    Profile_sweep_map m(s);
+  }, Error_code::loop_mismatch, "the same count");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(0, 1), P2(1, 1), P2(1, 0)}, Node_distribution::uniform(4)));
+    Profile_sweep_map m(s);
+  }, Error_code::loop_mismatch, "other way round");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}), {Profile_loop::polygon({P2(0.2, 0.2), P2(0.3, 0.2), P2(0.3, 0.3)})});
+    Profile_sweep_map m(s);
+  }, Error_code::loop_mismatch, "2 loops");
+  expect_error([&] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.twist = [nan](double) { return nan; };
+    Profile_sweep_map m(s);
+  }, Error_code::invalid_argument, "twist");
+  expect_error([] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.scale = linear_law(1, -1);
+    Profile_sweep_map m(s);
+  }, Error_code::invalid_argument, "scale law must be positive");
+  expect_error([&] {
+    Profile_sweep_3 s = straight_square(4, 1);
+    s.target_height = [nan](double, double) { return nan; };
+    Profile_sweep_map m(s);
+  }, Error_code::invalid_argument, "cap height");
+  expect_error([] { Node_distribution::graded(4, -2); }, Error_code::invalid_argument, "ratio");
+}
