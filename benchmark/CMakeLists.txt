@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# One executable per bench_*.cpp; each prints its own table of timings and ratios. Google
+# Benchmark is linked when installed, for the benchmarks that use it (none needs its main).
+find_package(benchmark QUIET)
+file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${benchmark_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+  if(benchmark_FOUND)
+    target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  endif()
+endforeach()
