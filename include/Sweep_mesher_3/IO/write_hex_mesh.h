@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One entry point for every hexahedral mesh format, chosen by the file's extension:
+// .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1, binary unless asked), .mesh (Medit).
+#ifndef SWEEP_MESHER_3_IO_WRITE_HEX_MESH_H
+#define SWEEP_MESHER_3_IO_WRITE_HEX_MESH_H
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/IO/Mesh_arrays.h>
+#include <Sweep_mesher_3/IO/write_medit.h>
+#include <Sweep_mesher_3/IO/write_msh.h>
+#include <Sweep_mesher_3/IO/write_vtk.h>
+#include <Sweep_mesher_3/IO/write_vtu.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+namespace Sweep_mesher_3 {
+namespace internal {
+
+inline std::string lower_case_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char ch) { return char(std::tolower(ch)); });
+  return extension;
+}
+
+[[noreturn]] inline void unknown_extension(const std::string& path, const char* supported) {
+  const std::string extension = lower_case_extension(path);
+  throw Sweep_error(Error_code::invalid_argument,
+                    "cannot write '" + path + "': " +
+                        (extension.empty() ? std::string("no file extension")
+                                           : "unknown extension '" + extension + "'") +
+                        "; supported: " + supported);
+}
+
+} // namespace internal
+
+// Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
+// extension names. Medit has no slot for cell data: there only levels and volumes survive.
+template <class Point>
+void write_hex_mesh(const std::string& path, const Hex_mesh<Point>& mesh,
+                    const Cell_data& cell_data = {}, Msh_encoding encoding = Msh_encoding::binary) {
+  const std::string extension = internal::lower_case_extension(path);
+  if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh")
+    internal::unknown_extension(path, ".vtu, .vtk, .msh, .mesh");
+  const internal::Mesh_arrays arrays = internal::hex_mesh_arrays(mesh, cell_data);
+  if (extension == ".vtu") internal::write_vtu_arrays(path, arrays);
+  else if (extension == ".vtk") internal::write_vtk_arrays(path, arrays);
+  else if (extension == ".msh") internal::write_msh_arrays(path, arrays, encoding);
+  else internal::write_medit_arrays(path, arrays);
+}
+
+} // namespace Sweep_mesher_3
+
+#endif

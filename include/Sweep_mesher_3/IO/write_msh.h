@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Gmsh MSH 4.1 (.msh) writer, binary or ASCII: one volume entity and one named physical group
+// ("volume_<v>", tag v+1) per distinct hex volume, node tags index + 1, elements grouped by
+// volume, and the data arrays as $NodeData / $ElementData views.
+#ifndef SWEEP_MESHER_3_IO_WRITE_MSH_H
+#define SWEEP_MESHER_3_IO_WRITE_MSH_H
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/IO/Mesh_arrays.h>
+#include <Sweep_mesher_3/internal/atomic_file.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+enum class Msh_encoding { binary, ascii };
+
+namespace internal {
+
+// Writes MSH values either as native binary (data-size 8) or as space-separated text lines.
+class Msh_writer {
+public:
+  Msh_writer(Atomic_file& file, bool binary) : file_(file), binary_(binary) {}
+  void size(std::uint64_t v) { binary_ ? file_.write_native(v) : text(v); }
+  void integer(std::int32_t v) { binary_ ? file_.write_native(v) : text(v); }
+  void real(double v) { binary_ ? file_.write_native(v) : text(v); }
+  void end_line() {
+    if (!binary_) file_.put('\n');
+    line_start_ = true;
+  }
+  // Binary blocks end with a newline so that the closing $End line stands on its own.
+  void end_section(const char* closing) {
+    if (binary_) file_.put('\n');
+    file_.write(closing);
+    line_start_ = true;
+  }
+  bool binary() const { return binary_; }
+
+private:
+  template <class T>
+  void text(T v) {
+    if (!line_start_) file_.put(' ');
+    file_.put_number(v);
+    line_start_ = false;
+  }
+  Atomic_file& file_;
+  bool binary_;
+  bool line_start_ = true;
+};
+
+inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_encoding encoding) {
+  const std::size_t n = m.number_of_points, c = m.number_of_cells;
+  const std::size_t corners = std::size_t(m.corners);
+  const int dim = m.dimension();
+  const std::int32_t element_type = m.corners == 8 ? 5 : 3;  // 8-node hexahedron, 4-node quad
+  if (c > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw Sweep_error(Error_code::invalid_argument,
+                      "cannot write '" + path + "': too many cells for MSH data views (2^31 at most)");
+  auto region_of = [&](std::size_t cell) { return m.region != nullptr ? m.region[cell] : 0; };
+
+  // One entity per region (tag region + 1), holding that region's cells as one block, in the
+  // mesh's order within it. Element tags number the cells in file order, since meshio pairs data
+  // views with cells by position: they equal index + 1 whenever the cells come sorted by region.
+  std::vector<std::int32_t> regions;
+  for (std::size_t i = 0; i < c; ++i)
+    if (regions.empty() || regions.back() != region_of(i)) regions.push_back(region_of(i));
+  std::sort(regions.begin(), regions.end());
+  regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+  if (regions.empty()) regions.push_back(0);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::array<double, 6>> boxes(regions.size(), {inf, inf, inf, -inf, -inf, -inf});
+  std::vector<std::size_t> block_start(regions.size() + 1, 0);
+  std::vector<std::uint32_t> slot_of(c);
+  std::size_t slot = 0;
+  for (std::size_t i = 0; i < c; ++i) {
+    const std::int32_t r = region_of(i);
+    if (regions[slot] != r)
+      slot = std::size_t(std::lower_bound(regions.begin(), regions.end(), r) - regions.begin());
+    slot_of[i] = std::uint32_t(slot);
+    ++block_start[slot + 1];
+    for (std::size_t k = 0; k < corners; ++k) {
+      const double* p = &m.xyz[3 * std::size_t(m.connectivity[i * corners + k])];
+      for (std::size_t d = 0; d < 3; ++d) {
+        boxes[slot][d] = std::min(boxes[slot][d], p[d]);
+        boxes[slot][d + 3] = std::max(boxes[slot][d + 3], p[d]);
+      }
+    }
+  }
+  for (auto& box : boxes)
+    if (box[0] > box[3]) box = {0, 0, 0, 0, 0, 0};  // no cells: a finite empty box
+  for (std::size_t s = 0; s < regions.size(); ++s) block_start[s + 1] += block_start[s];
+  std::vector<std::size_t> order(c);  // cells in file order: a stable counting sort by region
+  {
+    std::vector<std::size_t> next(block_start.begin(), block_start.end() - 1);
+    for (std::size_t i = 0; i < c; ++i) order[next[slot_of[i]]++] = i;
+  }
+
+  write_file_atomically(path, [&](Atomic_file& file) {
+    Msh_writer out(file, encoding == Msh_encoding::binary);
+    file.write(out.binary() ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+    if (out.binary()) file.write_native(std::int32_t(1));  // lets readers detect the byte order
+    out.end_section("$EndMeshFormat\n");
+
+    file.write("$PhysicalNames\n");
+    file.put_number(regions.size());
+    file.put('\n');
+    for (std::int32_t r : regions) {
+      file.put_number(dim);
+      file.put(' ');
+      file.put_number(r + 1);
+      file.write(" \"");
+      file.write(m.region_prefix());
+      file.put_number(r);
+      file.write("\"\n");
+    }
+    file.write("$EndPhysicalNames\n");
+
+    file.write("$Entities\n");
+    for (int d = 0; d < 4; ++d) out.size(d == dim ? regions.size() : 0);
+    out.end_line();
+    for (std::size_t s = 0; s < regions.size(); ++s) {
+      out.integer(regions[s] + 1);
+      for (double b : boxes[s]) out.real(b);
+      out.size(1);
+      out.integer(regions[s] + 1);
+      out.size(0);
+      out.end_line();
+    }
+    out.end_section("$EndEntities\n");
+
+    // All nodes in one block, on the first entity: tags stay index + 1 and in order.
+    file.write("$Nodes\n");
+    out.size(1);
+    out.size(n);
+    out.size(n == 0 ? 0 : 1);
+    out.size(n);
+    out.end_line();
+    out.integer(dim);
+    out.integer(regions.front() + 1);
+    out.integer(0);
+    out.size(n);
+    out.end_line();
+    for (std::size_t i = 0; i < n; ++i) {
+      out.size(i + 1);
+      out.end_line();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      out.real(m.xyz[3 * i]);
+      out.real(m.xyz[3 * i + 1]);
+      out.real(m.xyz[3 * i + 2]);
+      out.end_line();
+    }
+    out.end_section("$EndNodes\n");
+
+    file.write("$Elements\n");
+    std::size_t blocks = 0;
+    for (std::size_t s = 0; s < regions.size(); ++s)
+      if (block_start[s + 1] > block_start[s]) ++blocks;
+    out.size(blocks);
+    out.size(c);
+    out.size(c == 0 ? 0 : 1);
+    out.size(c);
+    out.end_line();
+    for (std::size_t s = 0; s < regions.size(); ++s) {
+      if (block_start[s + 1] == block_start[s]) continue;
+      out.integer(dim);
+      out.integer(regions[s] + 1);
+      out.integer(element_type);
+      out.size(block_start[s + 1] - block_start[s]);
+      out.end_line();
+      for (std::size_t position = block_start[s]; position < block_start[s + 1]; ++position) {
+        const std::size_t i = order[position];
+        out.size(position + 1);
+        for (std::size_t k = 0; k < corners; ++k) out.size(std::uint64_t(m.connectivity[i * corners + k]) + 1);
+        out.end_line();
+      }
+    }
+    out.end_section("$EndElements\n");
+
+    // A view: name, time 0, step 0, one component, then (tag, value) pairs.
+    auto view = [&](const char* section, const std::string& name, std::size_t count, auto&& value) {
+      if (count == 0) return;
+      file.write("$");
+      file.write(section);
+      file.write("\n1\n\"");
+      file.write(name);
+      file.write("\"\n1\n0\n3\n0\n1\n");
+      file.put_number(count);
+      file.put('\n');
+      for (std::size_t i = 0; i < count; ++i) {
+        out.integer(std::int32_t(i + 1));
+        out.real(double(value(i)));
+        out.end_line();
+      }
+      out.end_section(section[0] == 'N' ? "$EndNodeData\n" : "$EndElementData\n");
+    };
+    for (const auto& a : m.point_ints) view("NodeData", a.name, n, [&](std::size_t i) { return a.values[i]; });
+    for (const auto& a : m.cell_ints)
+      view("ElementData", a.name, c, [&](std::size_t position) { return a.values[order[position]]; });
+    for (const auto& a : m.cell_doubles)
+      view("ElementData", a.name, c, [&](std::size_t position) { return a.values[order[position]]; });
+  });
+}
+
+} // namespace internal
+
+// Writes `mesh` to `path` as Gmsh MSH 4.1 (binary unless `encoding` says ASCII). Hexes are
+// elements of type 5 grouped into one volume entity and physical group per hex volume, in
+// increasing volume and, within one, in the mesh's order; element tags 1..M follow that file
+// order (hex index + 1 when hex_volume is sorted). "level", "layer", "volume" and `cell_data`
+// become views.
+template <class Point>
+void write_msh(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {},
+               Msh_encoding encoding = Msh_encoding::binary) {
+  internal::write_msh_arrays(path, internal::hex_mesh_arrays(mesh, cell_data), encoding);
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
