@@ -2,6 +2,7 @@
 // The foundation over four kernels side by side: the dense solver, the parametric surfaces,
 // the 2D least-squares map of eq. (13)-(14), the loop checks and the cap projection of eq. (15).
 #include <Sweep_mesher_3/Cap_3.h>
+#include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
 #include <Sweep_mesher_3/Least_squares_affine_map.h>
 #include <Sweep_mesher_3/Level_distribution.h>
 #include <Sweep_mesher_3/mesh_cap_structured.h>
@@ -21,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 using namespace Sweep_mesher_3;
 
@@ -370,4 +372,75 @@ TYPED_TEST(Inexact, ClosestPointAgreesOnPlanesAndDiffersOnCurvedTargets) {
     EXPECT_NEAR(CGAL::to_double(q.z()), CGAL::to_double(bowl(uv[v].x(), uv[v].y()).z()), 1e-12);
   }
   EXPECT_GT(largest, 1e-2);
+}
+
+TYPED_TEST(Foundation, OffRoundTripKeepsPointsUvAndFaces) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  using Point_3 = typename K::Point_3;
+  const Plane_patch_3<K> plane(Point_3(0, 0, 1), {FT(1), FT(0), FT(0)}, {FT(0), FT(1), FT(1) / FT(2)});
+  const auto loops = this->square_loops(3, false);
+  const auto mesh = mesh_cap_structured<K>(plane, loops[0], {0, 3, 6, 9});
+  const std::string path = ::testing::TempDir() + "round_trip.off";
+  write_quad_mesh_off<K>(path, mesh);
+  bool has_uv = false;
+  const auto back = read_quad_mesh_off<K>(path, &has_uv);
+  EXPECT_TRUE(has_uv);
+  ASSERT_EQ(back.number_of_vertices(), mesh.number_of_vertices());
+  ASSERT_EQ(back.number_of_faces(), mesh.number_of_faces());
+  const auto uv = uv_map<K>(mesh);
+  const auto back_uv = uv_map<K>(back);
+  // Shortest round-trip decimal: doubles come back bit for bit (exact kernels hold doubles here).
+  for (auto v : mesh.vertices()) {
+    EXPECT_EQ(CGAL::to_double(back.point(v).x()), CGAL::to_double(mesh.point(v).x()));
+    EXPECT_EQ(CGAL::to_double(back.point(v).z()), CGAL::to_double(mesh.point(v).z()));
+    EXPECT_EQ(CGAL::to_double(back_uv[v].y()), CGAL::to_double(uv[v].y()));
+  }
+  for (auto f : mesh.faces()) {
+    std::vector<std::size_t> a, b;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) a.push_back(std::size_t(v));
+    for (auto v : CGAL::vertices_around_face(back.halfedge(f), back)) b.push_back(std::size_t(v));
+    EXPECT_EQ(a, b);
+  }
+}
+
+TEST(Off_reader, BadFilesGetErrorsThatNameTheProblem) {
+  using K = Epick;
+  const auto message = [](const std::string& content) {
+    const std::string path = ::testing::TempDir() + "bad.off";
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << content;
+    }
+    try {
+      read_quad_mesh_off<K>(path);
+    } catch (const Sweep_error& e) {
+      return std::string(e.what()).substr(path.size() + 4);
+    }
+    return std::string("no error");
+  };
+  const std::string square = "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  EXPECT_EQ(message(square + "4 0 1 2 3\n"), "no error");
+  EXPECT_EQ(message(""), "the file is empty");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\n"), "not an OFF file: it starts with 'ply', expected OFF or STOFF");
+  EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 0 0\n"), "the file ends after 2 of 4 vertices");
+  EXPECT_EQ(message(square), "the file ends after 0 of 1 faces");
+  EXPECT_EQ(message(square + "3 0 1 2\n"), "face 0 has 3 vertices; only quadrilaterals are accepted");
+  EXPECT_EQ(message(square + "4 0 1 2 7\n"), "face 0 refers to vertex 7, outside 0..3");
+  EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 nan 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), "vertex 1's y is NaN or infinite");
+  EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 x 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), "expected a number for vertex 1's y, found 'x'");
+  EXPECT_EQ(message("OFF\n0 0 0\n"), "the mesh has no vertices");
+  EXPECT_EQ(message(square + "4 0 1 1 3\n"), "face 0 repeats a vertex");
+  // Three quads on the edge 0-1.
+  EXPECT_NE(message("OFF\n8 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n1 -1 0\n0 -1 0\n1 0 1\n0 0 1\n"
+                    "4 0 1 2 3\n4 1 0 5 4\n4 0 1 6 7\n").find("face 2 makes the mesh non-manifold"),
+            std::string::npos);
+  EXPECT_EQ(message(square + "4 0 1 2 3\n").size(), 8u);
+  try {
+    read_quad_mesh_off<K>(::testing::TempDir() + "no_such_file.off");
+    FAIL();
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::io_error);
+    EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos);
+  }
 }

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Unstructured all-quad mesh of a cap (a trimmed parametric surface) in its (u,v) space, the
+// source mesh of step 1: coarse Delaunay triangles sized on the surface, paired into quads,
+// every polygon split into quads at edge midpoints, then quality-guarded smoothing.
+#ifndef SWEEP_MESHER_3_MESH_CAP_UNSTRUCTURED_H
+#define SWEEP_MESHER_3_MESH_CAP_UNSTRUCTURED_H
+
+#include <Sweep_mesher_3/internal/quad_coarse_triangulation.h>
+#include <Sweep_mesher_3/internal/quad_smoothing.h>
+#include <Sweep_mesher_3/Quad_mesh.h>
+#include <Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/number_utils.h>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+namespace internal {
+
+inline std::string cap_loop_name(std::size_t l) {
+  return l == 0 ? std::string("the outer loop") : "hole loop " + std::to_string(l);
+}
+
+// Which half of a loop's nodes (even or odd positions) to keep as coarse nodes: the half that
+// carries the sharpest turns, so that corners stay vertices of the coarse triangulation.
+inline int coarse_parity(const std::vector<Uv_2>& scaled_loop) {
+  double cost[2] = {0, 0};
+  const std::size_t n = scaled_loop.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Uv_2& a = scaled_loop[(k + n - 1) % n];
+    const Uv_2& b = scaled_loop[k];
+    const Uv_2& c = scaled_loop[(k + 1) % n];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+    const double turn = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    cost[1 - k % 2] += turn * turn;  // cost of keeping parity p: turns at the skipped nodes
+  }
+  return cost[0] <= cost[1] ? 0 : 1;
+}
+
+} // namespace internal
+
+// An all-quad mesh of the cap bounded by `loops` (loop 0 counter-clockwise in (u,v), holes
+// clockwise, each with an even number of at least 4 nodes) on `surface`. The mesh boundary is
+// exactly the loop nodes; quads are counter-clockwise in (u,v); edges are about
+// `element_size` long on the surface (0: the mean boundary edge length).
+template <class Kernel, class Surface>
+Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
+                                        const std::vector<std::vector<typename Kernel::Point_2>>& loops,
+                                        double element_size = 0)
+{
+  using FT = typename Kernel::FT;
+  using internal::Uv_2;
+  using internal::Xyz_3;
+  const auto fail = [](const std::string& m) { throw Sweep_error(Error_code::invalid_argument, m); };
+
+  if (loops.empty()) fail("mesh_cap_unstructured: the cap has no boundary loop");
+  if (!std::isfinite(element_size) || element_size < 0)
+    fail("mesh_cap_unstructured: the element size must be finite and non-negative");
+
+  std::vector<Uv_2> fine_uv;
+  std::vector<std::size_t> first(loops.size() + 1, 0);
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& loop = loops[l];
+    const std::string name = internal::cap_loop_name(l);
+    if (loop.size() < 4)
+      fail(name + " has " + std::to_string(loop.size()) + " nodes; at least 4 are needed");
+    if (loop.size() % 2 != 0)
+      fail(name + " has an odd number of nodes (" + std::to_string(loop.size()) +
+           "); an all-quad mesh needs an even number of boundary edges on every loop");
+    double area2 = 0;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const double u = CGAL::to_double(loop[k].x()), v = CGAL::to_double(loop[k].y());
+      if (!std::isfinite(u) || !std::isfinite(v))
+        fail(name + ", node " + std::to_string(k) + ": a NaN or infinite (u,v) co-ordinate");
+      fine_uv.push_back({u, v});
+    }
+    first[l + 1] = fine_uv.size();
+    for (std::size_t k = first[l]; k < first[l + 1]; ++k) {
+      const Uv_2& p = fine_uv[k];
+      const Uv_2& q = fine_uv[k + 1 == first[l + 1] ? first[l] : k + 1];
+      area2 += p[0] * q[1] - q[0] * p[1];
+    }
+    if (l == 0 && !(area2 > 0)) fail("the outer loop must run counter-clockwise in (u,v)");
+    if (l > 0 && !(area2 < 0)) fail(name + " must run clockwise in (u,v), as holes do");
+  }
+
+  const auto point_at = [&](double u, double v) -> Xyz_3 {
+    const auto p = surface(FT(u), FT(v));
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  const internal::Cap_metric metric = [&](double u, double v) -> std::array<double, 3> {
+    const auto a = surface.du(FT(u), FT(v));
+    const auto b = surface.dv(FT(u), FT(v));
+    const Xyz_3 su = {CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
+    const Xyz_3 sv = {CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z())};
+    const double E = internal::dot3(su, su), F = internal::dot3(su, sv), G = internal::dot3(sv, sv);
+    if (!(E * G - F * F > 1e-12 * E * G) || !std::isfinite(E * G))
+      throw Sweep_error(Error_code::invalid_surface,
+                        "mesh_cap_unstructured: the surface is singular (du x dv = 0) at (u,v) = (" +
+                            std::to_string(u) + ", " + std::to_string(v) + ")");
+    return {E, F, G};
+  };
+
+  // Mean metric at the boundary nodes -> the scaling, and the default size.
+  internal::Metric_scaling scaling;
+  {
+    std::array<double, 3> mean = {0, 0, 0};
+    for (const Uv_2& p : fine_uv) {
+      const auto g = metric(p[0], p[1]);
+      for (int i = 0; i < 3; ++i) mean[i] += g[i] / double(fine_uv.size());
+    }
+    scaling.r00 = std::sqrt(mean[0]);
+    scaling.r01 = mean[1] / scaling.r00;
+    scaling.r11 = std::sqrt(std::max(mean[2] - scaling.r01 * scaling.r01, 1e-12 * mean[2]));
+  }
+  std::vector<Xyz_3> fine_xyz(fine_uv.size());
+  for (std::size_t k = 0; k < fine_uv.size(); ++k) fine_xyz[k] = point_at(fine_uv[k][0], fine_uv[k][1]);
+  if (element_size == 0) {
+    double length = 0;
+    for (std::size_t l = 0; l < loops.size(); ++l)
+      for (std::size_t k = first[l]; k < first[l + 1]; ++k)
+        length += internal::norm3(internal::sub3(fine_xyz[k + 1 == first[l + 1] ? first[l] : k + 1], fine_xyz[k]));
+    element_size = length / double(fine_uv.size());
+    if (!(element_size > 0)) fail("mesh_cap_unstructured: the boundary loops have zero length on the surface");
+  }
+
+  internal::Quad_cap_work_mesh work;
+  work.uv = fine_uv;
+  work.xyz = fine_xyz;
+  work.fixed.assign(fine_uv.size(), true);
+
+  if (loops.size() == 1 && loops[0].size() == 4) {
+    // A four-node outer loop is its own single quad.
+    work.quads.push_back({0, 1, 2, 3});
+    if (!internal::uv_positive_corners(fine_uv[0], fine_uv[1], fine_uv[2], fine_uv[3]))
+      fail("the outer loop has 4 nodes but is not a convex quadrilateral in (u,v)");
+  } else {
+    std::vector<std::vector<int>> coarse_loops(loops.size()), skipped_after(loops.size());
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const std::size_t n = first[l + 1] - first[l];
+      if (n == 4)
+        fail(internal::cap_loop_name(l) + " has 4 nodes; next to other loops a loop needs at "
+             "least 6 (every other node forms the coarse boundary, which needs 3)");
+      std::vector<Uv_2> scaled(n);
+      for (std::size_t k = 0; k < n; ++k) scaled[k] = scaling.to_scaled(fine_uv[first[l] + k]);
+      const int parity = internal::coarse_parity(scaled);
+      double coarse_area2 = 0;
+      for (std::size_t k = std::size_t(parity); k < n; k += 2) {
+        coarse_loops[l].push_back(int(first[l] + k));
+        skipped_after[l].push_back(int(first[l] + (k + 1) % n));
+        const Uv_2& p = fine_uv[first[l] + k];
+        const Uv_2& q = fine_uv[first[l] + (k + 2) % n];
+        coarse_area2 += p[0] * q[1] - q[0] * p[1];
+      }
+      if (!(l == 0 ? coarse_area2 > 0 : coarse_area2 < 0))
+        fail(internal::cap_loop_name(l) + ": every other node (the coarse boundary the mesher "
+             "triangulates) encloses no area or runs the other way; give the loop more nodes");
+    }
+    // Coarse edges twice as long as the final ones; 1.3 turns CGAL's bound on the longest
+    // edge into that mean length.
+    const auto coarse = internal::coarse_cap_mesh(fine_uv, coarse_loops, skipped_after, scaling,
+                                                  metric, 3.3 * element_size, point_at, 0.4);
+
+    std::vector<int> node_of_vertex(coarse.uv.size());
+    for (std::size_t c = 0; c < coarse.uv.size(); ++c) {
+      if (coarse.fine[c] >= 0) {
+        node_of_vertex[c] = coarse.fine[c];
+      } else {
+        node_of_vertex[c] = int(work.uv.size());
+        work.uv.push_back(coarse.uv[c]);
+      }
+    }
+    std::map<std::pair<int, int>, int> midpoint;
+    const auto edge_node = [&](int a, int b) {
+      const auto s = coarse.skipped.find({a, b});
+      if (s != coarse.skipped.end()) return s->second;
+      const auto key = std::minmax(a, b);
+      const auto found = midpoint.find(key);
+      if (found != midpoint.end()) return found->second;
+      const int id = int(work.uv.size());
+      work.uv.push_back({(coarse.uv[a][0] + coarse.uv[b][0]) / 2, (coarse.uv[a][1] + coarse.uv[b][1]) / 2});
+      midpoint[key] = id;
+      return id;
+    };
+    for (const auto& poly : coarse.polygons) {
+      const std::size_t k = poly.size();
+      Uv_2 centre = {0, 0};
+      for (int c : poly) {
+        centre[0] += coarse.uv[c][0] / double(k);
+        centre[1] += coarse.uv[c][1] / double(k);
+      }
+      const int centre_id = int(work.uv.size());
+      work.uv.push_back(centre);
+      std::vector<int> mids(k);
+      for (std::size_t i = 0; i < k; ++i) mids[i] = edge_node(poly[i], poly[(i + 1) % k]);
+      for (std::size_t i = 0; i < k; ++i)
+        work.quads.push_back({node_of_vertex[poly[i]], mids[i], centre_id, mids[(i + k - 1) % k]});
+    }
+    work.fixed.resize(work.uv.size(), false);
+    work.xyz.resize(work.uv.size());
+    for (std::size_t v = fine_uv.size(); v < work.uv.size(); ++v) work.xyz[v] = point_at(work.uv[v][0], work.uv[v][1]);
+    internal::smooth_quad_cap(work, point_at);
+  }
+
+  for (std::size_t f = 0; f < work.quads.size(); ++f) {
+    const auto& q = work.quads[f];
+    if (!internal::uv_positive_corners(work.uv[q[0]], work.uv[q[1]], work.uv[q[2]], work.uv[q[3]]))
+      throw Sweep_error(Error_code::inverted_output,
+                        "mesh_cap_unstructured: could not untangle the quads near (u,v) = (" +
+                            std::to_string(work.uv[q[0]][0]) + ", " + std::to_string(work.uv[q[0]][1]) +
+                            "); the boundary nodes may be too coarse for the loop's curvature");
+  }
+
+  Quad_mesh<Kernel> mesh;
+  auto uv = uv_map<Kernel>(mesh);
+  std::vector<typename Quad_mesh<Kernel>::Vertex_index> vertex(work.uv.size());
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (std::size_t k = 0; k < loops[l].size(); ++k) {
+      const auto& p = loops[l][k];
+      vertex[first[l] + k] = mesh.add_vertex(surface(p.x(), p.y()));
+      uv[vertex[first[l] + k]] = p;
+    }
+  for (std::size_t v = fine_uv.size(); v < work.uv.size(); ++v) {
+    const FT u(work.uv[v][0]), w(work.uv[v][1]);
+    vertex[v] = mesh.add_vertex(surface(u, w));
+    uv[vertex[v]] = typename Kernel::Point_2(u, w);
+  }
+  for (const auto& q : work.quads)
+    if (mesh.add_face(vertex[q[0]], vertex[q[1]], vertex[q[2]], vertex[q[3]]) ==
+        Quad_mesh<Kernel>::null_face())
+      throw Sweep_error(Error_code::invalid_mesh,
+                        "mesh_cap_unstructured: the quads do not form a manifold mesh");
+  return mesh;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
