@@ -3,14 +3,19 @@
 // extension names and prints (and optionally writes as JSON) the quality report.
 #include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
+#include <Sweep_mesher_3/IO/write_quad_surface.h>
+#include <Sweep_mesher_3/level_surface.h>
 #include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
 #include <Sweep_mesher_3/internal/atomic_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -29,7 +34,13 @@ const char* usage =
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
     "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit)\n"
     "  --msh-ascii          write .msh as ASCII instead of binary\n"
+    "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
+    "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
     "  --report FILE.json   write the quality report as JSON\n"
+    "  --min-scaled-jacobian X\n"
+    "                       quality gate: fail (exit 1, no mesh written) when a hex has a scaled\n"
+    "                       Jacobian <= X or is inverted (default 0)\n"
+    "  --keep-invalid       write the mesh even when it fails the quality gate\n"
     "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
     "                       the opposite edge, default), equidistant, parameter\n"
     "  --layer-fit FIT      knupp (the paper's eq. (18)-(24), default) or normal_constrained\n"
@@ -37,6 +48,7 @@ const char* usage =
     "  --projection METHOD  target cap: least_squares_uv (eq. (15), default) or closest_point\n"
     "  --threads N          threads for the layers (0: all cores, default)\n"
     "  --quiet              print nothing but errors\n"
+    "  --verbose            also print the time of each step and the per-layer quality\n"
     "  --help               this text\n";
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -55,7 +67,10 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
 struct Options {
   std::string case_name = builtin_case_names().front();
   std::string output, report;
-  bool msh_ascii = false, quiet = false, edge_nodes_given = false;
+  bool msh_ascii = false, quiet = false, verbose = false, edge_nodes_given = false;
+  bool level_surfaces = false, keep_invalid = false;
+  int layer = -1;
+  double min_scaled_jacobian = 0;
   Edge_nodes edge_nodes = Edge_nodes::follow;
   Layer_fit layer_fit = Layer_fit::knupp;
   Blend_weight blend = Blend_weight::level_ratio;
@@ -78,6 +93,22 @@ int run(int argc, char** argv) {
     else if (a == "--report") o.report = value();
     else if (a == "--msh-ascii") o.msh_ascii = true;
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--verbose") o.verbose = true;
+    else if (a == "--level-surfaces") o.level_surfaces = true;
+    else if (a == "--keep-invalid") o.keep_invalid = true;
+    else if (a == "--layer") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long k = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || k < 0) usage_error("--layer: expected a level number from 0, got '" + v + "'");
+      o.layer = int(k);
+    } else if (a == "--min-scaled-jacobian") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.min_scaled_jacobian = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.min_scaled_jacobian >= -1 && o.min_scaled_jacobian < 1))
+        usage_error("--min-scaled-jacobian: expected a number in [-1, 1), got '" + v + "'");
+    }
     else if (a == "--edge-nodes") {
       o.edge_nodes = parse_choice<Edge_nodes>(a, value(), {{"follow", Edge_nodes::follow}, {"equidistant", Edge_nodes::equidistant}, {"parameter", Edge_nodes::parameter}});
       o.edge_nodes_given = true;
@@ -98,23 +129,46 @@ int run(int argc, char** argv) {
   // Fail on an unknown format before meshing, not after.
   if (!o.output.empty()) {
     const std::string extension = internal::lower_case_extension(o.output);
-    if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh")
-      internal::unknown_extension(o.output, ".vtu, .vtk, .msh, .mesh");
+    const bool surface = o.layer >= 0;
+    if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
+        !(surface && extension == ".off"))
+      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh");
   }
+  if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
+
+  // A progress line on a terminal only: logs and pipes get the report alone.
+  const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
+  const auto progress = [&](const std::string& step, double fraction) {
+    if (show_progress) std::fprintf(stderr, "\r%-14s %3.0f%%", step.c_str(), 100 * fraction), std::fflush(stderr);
+  };
 
   const auto c = builtin_case<K>(o.case_name);
   const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : c.edge_nodes;
   const auto start = std::chrono::steady_clock::now();
+  progress("source cap", 0);
   const auto source = mesh_source_cap(c);
   const double seconds_cap = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto result = sweep<K>(c.volume, source,
                          parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)
-                             .cap_projection(o.projection).threads(o.threads));
+                             .cap_projection(o.projection).threads(o.threads)
+                             .progress(std::function<void(const std::string&, double)>(progress)));
+  if (show_progress) std::fprintf(stderr, "\r%-20s\r", "");
   result.report.seconds += seconds_cap;
+  const auto& mesh = result.mesh;
+  const std::vector<double> scaled_jacobian = scaled_jacobians(mesh);
 
-  if (!o.output.empty())
-    write_hex_mesh(o.output, result.mesh, {{"scaled_jacobian", scaled_jacobians(result.mesh)}},
-                   o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary);
+  // The quality gate: inverted hexes (by exact predicates) and those at or below the bound.
+  std::vector<std::size_t> failing;
+  {
+    std::vector<bool> fails(mesh.hexes.size(), false);
+    for (std::size_t h : result.report.inverted_hexes) fails[h] = true;
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+      if (scaled_jacobian[h] <= o.min_scaled_jacobian) fails[h] = true;
+    for (std::size_t h = 0; h < fails.size(); ++h)
+      if (fails[h]) failing.push_back(h);
+  }
+  const bool passes = failing.empty() && result.report.inverted == 0;
+
   if (!o.report.empty())
     internal::write_file_atomically(o.report, [&](internal::Atomic_file& file) { file.write(to_json(result.report) + "\n"); });
   if (!o.quiet) {
@@ -124,7 +178,49 @@ int run(int argc, char** argv) {
               << "linking sides: " << s.folded_side_quads << " folded quads, min scaled Jacobian "
               << s.min_side_quad_scaled_jacobian << "\n";
     if (c.paper_hexes > 0) std::cout << "paper: " << c.paper_hexes << " hexes\n";
-    if (!o.output.empty()) std::cout << "wrote " << o.output << "\n";
+    if (o.verbose) {
+      std::cout << "steps (s): source cap " << seconds_cap << ", target cap " << s.seconds_target << ", linking sides "
+                << s.seconds_sides << ", layers " << s.seconds_layers << ", hexahedra " << s.seconds_hexes
+                << ", quality " << s.seconds_quality << "\n"
+                << "level maps by the normal-constrained fit: " << s.normal_constrained_fits << "\n";
+      for (const auto& l : result.report.layers)
+        std::cout << "layer " << l.layer << ": " << l.hexes << " hexes, scaled Jacobian min " << l.min_scaled_jacobian
+                  << ", mean " << l.mean_scaled_jacobian << "\n";
+    }
+  }
+  if (!passes) {
+    std::cerr << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
+              << o.min_scaled_jacobian << " or inverted):";
+    for (std::size_t i = 0; i < std::min<std::size_t>(failing.size(), 10); ++i)
+      std::cerr << " #" << failing[i] << " (layer " << mesh.hex_layer[failing[i]] << ", " << scaled_jacobian[failing[i]] << ")";
+    std::cerr << (failing.size() > 10 ? " ..." : "") << "\n";
+    if (!o.keep_invalid) {
+      if (!o.output.empty()) std::cerr << "sweep_mesh: " << o.output << " not written (--keep-invalid writes it anyway)\n";
+      return 1;
+    }
+  }
+  if (!o.output.empty()) {
+    if (o.layer >= 0) {
+      const auto level = level_surface(mesh, o.layer);
+      write_quad_surface(o.output, level.points, level.quads);
+    } else {
+      write_hex_mesh(o.output, mesh, {{"scaled_jacobian", scaled_jacobian}},
+                     o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary);
+    }
+    if (!o.quiet) std::cout << "wrote " << o.output << "\n";
+    if (o.level_surfaces) {
+      const std::filesystem::path path(o.output);
+      const int levels = number_of_levels(mesh);
+      for (int k = 0; k < levels; ++k) {
+        const auto level = level_surface(mesh, k);
+        char suffix[32];
+        std::snprintf(suffix, sizeof suffix, "_level_%03d", k);
+        auto file = path;
+        file.replace_filename(path.stem().string() + suffix + path.extension().string());
+        write_quad_surface(file.string(), level.points, level.quads);
+      }
+      if (!o.quiet) std::cout << "wrote " << levels << " level surfaces beside " << o.output << "\n";
+    }
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 using namespace Sweep_mesher_3;
@@ -186,4 +187,43 @@ TEST(Tool, ErrorsGoToStderrWithANonZeroStatusAndNoFile) {
   EXPECT_NE(r.err.find("unknown argument '--frobnicate'"), std::string::npos) << r.err;
   r = run_tool("--case");
   EXPECT_NE(r.err.find("--case needs a value"), std::string::npos) << r.err;
+}
+
+TEST(Tool, WritesOneLevelOrEveryLevelAsQuadSurfaces) {
+  const auto level = scratch("level.vtk");
+  auto r = run_tool("--case twisted_block --layer 10 -o " + level.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Legacy VTK: a surface of the 100 quads of level 10, 121 points at z = 1.
+  std::ifstream in(level, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("POINTS 121 double"), std::string::npos);
+  EXPECT_NE(text.find("CELLS 100 500"), std::string::npos);
+  r = run_tool("--case twisted_block --layer 21 -o " + level.string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("level 21 does not exist: the mesh has levels 0 to 20"), std::string::npos) << r.err;
+
+  const auto all = scratch("levels") / "mesh.vtu";
+  fs::create_directories(all.parent_path());
+  r = run_tool("--case twisted_block --level-surfaces -o " + all.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (int k : {0, 7, 20}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "mesh_level_%03d.vtu", k);
+    EXPECT_TRUE(fs::exists(all.parent_path() / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(all.parent_path() / "mesh_level_021.vtu"));
+}
+
+// The quality gate: an inverted or too poor mesh is named, not written, unless asked for.
+TEST(Tool, QualityGateRefusesToWriteAMeshThatFailsIt) {
+  const auto mesh = scratch("gate.vtu");
+  auto r = run_tool("--case twisted_block --min-scaled-jacobian 0.9 -o " + mesh.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("hexahedra fail the quality gate (scaled Jacobian <= 0.9 or inverted): #"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(mesh));
+  r = run_tool("--case twisted_block --min-scaled-jacobian 0.9 --keep-invalid -o " + mesh.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(mesh));
+  r = run_tool("--case twisted_block --min-scaled-jacobian 2");
+  EXPECT_NE(r.err.find("--min-scaled-jacobian: expected a number in [-1, 1), got '2'"), std::string::npos) << r.err;
 }

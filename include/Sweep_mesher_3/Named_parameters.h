@@ -18,7 +18,8 @@
   X(compute_quality)                     \
   X(newton_tolerance)                    \
   X(newton_max_iterations)               \
-  X(threads)
+  X(threads)                             \
+  X(progress)
 
 namespace Sweep_mesher_3 {
 namespace internal_np {

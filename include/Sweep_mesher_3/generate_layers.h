@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
+#include <string>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -35,7 +37,8 @@ Layer_statistics generate_layers(const Level_loops<Kernel>& loops,
                                  const std::vector<typename Kernel::Point_3>& target_nodes,
                                  const std::vector<std::size_t>& loop_slot, Layer_fit fit,
                                  Blend_weight weight, unsigned threads,
-                                 std::vector<typename Kernel::Point_3>& points)
+                                 std::vector<typename Kernel::Point_3>& points,
+                                 const std::function<void(const std::string&, double)>& progress = {})
 {
   using FT = typename Kernel::FT;
   using Point_3 = typename Kernel::Point_3;
@@ -46,6 +49,8 @@ Layer_statistics generate_layers(const Level_loops<Kernel>& loops,
   std::copy(target_nodes.begin(), target_nodes.end(), points.begin() + std::size_t(r) * n);
 
   std::atomic<std::size_t> fallbacks{0};
+  std::mutex progress_mutex;
+  int levels_done = 0;
   const auto level = [&](int k) {
     const auto& Xk = loops.points[k];
     const auto from_source = fit_affine_map_3<Kernel>(loops.points[0], Xk, loops.loop_sizes, fit);
@@ -63,6 +68,10 @@ Layer_statistics generate_layers(const Level_loops<Kernel>& loops,
       const Point_3 a = from_source.map(source_nodes[v]);
       const Point_3 b = from_target.map(target_nodes[v]);
       out[v] = Point_3(w0 * a.x() + w * b.x(), w0 * a.y() + w * b.y(), w0 * a.z() + w * b.z());
+    }
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress("layers", double(++levels_done) / double(r - 1));
     }
   };
 

@@ -13,6 +13,8 @@
 #include <Sweep_mesher_3/project_cap_mesh.h>
 #include <Sweep_mesher_3/quality.h>
 #include <chrono>
+#include <functional>
+#include <string>
 #include <limits>
 
 namespace Sweep_mesher_3 {
@@ -38,7 +40,8 @@ struct Sweep_result {
 // Sweeps `source_mesh` (a quad mesh of volume.source whose boundary runs through its loops)
 // through `volume`. Named parameters: cap_projection (Cap_projection::least_squares_uv),
 // edge_nodes (Edge_nodes::follow), layer_fit (Layer_fit::knupp), blend_weight
-// (Blend_weight::level_ratio), threads (0: all cores), compute_quality (true).
+// (Blend_weight::level_ratio), threads (0: all cores), compute_quality (true), progress (a
+// std::function<void(const std::string& step, double fraction)> told of each step).
 template <class Kernel, class NamedParameters = No_parameters>
 Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,
                            const NamedParameters& np = {})
@@ -51,6 +54,10 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   };
   Sweep_result<Kernel> result;
   auto& stats = result.statistics;
+  using Progress = std::function<void(const std::string&, double)>;
+  const Progress progress = internal::get_parameter<internal_np::progress_t>(np, Progress());
+  const auto tell = [&](const char* step) { if (progress) progress(step, 0.0); };
+  tell("target cap");
 
   // Step 2.
   auto start = Clock::now();
@@ -77,6 +84,7 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   stats.seconds_target = seconds_since(start);
 
   // Step 3.
+  tell("linking sides");
   start = Clock::now();
   result.level_loops = mesh_linking_sides<Kernel>(
       volume, source_loop_points, target_loop_points,
@@ -85,18 +93,20 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   stats.seconds_sides = seconds_since(start);
 
   // Step 4.
+  tell("layers");
   start = Clock::now();
   auto& mesh = result.mesh;
   const auto layer_statistics = generate_layers<Kernel>(
       result.level_loops, source_nodes, target_nodes, loop_slot,
       internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp),
       internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio),
-      internal::get_parameter<internal_np::threads_t>(np, 0u), mesh.points);
+      internal::get_parameter<internal_np::threads_t>(np, 0u), mesh.points, progress);
   stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
   stats.seconds_layers = seconds_since(start);
 
   // Step 5: hexes between consecutive levels, the source face's orientation decided once for
   // all by the majority of exact orientation tests of the first layer's corner 0.
+  tell("hexahedra");
   start = Clock::now();
   const int r = volume.levels.layers();
   const std::size_t n = source_nodes.size();
@@ -138,6 +148,7 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   stats.seconds_hexes = seconds_since(start);
 
   if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
+    tell("quality");
     start = Clock::now();
     result.report = quality_report<Kernel>(mesh);
     result.report.seconds = stats.seconds_meshing();
