@@ -10,6 +10,7 @@
 #include <Sweep_mesher_3/internal/atomic_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -169,8 +170,17 @@ int run(int argc, char** argv) {
   }
   const bool passes = failing.empty() && result.report.inverted == 0;
 
-  if (!o.report.empty())
-    internal::write_file_atomically(o.report, [&](internal::Atomic_file& file) { file.write(to_json(result.report) + "\n"); });
+  if (!o.report.empty()) {
+    // The library's report plus what the tool knows: the case and the linking sides.
+    auto json = nlohmann::json::parse(to_json(result.report));
+    json["case"] = c.name;
+    json["paper_hexes"] = c.paper_hexes;
+    json["folded_side_quads"] = result.statistics.folded_side_quads;
+    json["min_side_quad_scaled_jacobian"] = result.statistics.min_side_quad_scaled_jacobian;
+    json["normal_constrained_fits"] = result.statistics.normal_constrained_fits;
+    json["passes_quality_gate"] = passes;
+    internal::write_file_atomically(o.report, [&](internal::Atomic_file& file) { file.write(json.dump(2) + "\n"); });
+  }
   if (!o.quiet) {
     const auto& s = result.statistics;
     std::cout << "case " << c.name << ": " << c.about << "\n"
