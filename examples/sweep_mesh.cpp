@@ -2,6 +2,10 @@
 // sweep_mesh: meshes a built-in sweep volume with hexahedra, writes the mesh in the format its
 // extension names and prints (and optionally writes as JSON) the quality report.
 #include <Sweep_mesher_3/Builtin_cases.h>
+#include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
+#include <Sweep_mesher_3/IO/read_case_file.h>
+#include <Sweep_mesher_3/IO/read_source_mesh.h>
+#include <Sweep_mesher_3/IO/read_triangle_mesh.h>
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
 #include <Sweep_mesher_3/IO/write_quad_surface.h>
 #include <Sweep_mesher_3/level_surface.h>
@@ -16,7 +20,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -27,11 +35,23 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace {
 
 const char* usage =
-    "usage: sweep_mesh [--case NAME] [-o FILE] [options]\n"
+    "usage: sweep_mesh [--case NAME | CASE.json | --source-cap S.off --target-cap T.off --layers N]\n"
+    "                  [-o FILE] [options]\n"
     "Meshes a sweep volume with hexahedra (Roca, Sarrate and Huerta's projection method).\n"
     "\n"
     "  --case NAME          the built-in case to mesh (default: twisted_squares)\n"
     "  --list-cases         print the built-in case names, one a line\n"
+    "  CASE.json            a case file (doc/case_file.md); the built-in cases are in cases/\n"
+    "  --source-cap FILE    the source cap as a triangle mesh (.off, .stl, .ply, .obj), a disk\n"
+    "                       with any holes; with --target-cap and --layers: the volume between\n"
+    "                       the two caps, their loops joined by ruled sides\n"
+    "  --target-cap FILE    the target cap as a triangle mesh\n"
+    "  --layers N           the number of layers between the two caps\n"
+    "  --path FILE          a polyline from cap to cap, one \"x y z\" a line: the sides follow it\n"
+    "  --element-size H     the boundary spacing and cap element size for triangle-mesh caps\n"
+    "                       (default: the source cap's mean boundary edge)\n"
+    "  --source-mesh FILE   a quad mesh of the source cap (OFF or STOFF with (u,v)) instead of\n"
+    "                       the generated one; its boundary must pass through the cap's loop nodes\n"
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
     "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit)\n"
     "  --msh-ascii          write .msh as ASCII instead of binary\n"
@@ -67,6 +87,9 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
 
 struct Options {
   std::string case_name = builtin_case_names().front();
+  std::string case_file, source_cap, target_cap, path, source_mesh;
+  int layers = 0;
+  double element_size = 0;
   std::string output, report;
   bool msh_ascii = false, quiet = false, verbose = false, edge_nodes_given = false;
   bool level_surfaces = false, keep_invalid = false;
@@ -79,6 +102,52 @@ struct Options {
   unsigned threads = 0;
 };
 
+std::vector<Path_kernel::Point_3> read_path(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': " + std::strerror(errno));
+  std::vector<Path_kernel::Point_3> points;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    std::istringstream words(line);
+    double x, y, z;
+    std::string rest;
+    if (!(words >> x >> y >> z) || (words >> rest) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw Sweep_error(Error_code::parse_error, "'" + path + "', line " + std::to_string(number) +
+                                                     ": expected three finite numbers \"x y z\"");
+    points.emplace_back(x, y, z);
+  }
+  if (points.size() < 2) throw Sweep_error(Error_code::parse_error, "'" + path + "': a path needs at least 2 points");
+  return points;
+}
+
+// The case to mesh and its source cap mesh, from whichever description the options give.
+std::pair<Sweep_case<K>, Quad_mesh<K>> load_case(const Options& o) {
+  const bool caps = !o.source_cap.empty() || !o.target_cap.empty();
+  if (caps && !o.case_file.empty()) usage_error("give either a case file or --source-cap/--target-cap, not both");
+  if (!caps && (o.layers > 0 || !o.path.empty() || o.element_size > 0))
+    usage_error("--layers, --path and --element-size go with --source-cap and --target-cap");
+  if (caps) {
+    if (o.source_cap.empty() || o.target_cap.empty() || o.layers == 0)
+      usage_error("a volume between two caps needs --source-cap, --target-cap and --layers");
+    Cap_to_cap_options options;
+    if (!o.path.empty()) options.path = read_path(o.path);
+    const Triangle_mesh_surface_3<K> source_surface(read_triangle_mesh<K>(o.source_cap));
+    const Triangle_mesh_surface_3<K> target_surface(read_triangle_mesh<K>(o.target_cap));
+    // Without a size, the source cap's own mean boundary edge.
+    options.element_size = o.element_size > 0 ? o.element_size
+                                              : source_surface.loop_length(0) / double(source_surface.loop_vertices(0).size());
+    auto v = make_cap_to_cap_volume<K>(source_surface, target_surface, o.layers, options);
+    Sweep_case<K> c{"cap_to_cap", v.note, v.volume};
+    c.element_size = v.element_size;
+    auto mesh = o.source_mesh.empty() ? mesh_source_cap(v) : read_source_mesh<K>(o.source_mesh, c.volume);
+    return {std::move(c), std::move(mesh)};
+  }
+  auto c = o.case_file.empty() ? builtin_case<K>(o.case_name) : read_case_file<K>(o.case_file);
+  auto mesh = o.source_mesh.empty() ? mesh_source_cap(c) : read_source_mesh<K>(o.source_mesh, c.volume);
+  return {std::move(c), std::move(mesh)};
+}
+
 int run(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -90,6 +159,24 @@ int run(int argc, char** argv) {
     if (a == "--help" || a == "-h") { std::cout << usage; return 0; }
     else if (a == "--list-cases") { for (const auto& n : builtin_case_names()) std::cout << n << "\n"; return 0; }
     else if (a == "--case") o.case_name = value();
+    else if (a == "--case-file") o.case_file = value();
+    else if (a == "--source-cap") o.source_cap = value();
+    else if (a == "--target-cap") o.target_cap = value();
+    else if (a == "--path") o.path = value();
+    else if (a == "--source-mesh") o.source_mesh = value();
+    else if (a == "--layers") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 100000) usage_error("--layers: expected a count from 1 to 100000, got '" + v + "'");
+      o.layers = int(n);
+    } else if (a == "--element-size") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.element_size = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.element_size > 0) || !std::isfinite(o.element_size))
+        usage_error("--element-size: expected a positive number, got '" + v + "'");
+    } else if (a.size() > 5 && a.substr(a.size() - 5) == ".json" && a[0] != '-') o.case_file = a;
     else if (a == "-o" || a == "--output") o.output = value();
     else if (a == "--report") o.report = value();
     else if (a == "--msh-ascii") o.msh_ascii = true;
@@ -143,11 +230,10 @@ int run(int argc, char** argv) {
     if (show_progress) std::fprintf(stderr, "\r%-14s %3.0f%%", step.c_str(), 100 * fraction), std::fflush(stderr);
   };
 
-  const auto c = builtin_case<K>(o.case_name);
-  const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : c.edge_nodes;
   const auto start = std::chrono::steady_clock::now();
   progress("source cap", 0);
-  const auto source = mesh_source_cap(c);
+  auto [c, source] = load_case(o);
+  const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : c.edge_nodes;
   const double seconds_cap = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto result = sweep<K>(c.volume, source,
                          parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)

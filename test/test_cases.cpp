@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every built-in case of cases.md meshed end to end, and the sweep_mesh tool as a user runs it:
 // its output files, its JSON report and its errors.
+#include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
 #include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
 
@@ -8,7 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -226,4 +229,122 @@ TEST(Tool, QualityGateRefusesToWriteAMeshThatFailsIt) {
   EXPECT_TRUE(fs::exists(mesh));
   r = run_tool("--case twisted_block --min-scaled-jacobian 2");
   EXPECT_NE(r.err.find("--min-scaled-jacobian: expected a number in [-1, 1), got '2'"), std::string::npos) << r.err;
+}
+
+namespace {
+
+// A triangulated disk of radius 1 (rings of 6k nodes), lifted by z(x, y), written as OFF.
+void write_disk_off(const fs::path& path, int rings, const std::function<double(double, double)>& z) {
+  std::vector<std::array<double, 3>> points{{0, 0, z(0, 0)}};
+  std::vector<std::array<int, 3>> faces;
+  const double pi = std::acos(-1.0);
+  std::vector<int> previous{0};
+  for (int r = 1; r <= rings; ++r) {
+    std::vector<int> ring;
+    for (int i = 0; i < 6 * r; ++i) {
+      const double a = 2 * pi * i / (6 * r), x = double(r) / rings * std::cos(a), y = double(r) / rings * std::sin(a);
+      ring.push_back(int(points.size()));
+      points.push_back({x, y, z(x, y)});
+    }
+    // Join the rings: walk both by angle.
+    std::size_t i = 0, j = 0;
+    const std::size_t n = ring.size(), m = previous.size();
+    while (i < n || j < (m == 1 ? 0u : m)) {
+      const double ai = double(i + 1) / n, aj = m == 1 ? 2.0 : double(j + 1) / m;
+      if (ai <= aj) {
+        faces.push_back({ring[i % n], ring[(i + 1) % n], previous[j % m]});
+        ++i;
+      } else {
+        faces.push_back({previous[j % m], ring[i % n], previous[(j + 1) % m]});
+        ++j;
+      }
+    }
+    previous = ring;
+  }
+  std::ofstream out(path);
+  out << "OFF\n" << points.size() << " " << faces.size() << " 0\n";
+  out.precision(17);
+  for (const auto& p : points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& f : faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+}
+
+} // namespace
+
+TEST(Tool, MeshesTheVolumeBetweenTwoTriangleMeshCaps) {
+  const auto source = scratch("disk.off"), target = scratch("dome.off"), report = scratch("caps.json");
+  write_disk_off(source, 6, [](double, double) { return 0.0; });
+  write_disk_off(target, 6, [](double x, double y) { return 1.5 + 0.3 * (1 - x * x - y * y); });
+  auto r = run_tool("--source-cap " + source.string() + " --target-cap " + target.string() +
+                    " --layers 8 --element-size 0.2 --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json.at("inverted").get<int>(), 0);
+  EXPECT_GT(json.at("min_scaled_jacobian").get<double>(), 0.3);
+  EXPECT_EQ(json.at("hexes").get<int>() % 8, 0);
+  // A polyline path from cap to cap.
+  const auto path = scratch("path.txt");
+  std::ofstream(path) << "0 0 0\n0.2 0 0.8\n0 0 1.8\n";
+  r = run_tool("--source-cap " + source.string() + " --target-cap " + target.string() + " --layers 8 --path " + path.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::ofstream(path) << "0 0 0\n0.2 zero 0.8\n";
+  r = run_tool("--source-cap " + source.string() + " --target-cap " + target.string() + " --layers 8 --path " + path.string());
+  EXPECT_NE(r.err.find("line 2: expected three finite numbers"), std::string::npos) << r.err;
+  r = run_tool("--source-cap " + source.string() + " --layers 8");
+  EXPECT_NE(r.err.find("needs --source-cap, --target-cap and --layers"), std::string::npos) << r.err;
+  r = run_tool("--source-cap " + (scratch("none.off")).string() + " --target-cap " + target.string() + " --layers 8");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("none.off"), std::string::npos) << r.err;
+}
+
+// A source quad mesh brought by the user replaces the generated one: with its (u,v) (STOFF) or
+// without (plain OFF, (u,v) recovered on the cap surface), the sweep is the same.
+TEST(Tool, TakesTheUsersSourceQuadMesh) {
+  const auto c = builtin_case<K>("twisted_block");
+  const auto cap = mesh_source_cap(c);
+  const auto stoff = scratch("cap_uv.off"), off = scratch("cap.off");
+  write_quad_mesh_off<K>(stoff.string(), cap);
+  {
+    std::ofstream out(off);
+    out.precision(17);
+    out << "OFF\n" << cap.number_of_vertices() << " " << cap.number_of_faces() << " 0\n";
+    for (auto v : cap.vertices()) out << cap.point(v) << "\n";
+    for (auto f : cap.faces()) {
+      out << "4";
+      for (auto v : CGAL::vertices_around_face(cap.halfedge(f), cap)) out << " " << std::size_t(v);
+      out << "\n";
+    }
+  }
+  const auto generated = scratch("generated.json"), given = scratch("given.json"), plain = scratch("plain.json");
+  ASSERT_EQ(run_tool("--case twisted_block --report " + generated.string()).status, 0);
+  ASSERT_EQ(run_tool("--case twisted_block --source-mesh " + stoff.string() + " --report " + given.string()).status, 0);
+  const auto r = run_tool("--case twisted_block --source-mesh " + off.string() + " --report " + plain.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto read = [](const fs::path& p) { std::ifstream in(p); return nlohmann::json::parse(in); };
+  for (const auto& j : {read(given), read(plain)}) {
+    EXPECT_EQ(j.at("hexes"), read(generated).at("hexes"));
+    EXPECT_NEAR(j.at("min_scaled_jacobian").get<double>(), read(generated).at("min_scaled_jacobian").get<double>(), 1e-9);
+  }
+  // A mesh of another cap does not fit the loops.
+  const auto other = scratch("other.off");
+  std::ofstream(other) << "OFF\n4 1 0\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n";
+  const auto bad = run_tool("--case twisted_block --source-mesh " + other.string());
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("lies on no node of the source cap's loops"), std::string::npos) << bad.err;
+}
+
+TEST(Tool, ReadsCaseFiles) {
+  const auto from_file = scratch("from_file.json"), builtin = scratch("builtin.json");
+  const std::string cases = std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/cases/";
+  ASSERT_EQ(run_tool(cases + "omega.json --report " + from_file.string()).status, 0);
+  ASSERT_EQ(run_tool("--case omega --report " + builtin.string()).status, 0);
+  std::ifstream a(from_file), b(builtin);
+  const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+  EXPECT_EQ(ja.at("hexes"), jb.at("hexes"));
+  EXPECT_EQ(ja.at("min_scaled_jacobian"), jb.at("min_scaled_jacobian"));
+  const auto broken = scratch("broken.json");
+  std::ofstream(broken) << "{\"name\": \"x\", \"layers\": 0}";
+  const auto r = run_tool(broken.string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
 }

@@ -226,7 +226,8 @@ void expect_same_hex_mesh(const Mesh& mesh, const Read_back& read, const std::st
   }
 }
 
-std::vector<std::int32_t> plus_one(const std::vector<std::int32_t>& values) {
+template <class Values>
+std::vector<std::int32_t> plus_one(const Values& values) {
   std::vector<std::int32_t> result;
   for (std::int32_t v : values) result.push_back(v + 1);
   return result;
@@ -290,9 +291,9 @@ std::vector<std::size_t> grouped_by_volume(const Mesh& mesh) {
   return order;
 }
 
-template <class T>
-std::vector<T> permuted(const std::vector<T>& values, const std::vector<std::size_t>& order) {
-  std::vector<T> result;
+template <class Values>
+Values permuted(const Values& values, const std::vector<std::size_t>& order) {
+  Values result;
   for (std::size_t i : order) result.push_back(values[i]);
   return result;
 }

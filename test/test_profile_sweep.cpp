@@ -273,9 +273,10 @@ TEST(Profile_sweep, elliptic_profile_is_a_circle_half_way) {
   EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0, 0), P2(1, 0)), 1e-28);
   EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0.25, 0), P2(0, 0.5)), 1e-28);
   EXPECT_LT(CGAL::squared_distance(map.profile_point(0, 0, 0.25, 1), P2(0, 1)), 1e-28);
-  // Nodes uniform in arc length at both ends, hence at different s.
-  for (const auto end : {Sweep_end::source, Sweep_end::target}) {
-    const auto nodes = map.loop_nodes(0, end);
+  // The source nodes are uniform in arc length; the target's sit at the same s
+  // (Node_spacing::as_source), so the target loop is the affine image of the source loop.
+  {
+    const auto nodes = map.loop_nodes(0, Sweep_end::source);
     double lo = 1e9, hi = 0;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const double d = std::sqrt(CGAL::squared_distance(nodes[i], nodes[(i + 1) % nodes.size()]));
@@ -283,11 +284,7 @@ TEST(Profile_sweep, elliptic_profile_is_a_circle_half_way) {
     }
     EXPECT_LT(hi / lo, 1.02);
   }
-  EXPECT_NE(map.node_parameters(0, 0, Sweep_end::source)[5], map.node_parameters(0, 0, Sweep_end::target)[5]);
-  // Node_spacing::as_source puts the target nodes at the source's s: the affine image here.
-  Profile_sweep_3 d = builtin_profile_sweep("elliptic");
-  d.target = Profile(Profile_loop({Profile_piece::ellipse(P2(0, 0), 0.5, 1, Node_distribution::as_source())}));
-  const Profile_sweep_map same(d);
+  const Profile_sweep_map& same = map;
   EXPECT_EQ(same.node_parameters(0, 0, Sweep_end::source), same.node_parameters(0, 0, Sweep_end::target));
   const auto s0 = same.loop_nodes(0, Sweep_end::source), s1 = same.loop_nodes(0, Sweep_end::target);
   for (std::size_t i = 0; i < s0.size(); ++i) {

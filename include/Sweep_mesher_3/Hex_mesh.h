@@ -5,6 +5,7 @@
 #ifndef SWEEP_MESHER_3_HEX_MESH_H
 #define SWEEP_MESHER_3_HEX_MESH_H
 
+#include <Sweep_mesher_3/internal/Bulk_allocator.h>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -17,11 +18,12 @@ struct Hex_mesh {
   using Index = std::uint32_t;
   using Hexahedron = std::array<Index, 8>;
 
-  std::vector<Point_3> points;
-  std::vector<Hexahedron> hexes;
-  std::vector<std::int32_t> node_level;  // per point: 0 on the source cap, r on the target cap
-  std::vector<std::int32_t> hex_layer;   // per hex: k for the hexes between levels k and k+1
-  std::vector<std::int32_t> hex_volume;  // per hex: the sweep volume of an assembly (0 alone)
+  // Bulk_vector: a std::vector whose large blocks sit on huge pages (internal/Bulk_allocator.h).
+  Bulk_vector<Point_3> points;
+  Bulk_vector<Hexahedron> hexes;
+  Bulk_vector<std::int32_t> node_level;  // per point: 0 on the source cap, r on the target cap
+  Bulk_vector<std::int32_t> hex_layer;   // per hex: k for the hexes between levels k and k+1
+  Bulk_vector<std::int32_t> hex_volume;  // per hex: the sweep volume of an assembly (0 alone)
 
   std::size_t number_of_points() const { return points.size(); }
   std::size_t number_of_hexes() const { return hexes.size(); }

@@ -9,6 +9,7 @@
 #include <Sweep_mesher_3/Least_squares_affine_map.h>
 #include <Sweep_mesher_3/Sweep_options.h>
 #include <Sweep_mesher_3/mesh_linking_sides.h>
+#include <Sweep_mesher_3/internal/Bulk_allocator.h>
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -37,7 +38,7 @@ Layer_statistics generate_layers(const Level_loops<Kernel>& loops,
                                  const std::vector<typename Kernel::Point_3>& target_nodes,
                                  const std::vector<std::size_t>& loop_slot, Layer_fit fit,
                                  Blend_weight weight, unsigned threads,
-                                 std::vector<typename Kernel::Point_3>& points,
+                                 Bulk_vector<typename Kernel::Point_3>& points,
                                  const std::function<void(const std::string&, double)>& progress = {})
 {
   using FT = typename Kernel::FT;

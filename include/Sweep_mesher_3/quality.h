@@ -187,7 +187,7 @@ public:
   static constexpr bool in_place =
       std::is_same<std::decay_t<decltype(std::declval<const Point_3&>().x())>, double>::value;
 
-  explicit Point_coordinates(const std::vector<Point_3>& points) : points_(points) {
+  explicit Point_coordinates(const Bulk_vector<Point_3>& points) : points_(points) {
     if constexpr (!in_place) {
       xyz_.resize(points.size());
       radius_.resize(points.size());
@@ -226,7 +226,7 @@ public:
   }
 
 private:
-  const std::vector<Point_3>& points_;
+  const Bulk_vector<Point_3>& points_;
   std::vector<Vec3> xyz_;
   std::vector<double> radius_;
 };

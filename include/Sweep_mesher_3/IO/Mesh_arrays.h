@@ -71,8 +71,8 @@ inline void check_array_size(const std::string& name, std::size_t size, std::siz
                           std::to_string(expected) + " " + what);
 }
 
-template <class Point>
-std::vector<double> finite_coordinates(const std::vector<Point>& points) {
+template <class Points>
+std::vector<double> finite_coordinates(const Points& points) {
   std::vector<double> xyz(3 * points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     xyz[3 * i] = CGAL::to_double(points[i].x());
@@ -85,8 +85,8 @@ std::vector<double> finite_coordinates(const std::vector<Point>& points) {
   return xyz;
 }
 
-template <std::size_t N>
-const std::uint32_t* flat_connectivity(const std::vector<std::array<std::uint32_t, N>>& cells,
+template <std::size_t N, class Allocator>
+const std::uint32_t* flat_connectivity(const std::vector<std::array<std::uint32_t, N>, Allocator>& cells,
                                        std::size_t number_of_points, const char* what) {
   static_assert(sizeof(std::array<std::uint32_t, N>) == N * sizeof(std::uint32_t),
                 "cells must be tightly packed");
@@ -151,8 +151,8 @@ Mesh_arrays hex_mesh_arrays(const Hex_mesh<Point>& mesh, const Cell_data& cell_d
 }
 
 // The flat form of a quadrilateral surface; the first point array is the Medit reference.
-template <class Point>
-Mesh_arrays quad_surface_arrays(const std::vector<Point>& points,
+template <class Points>
+Mesh_arrays quad_surface_arrays(const Points& points,
                                 const std::vector<std::array<std::uint32_t, 4>>& quads,
                                 const Point_data& point_data) {
   Mesh_arrays arrays;

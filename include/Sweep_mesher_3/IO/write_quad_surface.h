@@ -55,8 +55,8 @@ inline void write_off_arrays(const std::string& path, const Mesh_arrays& m) {
 // normal points to) with integer `point_data` (e.g. {"level", ...}). Medit stores the first
 // point array as the vertex reference; OFF stores no data. MSH puts all quads in one surface
 // entity and physical group "surface_0".
-template <class Point>
-void write_quad_surface(const std::string& path, const std::vector<Point>& points,
+template <class Points>
+void write_quad_surface(const std::string& path, const Points& points,
                         const std::vector<std::array<std::uint32_t, 4>>& quads,
                         const Point_data& point_data = {},
                         Msh_encoding encoding = Msh_encoding::binary) {

@@ -1,0 +1,402 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Case files (IO/read_case_file.h): every built-in case written in cases/ reads back as the
+// same volume and meshing choices, each feature of the vocabulary has its documented effect,
+// the examples in doc/case_file.md parse, and bad files give exact messages.
+#include <Sweep_mesher_3/IO/read_case_file.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+using namespace Sweep_mesher_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string source_dir = SWEEP_MESHER_3_SOURCE_DIR;
+
+double distance(const K::Point_3& a, const K::Point_3& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+double distance(const K::Point_2& a, const K::Point_2& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+
+// The largest difference between two volumes at every place the pipeline reads them; the
+// discrete data (loop sizes, chain starts, levels) must be equal.
+using Cap = Cap_3<K, Function_surface_3<K>>;
+
+double compare_volumes(const Sweep_volume_3<K>& a, const Sweep_volume_3<K>& b) {
+  double worst = 0;
+  const auto see = [&worst](double d) { worst = std::max(worst, d); };
+  const std::pair<const Cap*, const Cap*> caps[2] = {
+    {&a.source, &b.source}, {&a.target, &b.target}};
+  for (const auto& [pa, pb] : caps) {
+    const auto& ca = *pa;
+    const auto& cb = *pb;
+    EXPECT_EQ(ca.loops.size(), cb.loops.size());
+    for (std::size_t l = 0; l < std::min(ca.loops.size(), cb.loops.size()); ++l) {
+      EXPECT_EQ(ca.loops[l].size(), cb.loops[l].size()) << "loop " << l;
+      for (std::size_t i = 0; i < std::min(ca.loops[l].size(), cb.loops[l].size()); ++i) see(distance(ca.loops[l][i], cb.loops[l][i]));
+    }
+    const auto& da = ca.surface.domain();
+    const auto& db = cb.surface.domain();
+    see(std::abs(CGAL::to_double(da.u_min - db.u_min)));
+    see(std::abs(CGAL::to_double(da.u_max - db.u_max)));
+    see(std::abs(CGAL::to_double(da.v_min - db.v_min)));
+    see(std::abs(CGAL::to_double(da.v_max - db.v_max)));
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 4; ++j) {
+        const K::FT u = da.u_min + (da.u_max - da.u_min) * i / 4, v = da.v_min + (da.v_max - da.v_min) * j / 4;
+        see(distance(ca.surface(u, v), cb.surface(u, v)));
+      }
+  }
+  EXPECT_EQ(a.chain_starts, b.chain_starts);
+  EXPECT_EQ(a.sides.size(), b.sides.size());
+  for (std::size_t l = 0; l < std::min(a.sides.size(), b.sides.size()); ++l) {
+    EXPECT_EQ(a.sides[l].size(), b.sides[l].size());
+    for (std::size_t c = 0; c < std::min(a.sides[l].size(), b.sides[l].size()); ++c) {
+      const auto& sa = a.sides[l][c];
+      const auto& sb = b.sides[l][c];
+      EXPECT_EQ(sa.source_s.size(), sb.source_s.size());
+      EXPECT_EQ(sa.target_s.size(), sb.target_s.size());
+      for (std::size_t k = 0; k < std::min(sa.source_s.size(), sb.source_s.size()); ++k)
+        see(std::abs(CGAL::to_double(sa.source_s[k] - sb.source_s[k])));
+      for (std::size_t k = 0; k < std::min(sa.target_s.size(), sb.target_s.size()); ++k)
+        see(std::abs(CGAL::to_double(sa.target_s[k] - sb.target_s[k])));
+      for (int i = 0; i <= 4; ++i)
+        for (int j = 0; j <= 4; ++j) see(distance(sa.surface(K::FT(i) / 4, K::FT(j) / 4), sb.surface(K::FT(i) / 4, K::FT(j) / 4)));
+    }
+  }
+  EXPECT_EQ(a.levels.kind(), b.levels.kind());
+  EXPECT_EQ(a.levels.layers(), b.levels.layers());
+  EXPECT_EQ(a.levels.ratio(), b.levels.ratio());
+  EXPECT_EQ(a.levels.levels<double>(), b.levels.levels<double>());
+  for (double t : {0.0, 0.3, 0.7, 1.0}) see(distance(a.spine(t), b.spine(t)));
+  return worst;
+}
+
+// A small valid case that the error tests spoil one field at a time.
+json base_case() {
+  return json::parse(R"({
+    "name": "base",
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+    "profile": { "outer": { "circle": { "radius": 1 } } },
+    "layers": 3,
+    "mesher": { "unstructured": { "element_size": 0.5 } }
+  })");
+}
+
+fs::path scratch_file(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("case_file_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+// Writes `text` to a file, reads it, and returns the error message after the file name.
+std::string error_of(const std::string& text, Error_code expected) {
+  const fs::path file = scratch_file("bad.json");
+  std::ofstream(file) << text;
+  try {
+    read_case_file<K>(file.string());
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(int(e.code()), int(expected)) << e.what();
+    const std::string m = e.what(), prefix = file.string() + ": ";
+    EXPECT_EQ(m.substr(0, prefix.size()), prefix);
+    return m.substr(std::min(prefix.size(), m.size()));
+  }
+  ADD_FAILURE() << "no error for " << text;
+  return "";
+}
+std::string error_of(const json& j) { return error_of(j.dump(2), Error_code::parse_error); }
+
+Sweep_case<K> parse(const std::string& text) { return parse_case<K>(json::parse(text), "features.json"); }
+
+} // namespace
+
+TEST(Case_file, cases_directory_holds_exactly_the_builtin_cases) {
+  std::set<std::string> files, names;
+  for (const auto& entry : fs::directory_iterator(source_dir + "/cases")) files.insert(entry.path().filename().string());
+  for (const auto& n : builtin_case_names()) names.insert(n + ".json");
+  EXPECT_EQ(files, names);
+}
+
+TEST(Case_file, every_builtin_case_reads_back_as_the_same_volume) {
+  for (const auto& name : builtin_case_names()) {
+    SCOPED_TRACE(name);
+    const auto b = builtin_case<K>(name);
+    const auto c = read_case_file<K>(source_dir + "/cases/" + name + ".json");
+    EXPECT_EQ(c.name, b.name);
+    EXPECT_EQ(c.about, b.about);
+    EXPECT_EQ(c.structured_cap, b.structured_cap);
+    EXPECT_EQ(c.cap_corners, b.cap_corners);
+    EXPECT_EQ(c.element_size, b.element_size);
+    EXPECT_EQ(c.edge_nodes, b.edge_nodes);
+    EXPECT_EQ(c.paper_hexes, b.paper_hexes);
+    const double worst = compare_volumes(c.volume, b.volume);
+    EXPECT_LE(worst, 1e-12);
+    std::cout << name << ": largest difference from the built-in case " << worst << "\n";
+  }
+  // The comparison sees a small change: a twist of 90.001 instead of 90 degrees.
+  std::ifstream in(source_dir + "/cases/twisted_block.json");
+  json j = json::parse(in);
+  j["twist"]["degrees"] = 90.001;
+  const double worst = compare_volumes(parse_case<K>(j, "twisted_block.json").volume, builtin_case<K>("twisted_block").volume);
+  EXPECT_GT(worst, 1e-6);
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(Case_file, laws_heights_levels_and_default_corners_take_effect) {
+  const auto c = parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 2] } },
+    "initial_normal": [1, 0, 0],
+    "profile": { "outer": { "polygon": { "vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "segments": 4 } } },
+    "scale": [1, 0.5],
+    "twist": { "degrees": "90*t*t" },
+    "caps": { "source_height": "0.5*p*q" },
+    "levels": { "geometric": { "layers": 4, "ratio": 2 } },
+    "mesher": { "structured": {} }
+  })");
+  EXPECT_EQ(c.name, "features");  // from the source name
+  EXPECT_TRUE(c.structured_cap);
+  EXPECT_EQ(c.cap_corners, (std::array<std::size_t, 4>{0, 4, 8, 12}));
+  EXPECT_EQ(c.element_size, 0.0);
+  // Source cap lifted by 0.5 p q along T = z; frame N = x, B = y.
+  EXPECT_LE(distance(c.volume.source.surface(0.5, 0.5), K::Point_3(0.5, 0.5, 0.125)), 1e-12);
+  // At t = 1 the twist is 90 degrees: N' = y, B' = -x; the loops are scaled by 0.5.
+  EXPECT_LE(distance(c.volume.target.surface(1, 0), K::Point_3(0, 1, 2)), 1e-12);
+  EXPECT_LE(distance(c.volume.target.loops[0][0], K::Point_2(-0.5, -0.5)), 1e-15);
+  EXPECT_LE(distance(c.volume.source.loops[0][0], K::Point_2(-1, -1)), 1e-15);
+  // Side 0 at (s, t) = (0.5, 0.5): profile point (0, -0.75), twist 22.5 degrees, no lift.
+  const double theta = std::acos(-1.0) / 8;
+  EXPECT_LE(distance(c.volume.sides[0][0].surface(0.5, 0.5), K::Point_3(0.75 * std::sin(theta), -0.75 * std::cos(theta), 1)), 1e-12);
+  const std::vector<double> expected = {0, 1 / 15.0, 3 / 15.0, 7 / 15.0, 1};
+  const auto levels = c.volume.levels.levels<double>();
+  ASSERT_EQ(levels.size(), expected.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) EXPECT_NEAR(levels[k], expected[k], 1e-15);
+}
+
+TEST(Case_file, composite_pieces_continue_from_the_previous_end_and_splines_match_the_library) {
+  const auto c = parse(R"({
+    "path": { "composite": [
+      { "segment": { "from": [0, 0, 0], "to": [1, 0, 0] } },
+      { "arc": { "centre": [1, 0, 1], "axis": [0, -1, 0], "angle_degrees": 90 } },
+      { "segment": { "to": [2, 0, 3] } }
+    ] },
+    "profile": { "outer": { "circle": { "radius": 0.1, "segments": 12 } } },
+    "layers": 5,
+    "mesher": { "unstructured": { "element_size": 0.05 } }
+  })");
+  const double length = 1 + std::acos(-1.0) / 2 + 2;
+  EXPECT_LE(distance(c.volume.spine(1 / length), K::Point_3(1, 0, 0)), 1e-12);
+  EXPECT_LE(distance(c.volume.spine((length - 2) / length), K::Point_3(2, 0, 1)), 1e-12);
+  EXPECT_LE(distance(c.volume.spine(1), K::Point_3(2, 0, 3)), 1e-12);
+  EXPECT_EQ(c.volume.source.loops[0].size(), 12u);  // the given count, already even
+
+  const auto s = parse(R"({
+    "path": { "spline": { "points": [[0, 0, 0], [1, 0.5, 1], [0, 1, 2], [0.5, 0, 3]] } },
+    "profile": { "outer": { "ellipse": { "a": 0.2, "b": 0.1, "rotation_degrees": 30, "segments": 16 } } },
+    "levels": { "given": [0, 0.25, 1] },
+    "mesher": { "unstructured": { "element_size": 0.05 } }
+  })");
+  const Sweep_path spline = Sweep_path::spline({{0, 0, 0}, {1, 0.5, 1}, {0, 1, 2}, {0.5, 0, 3}});
+  for (double t : {0.0, 0.4, 1.0}) EXPECT_EQ(s.volume.spine(t), internal::to_kernel<K>(spline.point(t)));
+  EXPECT_EQ(s.volume.levels.levels<double>(), (std::vector<double>{0, 0.25, 1}));
+  // The ellipse's first node: (a, 0) turned by 30 degrees.
+  const double r = std::acos(-1.0) / 6;
+  EXPECT_LE(distance(s.volume.source.loops[0][0], K::Point_2(0.2 * std::cos(r), 0.2 * std::sin(r))), 1e-15);
+}
+
+TEST(Case_file, element_size_and_even_loops_follow_the_mesher_unless_given) {
+  // Circle of length 2 pi, element size 0.5: 13 segments, made even for the unstructured mesher.
+  json j = base_case();
+  EXPECT_EQ(parse_case<K>(j, "c.json").volume.source.loops[0].size(), 14u);
+  j["even_loops"] = false;
+  EXPECT_EQ(parse_case<K>(j, "c.json").volume.source.loops[0].size(), 13u);
+  j.erase("even_loops");
+  j["element_size"] = 0.25;
+  const auto c = parse_case<K>(j, "c.json");
+  EXPECT_EQ(c.volume.source.loops[0].size(), 26u);
+  EXPECT_EQ(c.element_size, 0.5);  // the cap mesher's own size is unchanged
+}
+
+TEST(Case_file, a_chain_of_segments_and_arcs_makes_one_loop) {
+  const auto c = parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+    "profile": { "outer": { "pieces": [
+      { "segment": { "from": [-1, -1], "to": [1, -1], "segments": 4 } },
+      { "arc": { "centre": [1, 0], "radius": 1, "from_degrees": -90, "to_degrees": 90, "segments": 4 } },
+      { "segment": { "to": [-1, 1], "segments": 4 } },
+      { "arc": { "centre": [-1, 0], "radius": 1, "from_degrees": 90, "to_degrees": 270, "segments": 4 } }
+    ] } },
+    "layers": 2,
+    "mesher": { "structured": {} }
+  })");
+  EXPECT_EQ(c.volume.chain_starts[0], (std::vector<std::size_t>{0, 4, 8, 12}));
+  EXPECT_EQ(c.cap_corners, (std::array<std::size_t, 4>{0, 4, 8, 12}));
+  ASSERT_EQ(c.volume.source.loops[0].size(), 16u);
+  EXPECT_LE(distance(c.volume.source.loops[0][6], K::Point_2(2, 0)), 1e-15);
+  EXPECT_LE(distance(c.volume.source.loops[0][14], K::Point_2(-2, 0)), 1e-15);
+}
+
+// Every ```json block of the manual goes through the reader: a whole case as it is, a path,
+// loop, profile or set of top-level keys put into a small case around it.
+TEST(Case_file, every_example_in_the_documentation_parses) {
+  std::ifstream in(source_dir + "/doc/case_file.md");
+  ASSERT_TRUE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::regex block("```json\n([^`]*)```");
+  const std::set<std::string> paths = {"segment", "arc", "helix", "spline", "composite"};
+  const std::set<std::string> loops = {"polygon", "circle", "ellipse", "polar", "pieces"};
+  int blocks = 0, cases = 0;
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+    ++blocks;
+    const std::string body = (*it)[1];
+    SCOPED_TRACE(body);
+    json j;
+    ASSERT_NO_THROW(j = json::parse(body));
+    ASSERT_TRUE(j.is_object());
+    json c = json::parse(R"({
+      "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+      "profile": { "outer": { "polygon": { "vertices": [[0, 0], [2, 0], [2, 1], [0, 1]], "segments": [20, 10, 20, 10] } } },
+      "layers": 3,
+      "mesher": { "unstructured": { "element_size": 0.1 } }
+    })");
+    const std::string first = j.begin().key();
+    if (j.contains("profile")) {
+      ++cases;
+      c = j;
+    } else if (j.size() == 1 && paths.count(first)) {
+      c["path"] = j;
+    } else if (j.size() == 1 && loops.count(first)) {
+      c["profile"]["outer"] = j;
+    } else if (j.contains("outer")) {
+      c["profile"] = j;
+    } else {
+      if (j.contains("levels")) c.erase("layers");
+      c.update(j);
+    }
+    EXPECT_NO_THROW(parse_case<K>(c, "doc.json"));
+  }
+  EXPECT_GE(blocks, 25);
+  EXPECT_GE(cases, 4);
+}
+
+TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
+  json j = base_case();
+  j["path"] = json::parse(R"({"arc": {"centre": [0, 0, 0], "start": [1, 0, 0], "axis": [0, 0, 1], "angle_degrees": "90"}})");
+  EXPECT_EQ(error_of(j), "/path/arc/angle_degrees: expected a number, got a string");
+
+  j = base_case();
+  j["layers"] = 0;
+  EXPECT_EQ(error_of(j), "/layers: must be at least 1, got 0");
+  j["layers"] = 2.5;
+  EXPECT_EQ(error_of(j), "/layers: expected an integer, got 2.5");
+
+  j = base_case();
+  j.erase("profile");
+  EXPECT_EQ(error_of(j), "/profile: missing");
+
+  j = base_case();
+  j["profile"]["outer"] = json::parse(R"({"polygn": {"vertices": [[0, 0], [1, 0], [0, 1]]}})");
+  EXPECT_EQ(error_of(j), "/profile/outer: unknown key 'polygn'; expected one of polygon, circle, ellipse, polar, pieces");
+
+  j = base_case();
+  j["layer"] = 3;
+  EXPECT_EQ(error_of(j), "(top level): unknown key 'layer'; expected one of $schema, name, about, path, initial_normal, "
+                         "profile, target_profile, blend, scale, twist, caps, element_size, even_loops, layers, "
+                         "levels, mesher, edge_nodes, paper_hexes, frame_samples");
+  EXPECT_EQ(error_of(std::string("[1, 2]"), Error_code::parse_error), "(top level): expected an object, got an array");
+
+  EXPECT_EQ(error_of(std::string("{\n  \"name\": \"x\",\n  \"layers\": 3\n  \"path\": {}\n}"), Error_code::parse_error),
+            "parse error at line 4, column 8: syntax error while parsing object - unexpected string literal; expected '}'");
+
+  j = base_case();
+  j["profile"]["outer"] = json::parse(R"J({"polar": {"r": "1 + 0.12*cos(8*ph)"}})J");
+  EXPECT_EQ(error_of(j), "/profile/outer/polar/r: in \"1 + 0.12*cos(8*ph)\" at character 16: unknown name 'ph'; "
+                         "the variables here are phi, the constants pi and e");
+  j["profile"]["outer"] = json::parse(R"J({"polar": {"r": "1 + 0.12*cos(8*phi, 2)"}})J");
+  EXPECT_EQ(error_of(j), "/profile/outer/polar/r: in \"1 + 0.12*cos(8*phi, 2)\" at character 10: cos takes 1 argument, got 2");
+  j["profile"]["outer"] = json::parse(R"J({"polar": {"r": "1 + (0.12"}})J");
+  EXPECT_EQ(error_of(j), "/profile/outer/polar/r: in \"1 + (0.12\" at character 10: expected ')'");
+
+  j = base_case();
+  j["path"]["segment"]["to"] = {0, 1};
+  EXPECT_EQ(error_of(j), "/path/segment/to: expected an array of 3 numbers, got an array of 2");
+  j["path"] = json::parse(R"({"segment": {"from": [0, 0, 0], "to": [0, 0, 1]}, "arc": {}})");
+  EXPECT_EQ(error_of(j), "/path: expected exactly one of segment, arc, helix, spline, composite, got arc, segment");
+  j["path"] = json::parse(R"({"composite": [{"segment": {"to": [0, 0, 1]}}]})");
+  EXPECT_EQ(error_of(j), "/path/composite/0/segment/from: missing");
+
+  // The library's own checks, reported at the object being built.
+  j["path"] = json::parse(R"({"arc": {"centre": [0, 0, 0], "start": [1, 0, 1], "axis": [0, 0, 1], "angle_degrees": 90}})");
+  EXPECT_EQ(error_of(j), "/path/arc: arc path: start - centre is not orthogonal to the axis");
+  j = base_case();
+  j.erase("layers");
+  j["levels"] = json::parse(R"({"given": [0.1, 0.5, 1]})");
+  EXPECT_EQ(error_of(j), "/levels/given: given level distribution: the first level must be 0 and the last 1");
+  j["layers"] = 3;
+  EXPECT_EQ(error_of(j), "/levels: give either layers or levels, not both");
+
+  j = base_case();
+  j["blend"] = "t*t";
+  EXPECT_EQ(error_of(j), "/blend: a blend law needs a target_profile");
+  j["target_profile"] = json::parse(R"({"outer": {"circle": {"radius": 2}}, "holes": [{"circle": {"radius": 0.5}}]})");
+  EXPECT_EQ(error_of(j), "profile sweep: the blend target has 2 loops, the source 1");
+
+  j = base_case();
+  j["mesher"] = json::parse(R"({"unstructured": {}})");
+  EXPECT_EQ(error_of(j), "/mesher/unstructured/element_size: missing");
+  j["edge_nodes"] = "folow";
+  j["mesher"] = json::parse(R"({"unstructured": {"element_size": -1}})");
+  EXPECT_EQ(error_of(j), "/mesher/unstructured/element_size: must be positive, got -1");
+  j["mesher"]["unstructured"]["element_size"] = 0.5;
+  EXPECT_EQ(error_of(j), "/edge_nodes: expected one of follow, equidistant, parameter, got 'folow'");
+
+  j = base_case();
+  j["profile"]["holes"] = json::parse(R"([{"circle": {"radius": 0.5}}])");
+  j["mesher"] = json::parse(R"({"structured": {}})");
+  EXPECT_EQ(error_of(j), "/mesher/structured: a structured cap needs a profile without holes");
+  j["profile"].erase("holes");
+  j["profile"]["outer"]["circle"]["segments"] = 8;
+  EXPECT_EQ(error_of(j), "/mesher/structured/corners: missing; the outer loop has 1 pieces, so there are no four piece "
+                         "corners to take");
+  j["profile"]["outer"] = json::parse(R"({"polygon": {"vertices": [[0, 0], [2, 0], [2, 1], [0, 1]], "segments": [4, 2, 4]}})");
+  EXPECT_EQ(error_of(j), "/profile/outer/polygon/segments: expected 4 entries, one per edge, got 3");
+  j["profile"]["outer"]["polygon"]["segments"] = 2;
+  j["mesher"]["structured"]["corners"] = {0, 4, 2, 6};
+  EXPECT_EQ(error_of(j), "/mesher/structured/corners: the corners must follow the outer loop counter-clockwise");
+  j["mesher"]["structured"]["corners"] = {0, 2, 4, 8};
+  EXPECT_EQ(error_of(j), "/mesher/structured/corners/3: the outer loop has 8 nodes, got index 8");
+
+  j = base_case();
+  j["profile"]["outer"]["circle"]["segments"] = "as_source";
+  EXPECT_EQ(error_of(j), "/profile/outer/circle/segments: \"as_source\" is only for the pieces of a target_profile");
+
+  // Deep nesting is an error, not a stack overflow.
+  j = base_case();
+  const std::string deep = std::string(300, '(') + "1" + std::string(300, ')');
+  j["profile"]["outer"] = {{"polar", {{"r", deep}}}};
+  EXPECT_EQ(error_of(j), "/profile/outer/polar/r: in \"" + deep + "\" at character 201: nested too deeply");
+  j = base_case();
+  std::string pointer = "/path";
+  for (int k = 0; k < 40; ++k) {
+    j["path"] = {{"composite", {j["path"]}}};
+    if (k < 33) pointer += "/composite/0";
+  }
+  EXPECT_EQ(error_of(j), pointer + ": composite paths nested more than 32 deep");
+
+  const fs::path missing = scratch_file("no_such_case.json");
+  fs::remove(missing);
+  try {
+    read_case_file<K>(missing.string());
+    ADD_FAILURE() << "no error for a missing file";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::io_error);
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open the case file");
+  }
+}
