@@ -2,6 +2,7 @@
 // sweep_mesh: meshes a built-in sweep volume with hexahedra, writes the mesh in the format its
 // extension names and prints (and optionally writes as JSON) the quality report.
 #include <Sweep_mesher_3/Builtin_cases.h>
+#include <Sweep_mesher_3/Power_chain.h>
 #include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
 #include <Sweep_mesher_3/IO/read_case_file.h>
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
@@ -157,7 +158,11 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--help" || a == "-h") { std::cout << usage; return 0; }
-    else if (a == "--list-cases") { for (const auto& n : builtin_case_names()) std::cout << n << "\n"; return 0; }
+    else if (a == "--list-cases") {
+      for (const auto& n : builtin_case_names()) std::cout << n << "\n";
+      std::cout << "power_chain\n";
+      return 0;
+    }
     else if (a == "--case") o.case_name = value();
     else if (a == "--case-file") o.case_file = value();
     else if (a == "--source-cap") o.source_cap = value();
@@ -230,17 +235,50 @@ int run(int argc, char** argv) {
     if (show_progress) std::fprintf(stderr, "\r%-14s %3.0f%%", step.c_str(), 100 * fraction), std::fflush(stderr);
   };
 
+  // What was meshed: a single sweep volume, or the power_chain assembly.
+  struct Meshed {
+    std::string name, about;
+    std::size_t paper_hexes = 0;
+    Hex_mesh<K::Point_3> mesh;
+    Quality_report report;
+    Sweep_statistics statistics;
+    double seconds_cap = 0;
+  } result;
+  const auto step_parameters = [&](Edge_nodes edge_nodes) {
+    return parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)
+        .cap_projection(o.projection).threads(o.threads)
+        .progress(std::function<void(const std::string&, double)>(progress));
+  };
   const auto start = std::chrono::steady_clock::now();
-  progress("source cap", 0);
-  auto [c, source] = load_case(o);
-  const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : c.edge_nodes;
-  const double seconds_cap = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  auto result = sweep<K>(c.volume, source,
-                         parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)
-                             .cap_projection(o.projection).threads(o.threads)
-                             .progress(std::function<void(const std::string&, double)>(progress)));
+  if (o.case_name == "power_chain" && o.case_file.empty() && o.source_cap.empty()) {
+    if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to the power_chain assembly");
+    progress("assembly", 0);
+    auto assembly = mesh_power_chain<K>({}, step_parameters(o.edge_nodes));
+    result.name = "power_chain";
+    result.about = power_chain_about;
+    result.paper_hexes = power_chain_paper_hexes;
+    result.mesh = std::move(assembly.mesh);
+    result.report = std::move(assembly.report);
+    result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const auto& v : assembly.volumes) {
+      result.statistics.folded_side_quads += v.folded_side_quads;
+      result.statistics.normal_constrained_fits += v.normal_constrained_fits;
+    }
+  } else {
+    progress("source cap", 0);
+    auto [c, source] = load_case(o);
+    const double seconds_cap = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto swept = sweep<K>(c.volume, source, step_parameters(o.edge_nodes_given ? o.edge_nodes : c.edge_nodes));
+    result.name = c.name;
+    result.about = c.about;
+    result.paper_hexes = c.paper_hexes;
+    result.mesh = std::move(swept.mesh);
+    result.report = std::move(swept.report);
+    result.report.seconds += seconds_cap;
+    result.statistics = swept.statistics;
+    result.seconds_cap = seconds_cap;
+  }
   if (show_progress) std::fprintf(stderr, "\r%-20s\r", "");
-  result.report.seconds += seconds_cap;
   const auto& mesh = result.mesh;
   const std::vector<double> scaled_jacobian = scaled_jacobians(mesh);
 
@@ -259,8 +297,8 @@ int run(int argc, char** argv) {
   if (!o.report.empty()) {
     // The library's report plus what the tool knows: the case and the linking sides.
     auto json = nlohmann::json::parse(to_json(result.report));
-    json["case"] = c.name;
-    json["paper_hexes"] = c.paper_hexes;
+    json["case"] = result.name;
+    json["paper_hexes"] = result.paper_hexes;
     json["folded_side_quads"] = result.statistics.folded_side_quads;
     json["min_side_quad_scaled_jacobian"] = result.statistics.min_side_quad_scaled_jacobian;
     json["normal_constrained_fits"] = result.statistics.normal_constrained_fits;
@@ -269,13 +307,14 @@ int run(int argc, char** argv) {
   }
   if (!o.quiet) {
     const auto& s = result.statistics;
-    std::cout << "case " << c.name << ": " << c.about << "\n"
+    std::cout << "case " << result.name << ": " << result.about << "\n"
               << to_text(result.report)
-              << "linking sides: " << s.folded_side_quads << " folded quads, min scaled Jacobian "
-              << s.min_side_quad_scaled_jacobian << "\n";
-    if (c.paper_hexes > 0) std::cout << "paper: " << c.paper_hexes << " hexes\n";
+              << "linking sides: " << s.folded_side_quads << " folded quads";
+    if (std::isfinite(s.min_side_quad_scaled_jacobian)) std::cout << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
+    std::cout << "\n";
+    if (result.paper_hexes > 0) std::cout << "paper: " << result.paper_hexes << " hexes\n";
     if (o.verbose) {
-      std::cout << "steps (s): source cap " << seconds_cap << ", target cap " << s.seconds_target << ", linking sides "
+      std::cout << "steps (s): source cap " << result.seconds_cap << ", target cap " << s.seconds_target << ", linking sides "
                 << s.seconds_sides << ", layers " << s.seconds_layers << ", hexahedra " << s.seconds_hexes
                 << ", quality " << s.seconds_quality << "\n"
                 << "level maps by the normal-constrained fit: " << s.normal_constrained_fits << "\n";

@@ -128,7 +128,7 @@ TEST(Tool, ListsTheBuiltinCases) {
   EXPECT_EQ(r.status, 0);
   std::string expected;
   for (const auto& name : builtin_case_names()) expected += name + "\n";
-  EXPECT_EQ(r.out, expected);
+  EXPECT_EQ(r.out, expected + "power_chain\n");
 }
 
 TEST(Tool, HelpNamesTheOptions) {
@@ -347,4 +347,21 @@ TEST(Tool, ReadsCaseFiles) {
   const auto r = run_tool(broken.string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+}
+
+// The paper's last example through the tool: one conforming mesh of 12 sweep volumes, each
+// volume a physical group of the .msh file.
+TEST(Tool, MeshesThePowerChainAssembly) {
+  const auto mesh = scratch("chain.msh"), report = scratch("chain.json");
+  const auto r = run_tool("--case power_chain -o " + mesh.string() + " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json.at("inverted").get<int>(), 0);
+  EXPECT_GE(json.at("hexes").get<double>(), 0.75 * 33940);
+  EXPECT_LE(json.at("hexes").get<double>(), 1.25 * 33940);
+  std::ifstream msh(mesh, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"volume_11\""), std::string::npos);
+  EXPECT_EQ(text.find("\"volume_12\""), std::string::npos);
 }

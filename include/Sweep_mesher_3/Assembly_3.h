@@ -1,0 +1,574 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Assemblies of sweep volumes meshed into one conforming hex mesh: caps and linking sides
+// shared by two volumes are meshed once and carry the same global node ids in both, and an
+// interval-matching pass chooses the node counts that shared edges must agree on.
+#ifndef SWEEP_MESHER_3_ASSEMBLY_3_H
+#define SWEEP_MESHER_3_ASSEMBLY_3_H
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/Sweep_volume_3.h>
+#include <Sweep_mesher_3/generate_layers.h>
+#include <Sweep_mesher_3/mesh_linking_sides.h>
+#include <Sweep_mesher_3/project_cap_mesh.h>
+#include <Sweep_mesher_3/quality.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+// Node counts on edges that must agree (Tam & Armstrong's interval assignment, reduced to its
+// equality constraints): edges joined by match() form a group that gets one count, the count
+// fixed on one of its edges, or its mean length over the element size, made even where a
+// group edge bounds an unstructured all-quad cap.
+class Interval_matching {
+public:
+  std::size_t add_edge(const std::string& name, double length) {
+    if (!(length > 0) || !std::isfinite(length))
+      throw Sweep_error(Error_code::invalid_argument,
+                        "interval matching: edge '" + name + "' needs a positive finite length");
+    if (find(name) != npos)
+      throw Sweep_error(Error_code::invalid_argument, "interval matching: edge '" + name + "' is added twice");
+    edges_.push_back({name, length});
+    links_.emplace_back();
+    return edges_.size() - 1;
+  }
+  void fix(std::size_t edge, std::size_t count) {
+    if (count == 0)
+      throw Sweep_error(Error_code::invalid_argument,
+                        "interval matching: edge '" + at(edge).name + "' cannot be fixed to 0 intervals");
+    at(edge).fixed = count;
+  }
+  void require_even(std::size_t edge) { at(edge).even = true; }
+  void set_minimum(std::size_t edge, std::size_t count) { at(edge).minimum = std::max<std::size_t>(count, 1); }
+  // Edges a and b must get the same count; `reason` says why (it appears in conflict messages).
+  void match(std::size_t a, std::size_t b, const std::string& reason) {
+    at(a);
+    at(b);
+    links_[a].push_back({b, reason});
+    links_[b].push_back({a, reason});
+  }
+
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  std::size_t find(const std::string& name) const {
+    for (std::size_t e = 0; e < edges_.size(); ++e)
+      if (edges_[e].name == name) return e;
+    return npos;
+  }
+  // The edge named `name`; Sweep_error listing the names when there is none.
+  std::size_t edge(const std::string& name) const {
+    const std::size_t e = find(name);
+    if (e != npos) return e;
+    std::string known;
+    for (const auto& x : edges_) known += (known.empty() ? "'" : ", '") + x.name + "'";
+    throw Sweep_error(Error_code::invalid_argument,
+                      "interval matching: no edge is named '" + name + "'; the edges are " + known);
+  }
+  const std::string& name(std::size_t edge) const { return edges_.at(edge).name; }
+  std::size_t size() const { return edges_.size(); }
+
+  // One count per edge. Throws Sweep_error naming the edges and the chain of constraints
+  // between them when two fixed counts disagree or a fixed count is odd in an even group.
+  std::vector<std::size_t> solve(double element_size) const {
+    std::vector<std::size_t> group(edges_.size(), npos), result(edges_.size(), 0);
+    for (std::size_t seed = 0; seed < edges_.size(); ++seed) {
+      if (group[seed] != npos) continue;
+      std::vector<std::size_t> members{seed};
+      group[seed] = seed;
+      for (std::size_t i = 0; i < members.size(); ++i)
+        for (const auto& l : links_[members[i]])
+          if (group[l.to] == npos) { group[l.to] = seed; members.push_back(l.to); }
+
+      std::size_t fixed_by = npos, even_by = npos, minimum = 1;
+      double length = 0;
+      for (std::size_t e : members) {
+        const Edge& x = edges_[e];
+        length += x.length / double(members.size());
+        minimum = std::max(minimum, x.minimum);
+        if (x.even && even_by == npos) even_by = e;
+        if (x.fixed == 0) continue;
+        if (fixed_by == npos) fixed_by = e;
+        else if (edges_[fixed_by].fixed != x.fixed)
+          throw Sweep_error(Error_code::invalid_argument,
+                            "interval matching: edge '" + edges_[fixed_by].name + "' is fixed to " +
+                                std::to_string(edges_[fixed_by].fixed) + " intervals and edge '" + x.name +
+                                "' to " + std::to_string(x.fixed) + ", but they must agree: " + chain(fixed_by, e));
+      }
+      std::size_t count = 0;
+      if (fixed_by != npos) {
+        count = edges_[fixed_by].fixed;
+        if (even_by != npos && count % 2 == 1)
+          throw Sweep_error(Error_code::invalid_argument,
+                            "interval matching: edge '" + edges_[fixed_by].name + "' is fixed to " +
+                                std::to_string(count) + " intervals, but edge '" + edges_[even_by].name +
+                                "' bounds an unstructured quad cap and needs an even count" +
+                                (fixed_by == even_by ? std::string() : ": " + chain(fixed_by, even_by)));
+        if (count < minimum)
+          throw Sweep_error(Error_code::invalid_argument,
+                            "interval matching: edge '" + edges_[fixed_by].name + "' is fixed to " +
+                                std::to_string(count) + " intervals, fewer than the " + std::to_string(minimum) +
+                                " its group needs");
+      } else {
+        if (!(element_size > 0) || !std::isfinite(element_size))
+          throw Sweep_error(Error_code::invalid_argument,
+                            "interval matching: edge '" + edges_[seed].name +
+                                "' has no fixed count and the element size is not a positive number");
+        const double ideal = length / element_size;
+        count = std::max<std::size_t>(minimum, std::size_t(std::lround(ideal)));
+        if (even_by != npos && count % 2 == 1)
+          count = (double(count) < ideal || count == 1 || count - 1 < minimum) ? count + 1 : count - 1;
+      }
+      for (std::size_t e : members) result[e] = count;
+    }
+    return result;
+  }
+
+private:
+  struct Edge {
+    std::string name;
+    double length;
+    std::size_t fixed = 0;
+    bool even = false;
+    std::size_t minimum = 1;
+  };
+  struct Link {
+    std::size_t to;
+    std::string reason;
+  };
+  Edge& at(std::size_t e) {
+    if (e >= edges_.size())
+      throw Sweep_error(Error_code::invalid_argument, "interval matching: no edge " + std::to_string(e));
+    return edges_[e];
+  }
+  // The shortest chain of constraints from a to b, for the message.
+  std::string chain(std::size_t a, std::size_t b) const {
+    std::vector<std::size_t> from(edges_.size(), npos);
+    std::vector<const std::string*> why(edges_.size(), nullptr);
+    std::queue<std::size_t> queue;
+    queue.push(a);
+    from[a] = a;
+    while (!queue.empty() && from[b] == npos) {
+      const std::size_t e = queue.front();
+      queue.pop();
+      for (const auto& l : links_[e])
+        if (from[l.to] == npos) { from[l.to] = e; why[l.to] = &l.reason; queue.push(l.to); }
+    }
+    std::vector<std::string> steps;
+    for (std::size_t e = b; e != a; e = from[e])
+      steps.push_back("'" + edges_[from[e]].name + "' = '" + edges_[e].name + "' (" + *why[e] + ")");
+    std::string text;
+    for (std::size_t i = steps.size(); i-- > 0;) text += steps[i] + (i ? "; " : "");
+    return text;
+  }
+  std::vector<Edge> edges_;
+  std::vector<std::vector<Link>> links_;
+};
+
+struct Assembly_volume_statistics {
+  std::string name;
+  std::size_t hexes = 0, cap_quads = 0;
+  int layers = 0;
+  std::size_t shared_sides = 0;             // linking sides taken from a volume meshed before
+  std::size_t folded_side_quads = 0;
+  std::size_t normal_constrained_fits = 0;
+  bool reversed_source_faces = false;
+};
+
+template <class Kernel>
+struct Assembly_result {
+  // hex_volume[h]: the index of h's volume in `volumes`; hex_layer[h]: its layer in that volume;
+  // node_level[v]: v's level in the first volume that placed it.
+  Hex_mesh<typename Kernel::Point_3> mesh;
+  Quality_report report;  // left empty with compute_quality(false)
+  std::vector<Assembly_volume_statistics> volumes;
+  // Interval counts chosen per named edge (filled by callers that run an Interval_matching).
+  std::vector<std::pair<std::string, std::size_t>> intervals;
+  double seconds_meshing = 0;      // Assembly_3::mesh: projections, sides, layers, hexes
+  double seconds_cap_meshing = 0;  // the caps a caller meshed before (mesh_power_chain fills it)
+};
+
+// Sweep volumes with shared faces. Loops are closed chains of nodes that caps share (a hole of
+// a plate and the rim of the pin in it); caps are quad meshes meshed once, each of their
+// boundary loops bound to an assembly loop; a volume sweeps its source cap onto its target cap.
+// Two volumes whose loop l runs between the same two assembly loops share that linking side.
+template <class Kernel>
+class Assembly_3 {
+public:
+  using FT = typename Kernel::FT;
+  using Point_2 = typename Kernel::Point_2;
+  using Point_3 = typename Kernel::Point_3;
+  using Mesh = Quad_mesh<Kernel>;
+  using Index = typename Hex_mesh<Point_3>::Index;
+
+  // Cap loop node i is assembly loop node i, or node (n - i) mod n when `reversed` (a hole
+  // runs clockwise, the rim of the disk that fills it counter-clockwise).
+  struct Loop_use {
+    std::size_t loop;
+    bool reversed = false;
+  };
+
+  std::size_t add_loop(const std::string& name) {
+    loops_.push_back({name});
+    return loops_.size() - 1;
+  }
+  // A cap meshed by the caller: `mesh` (with "v:uv") whose boundary runs through `uv_loops`
+  // (outer loop first, as in Cap_3), each bound to an assembly loop by `uses`.
+  std::size_t add_cap(const std::string& name, Mesh mesh, std::vector<std::vector<Point_2>> uv_loops,
+                      std::vector<Loop_use> uses) {
+    check_uses(name, uses);
+    if (uses.size() != uv_loops.size())
+      throw Sweep_error(Error_code::invalid_argument, "assembly: cap '" + name + "' has " +
+                                                          std::to_string(uv_loops.size()) + " loops but " +
+                                                          std::to_string(uses.size()) + " loop bindings");
+    check_all_quads<Kernel>(mesh, "assembly: cap '" + name + "'");
+    caps_.push_back({name, std::make_shared<const Mesh>(std::move(mesh)), std::move(uv_loops), std::move(uses)});
+    return caps_.size() - 1;
+  }
+  // A cap meshed by projection (step 2) from the first volume that has it as target.
+  std::size_t add_cap(const std::string& name, std::vector<Loop_use> uses) {
+    check_uses(name, uses);
+    caps_.push_back({name, nullptr, {}, std::move(uses)});
+    return caps_.size() - 1;
+  }
+  // Volumes are meshed in the order they are added.
+  std::size_t add_volume(const std::string& name, Sweep_volume_3<Kernel> volume, std::size_t source_cap,
+                         std::size_t target_cap) {
+    if (source_cap >= caps_.size() || target_cap >= caps_.size() || source_cap == target_cap)
+      throw Sweep_error(Error_code::invalid_argument, "assembly: volume '" + name +
+                                                          "' needs two different caps of the assembly");
+    volumes_.push_back({name, std::move(volume), source_cap, target_cap});
+    return volumes_.size() - 1;
+  }
+
+  const std::string& loop_name(std::size_t l) const { return loops_.at(l).name; }
+  const std::string& cap_name(std::size_t c) const { return caps_.at(c).name; }
+  std::size_t number_of_volumes() const { return volumes_.size(); }
+
+  // One Hex_mesh with global node numbers. Named parameters as for sweep(): cap_projection,
+  // edge_nodes, layer_fit, blend_weight, threads, compute_quality.
+  template <class NamedParameters = No_parameters>
+  Assembly_result<Kernel> mesh(const NamedParameters& np = {}) const;
+
+private:
+  struct Loop { std::string name; };
+  struct Cap {
+    std::string name;
+    std::shared_ptr<const Mesh> mesh;  // null: projected
+    std::vector<std::vector<Point_2>> uv_loops;
+    std::vector<Loop_use> uses;
+  };
+  struct Volume {
+    std::string name;
+    Sweep_volume_3<Kernel> volume;
+    std::size_t source, target;
+  };
+  void check_uses(const std::string& cap, const std::vector<Loop_use>& uses) const {
+    if (uses.empty()) throw Sweep_error(Error_code::invalid_argument, "assembly: cap '" + cap + "' has no loop");
+    for (const auto& u : uses)
+      if (u.loop >= loops_.size())
+        throw Sweep_error(Error_code::invalid_argument,
+                          "assembly: cap '" + cap + "' refers to loop " + std::to_string(u.loop) +
+                              ", the assembly has " + std::to_string(loops_.size()));
+  }
+  std::vector<Loop> loops_;
+  std::vector<Cap> caps_;
+  std::vector<Volume> volumes_;
+};
+
+template <class Kernel>
+template <class NamedParameters>
+Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) const {
+  using Vertex = typename Mesh::Vertex_index;
+  constexpr Index none = std::numeric_limits<Index>::max();
+  const auto start = std::chrono::steady_clock::now();
+  const auto fail = [](Error_code code, const std::string& m) { throw Sweep_error(code, "assembly: " + m); };
+  if (volumes_.empty()) fail(Error_code::invalid_argument, "no volume");
+  {
+    std::vector<bool> used(caps_.size(), false);
+    for (const auto& v : volumes_) used[v.source] = used[v.target] = true;
+    for (std::size_t c = 0; c < caps_.size(); ++c)
+      if (!used[c]) fail(Error_code::invalid_argument, "cap '" + caps_[c].name + "' is used by no volume");
+  }
+
+  Assembly_result<Kernel> result;
+  auto& points = result.mesh.points;
+  std::vector<std::int32_t> level;  // -1 until a volume places the node
+  const auto new_node = [&](const Point_3& p, std::int32_t k) {
+    if (points.size() >= std::size_t(none)) fail(Error_code::invalid_argument, "more than 2^32 - 1 nodes");
+    points.push_back(p);
+    level.push_back(k);
+    return Index(points.size() - 1);
+  };
+
+  // Loops: node ids and points fixed by the first cap that binds them.
+  std::vector<std::vector<Index>> loop_ids(loops_.size());
+  std::vector<std::string> loop_owner(loops_.size());
+  struct Cap_nodes {
+    std::shared_ptr<const Mesh> mesh;
+    std::vector<std::vector<Point_2>> uv_loops;
+    std::vector<std::vector<Vertex>> matched;  // boundary vertices of each loop, in loop order
+    std::vector<Index> node;                   // global id per vertex index
+  };
+  std::vector<Cap_nodes> caps(caps_.size());
+  const auto entity = [](std::size_t i, std::size_t n, bool reversed) { return reversed ? (n - i) % n : i; };
+  const auto bind_cap = [&](std::size_t c) {
+    const Cap& cap = caps_[c];
+    Cap_nodes& out = caps[c];
+    const Mesh& m = *out.mesh;
+    out.matched = match_boundary_loops<Kernel>(m, out.uv_loops);
+    if (out.matched.size() != cap.uses.size())
+      fail(Error_code::loop_mismatch, "cap '" + cap.name + "' has " + std::to_string(out.matched.size()) +
+                                          " loops but " + std::to_string(cap.uses.size()) + " loop bindings");
+    out.node.assign(m.number_of_vertices() + m.number_of_removed_vertices(), none);
+    for (std::size_t l = 0; l < out.matched.size(); ++l) {
+      const auto& seq = out.matched[l];
+      const Loop_use& use = cap.uses[l];
+      auto& ids = loop_ids[use.loop];
+      const std::size_t n = seq.size();
+      const std::string where = "cap '" + cap.name + "', loop " + std::to_string(l) + " (bound to loop '" +
+                                loops_[use.loop].name + "')";
+      if (ids.empty()) {
+        ids.assign(n, none);
+        for (std::size_t i = 0; i < n; ++i) ids[entity(i, n, use.reversed)] = new_node(m.point(seq[i]), -1);
+        loop_owner[use.loop] = cap.name;
+      } else {
+        if (ids.size() != n)
+          fail(Error_code::loop_mismatch, where + " has " + std::to_string(n) + " nodes, but cap '" +
+                                              loop_owner[use.loop] + "' gave that loop " +
+                                              std::to_string(ids.size()));
+        // A binding check, not a merge: the nodes are the loop's whatever this cap computed.
+        double extent = 1;
+        for (Index id : ids)
+          for (int a = 0; a < 3; ++a) extent = std::max(extent, std::abs(CGAL::to_double(points[id][a])));
+        for (std::size_t i = 0; i < n; ++i) {
+          const Point_3& p = m.point(seq[i]);
+          const Point_3& q = points[ids[entity(i, n, use.reversed)]];
+          double d = 0;
+          for (int a = 0; a < 3; ++a) d = std::max(d, std::abs(CGAL::to_double(p[a]) - CGAL::to_double(q[a])));
+          if (d > 1e-6 * extent)
+            fail(Error_code::loop_mismatch,
+                 where + ", node " + std::to_string(i) + " lies " + std::to_string(d) + " away from that loop's node " +
+                     std::to_string(entity(i, n, use.reversed)) + " placed by cap '" + loop_owner[use.loop] +
+                     "': the binding has the wrong loop, start or direction");
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) out.node[std::size_t(seq[i])] = ids[entity(i, n, use.reversed)];
+    }
+    for (Vertex v : m.vertices())
+      if (out.node[std::size_t(v)] == none) out.node[std::size_t(v)] = new_node(m.point(v), -1);
+  };
+  for (std::size_t c = 0; c < caps_.size(); ++c)
+    if (caps_[c].mesh) {
+      caps[c].mesh = caps_[c].mesh;
+      caps[c].uv_loops = caps_[c].uv_loops;
+      bind_cap(c);
+    }
+
+  // Linking sides, keyed by (source loop, target loop): rows 1..r-1 in assembly-loop order.
+  struct Side {
+    std::size_t volume;
+    int layers;
+    std::vector<Index> ids;  // (k - 1) n + j
+  };
+  std::map<std::pair<std::size_t, std::size_t>, Side> sides;
+
+  const auto edge_nodes = internal::get_parameter<internal_np::edge_nodes_t>(np, Edge_nodes::follow);
+  const auto fit = internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp);
+  const auto weight = internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio);
+  const unsigned threads = internal::get_parameter<internal_np::threads_t>(np, 0u);
+  const auto projection = internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);
+
+  for (std::size_t vi = 0; vi < volumes_.size(); ++vi) {
+    const Volume& vol = volumes_[vi];
+    const Sweep_volume_3<Kernel>& volume = vol.volume;
+    const std::string name = "volume '" + vol.name + "'";
+    Cap_nodes& S = caps[vol.source];
+    Cap_nodes& T = caps[vol.target];
+    if (!S.mesh)
+      fail(Error_code::invalid_argument, name + ": its source cap '" + caps_[vol.source].name +
+                                             "' has no mesh yet; add the volume that projects onto it first");
+    const Mesh& source = *S.mesh;
+    if (!T.mesh) {
+      T.mesh = std::make_shared<const Mesh>(project_cap_mesh<Kernel>(
+          source, volume.source.loops, volume.target.loops, volume.target.surface,
+          parameters::cap_projection(projection)));
+      T.uv_loops = volume.target.loops;
+      bind_cap(vol.target);
+    }
+    const Mesh& target = *T.mesh;
+    // The target must be the source's connectivity: vertex v of one is the image of v.
+    bool same = source.number_of_vertices() == target.number_of_vertices() &&
+                source.number_of_faces() == target.number_of_faces() &&
+                source.number_of_removed_vertices() == target.number_of_removed_vertices();
+    for (auto f = source.faces().begin(); same && f != source.faces().end(); ++f) {
+      if (!target.has_valid_index(*f) || target.is_removed(*f)) { same = false; break; }
+      auto a = source.halfedge(*f), b = target.halfedge(*f);
+      for (int i = 0; i < 4 && same; ++i, a = source.next(a), b = target.next(b))
+        same = source.target(a) == target.target(b);
+    }
+    if (!same)
+      fail(Error_code::invalid_mesh, name + ": its target cap '" + caps_[vol.target].name +
+                                         "' does not have the connectivity of its source cap '" +
+                                         caps_[vol.source].name + "'");
+    const auto source_seq = match_boundary_loops<Kernel>(source, volume.source.loops);
+    const auto target_seq = match_boundary_loops<Kernel>(target, volume.target.loops);
+    for (std::size_t l = 0; l < source_seq.size(); ++l) {
+      if (l >= S.matched.size() || source_seq[l] != S.matched[l] || l >= T.matched.size() ||
+          target_seq[l] != T.matched[l])
+        fail(Error_code::loop_mismatch, name + ": its loop " + std::to_string(l) +
+                                            " is not loop " + std::to_string(l) + " of its caps '" +
+                                            caps_[vol.source].name + "' and '" + caps_[vol.target].name + "'");
+      if (source_seq[l] != target_seq[l])
+        fail(Error_code::loop_mismatch, name + ", loop " + std::to_string(l) +
+                                            ": the target loop's nodes are not the images of the source loop's");
+    }
+    if (S.matched.size() != source_seq.size() || T.matched.size() != source_seq.size())
+      fail(Error_code::loop_mismatch, name + " has " + std::to_string(source_seq.size()) +
+                                          " loops, its caps a different number");
+
+    // Compact node numbers as in sweep(): v's position among the vertices.
+    std::vector<std::size_t> index(source.number_of_vertices() + source.number_of_removed_vertices(), 0);
+    std::vector<Vertex> vertex_at;
+    std::vector<Point_3> source_nodes, target_nodes;
+    for (Vertex v : source.vertices()) {
+      index[std::size_t(v)] = vertex_at.size();
+      vertex_at.push_back(v);
+      source_nodes.push_back(points[S.node[std::size_t(v)]]);
+      target_nodes.push_back(points[T.node[std::size_t(v)]]);
+    }
+    const std::size_t n = source_nodes.size();
+    std::vector<std::size_t> loop_slot(n, not_on_a_loop);
+    std::vector<Point_3> source_loop_points, target_loop_points;
+    for (const auto& seq : source_seq)
+      for (Vertex v : seq) {
+        loop_slot[index[std::size_t(v)]] = source_loop_points.size();
+        source_loop_points.push_back(points[S.node[std::size_t(v)]]);
+        target_loop_points.push_back(points[T.node[std::size_t(v)]]);
+      }
+
+    Assembly_volume_statistics stats;
+    stats.name = vol.name;
+    stats.cap_quads = source.number_of_faces();
+    auto level_loops = mesh_linking_sides<Kernel>(volume, source_loop_points, target_loop_points, edge_nodes);
+    stats.folded_side_quads = level_loops.folded_side_quads;
+    const int r = volume.levels.layers();
+    stats.layers = r;
+
+    // Shared sides replace this volume's rows; new sides take them.
+    std::vector<const Side*> slot_side(source_loop_points.size(), nullptr);
+    std::vector<std::size_t> slot_column(source_loop_points.size(), 0), slot_loop_size(source_loop_points.size(), 0);
+    std::size_t offset = 0;
+    for (std::size_t l = 0; l < source_seq.size(); ++l) {
+      const Loop_use& su = caps_[vol.source].uses[l];
+      const Loop_use& tu = caps_[vol.target].uses[l];
+      const std::size_t m = source_seq[l].size();
+      const std::string side_name = "the side between loops '" + loops_[su.loop].name + "' and '" +
+                                    loops_[tu.loop].name + "'";
+      if (su.reversed != tu.reversed)
+        fail(Error_code::loop_mismatch, name + ", loop " + std::to_string(l) + ": its caps bind " +
+                                            side_name + " in opposite directions");
+      const auto key = std::make_pair(su.loop, tu.loop);
+      if (sides.count(std::make_pair(tu.loop, su.loop)))
+        fail(Error_code::invalid_argument, name + " sweeps " + side_name + " the other way round from volume '" +
+                                               volumes_[sides.at(std::make_pair(tu.loop, su.loop)).volume].name +
+                                               "'; shared sides must be swept in one direction");
+      auto found = sides.find(key);
+      if (found != sides.end()) {
+        const Side& side = found->second;
+        if (side.layers != r)
+          fail(Error_code::loop_mismatch, name + " has " + std::to_string(r) + " layers, but " + side_name +
+                                              " that it shares with volume '" + volumes_[side.volume].name +
+                                              "' has " + std::to_string(side.layers));
+        for (int k = 1; k < r; ++k)
+          for (std::size_t i = 0; i < m; ++i)
+            level_loops.points[k][offset + i] = points[side.ids[std::size_t(k - 1) * m + entity(i, m, su.reversed)]];
+        ++stats.shared_sides;
+      } else {
+        Side side{vi, r, std::vector<Index>(std::size_t(std::max(r - 1, 0)) * m)};
+        for (int k = 1; k < r; ++k)
+          for (std::size_t j = 0; j < m; ++j)
+            side.ids[std::size_t(k - 1) * m + j] = new_node(level_loops.points[k][offset + entity(j, m, su.reversed)], k);
+        found = sides.emplace(key, std::move(side)).first;
+      }
+      for (std::size_t i = 0; i < m; ++i) {
+        slot_side[offset + i] = &found->second;
+        slot_column[offset + i] = entity(i, m, su.reversed);
+        slot_loop_size[offset + i] = m;
+      }
+      offset += m;
+    }
+
+    Bulk_vector<Point_3> local;
+    const auto layer_statistics = generate_layers<Kernel>(level_loops, source_nodes, target_nodes, loop_slot, fit,
+                                                          weight, threads, local);
+    stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
+
+    // Global id of local node (k, c).
+    std::vector<Index> global(std::size_t(r + 1) * n);
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t v = std::size_t(vertex_at[c]);
+      global[c] = S.node[v];
+      global[std::size_t(r) * n + c] = T.node[v];
+      if (level[S.node[v]] < 0) level[S.node[v]] = 0;
+      if (level[T.node[v]] < 0) level[T.node[v]] = r;
+    }
+    for (int k = 1; k < r; ++k)
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t slot = loop_slot[c];
+        global[std::size_t(k) * n + c] =
+            slot != not_on_a_loop
+                ? slot_side[slot]->ids[std::size_t(k - 1) * slot_loop_size[slot] + slot_column[slot]]
+                : new_node(local[std::size_t(k) * n + c], k);
+      }
+
+    // Hexes, oriented as in sweep(): the majority of exact tests on the first layer.
+    std::vector<std::array<std::size_t, 4>> quads;
+    for (auto f : source.faces()) {
+      std::array<std::size_t, 4> q;
+      int i = 0;
+      for (Vertex v : CGAL::vertices_around_face(source.halfedge(f), source)) q[i++] = index[std::size_t(v)];
+      quads.push_back(q);
+    }
+    long balance = 0;
+    for (const auto& q : quads) {
+      const auto o = CGAL::orientation(local[q[0]], local[q[1]], local[q[3]], local[n + q[0]]);
+      balance += o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
+    }
+    stats.reversed_source_faces = balance < 0;
+    if (stats.reversed_source_faces)
+      for (auto& q : quads) std::swap(q[1], q[3]);
+    auto& mesh = result.mesh;
+    for (int k = 0; k < r; ++k) {
+      const Index* below = global.data() + std::size_t(k) * n;
+      const Index* above = below + n;
+      for (const auto& q : quads) {
+        mesh.hexes.push_back({below[q[0]], below[q[1]], below[q[2]], below[q[3]],
+                              above[q[0]], above[q[1]], above[q[2]], above[q[3]]});
+        mesh.hex_layer.push_back(k);
+        mesh.hex_volume.push_back(std::int32_t(vi));
+      }
+    }
+    stats.hexes = std::size_t(r) * quads.size();
+    result.volumes.push_back(stats);
+  }
+
+  result.mesh.node_level.resize(level.size());
+  for (std::size_t v = 0; v < level.size(); ++v) result.mesh.node_level[v] = std::max(level[v], 0);
+  result.seconds_meshing = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
+    result.report = quality_report<Kernel>(result.mesh);
+    result.report.seconds = result.seconds_meshing;
+  }
+  return result;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
