@@ -68,6 +68,9 @@ const char* usage =
     "  --layer-fit FIT      knupp (the paper's eq. (18)-(24), default) or normal_constrained\n"
     "  --blend WEIGHT       weight of eq. (26): level_ratio (k/r, default) or arc_length\n"
     "  --projection METHOD  target cap: least_squares_uv (eq. (15), default) or closest_point\n"
+    "  --method METHOD      corrected (default: residual correction of the affine maps, smoothing of\n"
+    "                       a folded target cap and of inverted hexes) or paper (the published\n"
+    "                       method alone: eq. (14)-(15), (24)-(26), no correction, no smoothing)\n"
     "  --threads N          threads for the layers (0: all cores, default)\n"
     "  --quiet              print nothing but errors\n"
     "  --verbose            also print the time of each step and the per-layer quality\n"
@@ -100,6 +103,7 @@ struct Options {
   Layer_fit layer_fit = Layer_fit::knupp;
   Blend_weight blend = Blend_weight::level_ratio;
   Cap_projection projection = Cap_projection::least_squares_uv;
+  Sweep_method method = Sweep_method::corrected;
   unsigned threads = 0;
 };
 
@@ -211,6 +215,8 @@ int run(int argc, char** argv) {
       o.blend = parse_choice<Blend_weight>(a, value(), {{"level_ratio", Blend_weight::level_ratio}, {"arc_length", Blend_weight::arc_length}});
     else if (a == "--projection")
       o.projection = parse_choice<Cap_projection>(a, value(), {{"least_squares_uv", Cap_projection::least_squares_uv}, {"closest_point", Cap_projection::closest_point}});
+    else if (a == "--method")
+      o.method = parse_choice<Sweep_method>(a, value(), {{"corrected", Sweep_method::corrected}, {"paper", Sweep_method::paper}});
     else if (a == "--threads") {
       const std::string v = value();
       char* end = nullptr;
@@ -246,7 +252,7 @@ int run(int argc, char** argv) {
   } result;
   const auto step_parameters = [&](Edge_nodes edge_nodes) {
     return parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)
-        .cap_projection(o.projection).threads(o.threads)
+        .cap_projection(o.projection).threads(o.threads).method(o.method)
         .progress(std::function<void(const std::string&, double)>(progress));
   };
   const auto start = std::chrono::steady_clock::now();
@@ -303,6 +309,12 @@ int run(int argc, char** argv) {
     json["min_side_quad_scaled_jacobian"] = result.statistics.min_side_quad_scaled_jacobian;
     json["normal_constrained_fits"] = result.statistics.normal_constrained_fits;
     json["passes_quality_gate"] = passes;
+    json["method"] = o.method == Sweep_method::paper ? "paper" : "corrected";
+    json["folded_target_quads_before_smoothing"] = result.statistics.folded_target_quads_before;
+    json["folded_target_quads"] = result.statistics.folded_target_quads;
+    json["smoothed_target_cap"] = result.statistics.smoothed_target_cap;
+    json["smoothed_hexes"] = result.statistics.smoothed_hexes;
+    json["inverted_before_smoothing"] = result.statistics.inverted_before_smoothing;
     internal::write_file_atomically(o.report, [&](internal::Atomic_file& file) { file.write(json.dump(2) + "\n"); });
   }
   if (!o.quiet) {
@@ -312,6 +324,12 @@ int run(int argc, char** argv) {
               << "linking sides: " << s.folded_side_quads << " folded quads";
     if (std::isfinite(s.min_side_quad_scaled_jacobian)) std::cout << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
     std::cout << "\n";
+    if (s.folded_target_quads_before > 0 || s.smoothed_target_cap)
+      std::cout << "target cap: " << s.folded_target_quads_before << " folded quads from the affine map"
+                << (s.smoothed_target_cap ? ", " + std::to_string(s.folded_target_quads) + " after smoothing" : "") << "\n";
+    if (s.smoothed_hexes)
+      std::cout << "hex smoothing: " << s.inverted_before_smoothing << " inverted before, min scaled Jacobian "
+                << s.min_scaled_jacobian_before_smoothing << " before\n";
     if (result.paper_hexes > 0) std::cout << "paper: " << result.paper_hexes << " hexes\n";
     if (o.verbose) {
       std::cout << "steps (s): source cap " << result.seconds_cap << ", target cap " << s.seconds_target << ", linking sides "

@@ -83,7 +83,42 @@ TEST_P(Builtin_case, MeshesWithoutInvertedHexesNearThePapersCount) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, Builtin_case,
                          ::testing::Values("twisted_block", "nonplanar_caps", "omega", "twisted_squares",
-                                           "mill_head", "elliptic", "graded_box", "extrusion_1m"));
+                                           "mill_head", "elliptic", "graded_box", "concave_target", "extrusion_1m"));
+
+// The paper's examples 4 and 5 need smoothing (Figs. 7, 8). The published method alone folds
+// the concave target's cap and inverts hexes; the default corrects the affine maps' misfit at
+// the loops, smooths what is still poor, and leaves no hex below 0.2.
+TEST(Cases, NonAffineCapsFoldWithThePapersMethodAloneAndNotWithTheCorrections) {
+  for (const std::string name : {"concave_target", "graded_box"}) {
+    const auto c = builtin_case<K>(name);
+    const auto source = mesh_source_cap(c);
+    const auto paper = sweep<K>(c.volume, source, parameters::method(Sweep_method::paper));
+    const auto corrected = sweep<K>(c.volume, source);
+    EXPECT_EQ(corrected.report.inverted, 0u) << name;
+    EXPECT_GE(corrected.report.min_scaled_jacobian, 0.2) << name;
+    EXPECT_GT(corrected.report.min_scaled_jacobian, paper.report.min_scaled_jacobian) << name;
+    std::cout << name << ": paper " << paper.report.inverted << " inverted, min " << paper.report.min_scaled_jacobian
+              << ", " << paper.statistics.folded_target_quads_before << " folded target quads; corrected min "
+              << corrected.report.min_scaled_jacobian << "\n";
+    if (name == "concave_target") {
+      EXPECT_GT(paper.report.inverted, 100u);
+      EXPECT_GT(paper.statistics.folded_target_quads_before, 10u);
+    }
+  }
+}
+
+// The corrections vanish on affine data: the default and the paper's method agree exactly.
+TEST(Cases, CorrectionsLeaveAffineVolumesAlone) {
+  const auto c = builtin_case<K>("twisted_block");
+  const auto source = mesh_source_cap(c);
+  const auto paper = sweep<K>(c.volume, source, parameters::method(Sweep_method::paper));
+  const auto corrected = sweep<K>(c.volume, source);
+  EXPECT_FALSE(corrected.statistics.smoothed_target_cap);
+  EXPECT_FALSE(corrected.statistics.smoothed_hexes);
+  ASSERT_EQ(paper.mesh.points.size(), corrected.mesh.points.size());
+  for (std::size_t i = 0; i < paper.mesh.points.size(); ++i)
+    EXPECT_LT(CGAL::squared_distance(paper.mesh.points[i], corrected.mesh.points[i]), 1e-24);
+}
 
 TEST(Cases, ExtrusionIsExactlyOneMillionPerfectHexes) {
   const auto result = mesh_case("extrusion_1m");

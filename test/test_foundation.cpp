@@ -423,8 +423,8 @@ TEST(Off_reader, BadFilesGetErrorsThatNameTheProblem) {
   EXPECT_EQ(message(square + "4 0 1 2 3\n"), "no error");
   EXPECT_EQ(message(""), "the file is empty");
   EXPECT_EQ(message("ply\nformat ascii 1.0\n"), "not an OFF file: it starts with 'ply', expected OFF or STOFF");
-  EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 0 0\n"), "the file ends after 2 of 4 vertices");
-  EXPECT_EQ(message(square), "the file ends after 0 of 1 faces");
+  EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 0 0\n"), "the file ends after 2 of 4 vertices (truncated)");
+  EXPECT_EQ(message(square), "the file ends after 0 of 1 faces (truncated)");
   EXPECT_EQ(message(square + "3 0 1 2\n"), "face 0 has 3 vertices; only quadrilaterals are accepted");
   EXPECT_EQ(message(square + "4 0 1 2 7\n"), "face 0 refers to vertex 7, outside 0..3");
   EXPECT_EQ(message("OFF\n4 1 0\n0 0 0\n1 nan 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), "vertex 1's y is NaN or infinite");

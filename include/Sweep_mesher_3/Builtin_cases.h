@@ -192,17 +192,24 @@ inline Builtin_case_data builtin_case_data(const std::string& name) {
 // The profile sweep of a built-in case (its laws, profiles and path), for inspection.
 inline Profile_sweep_3 builtin_profile_sweep(const std::string& name) { return internal::builtin_case_data(name).sweep; }
 
-// Unknown name: Sweep_error(invalid_argument) listing the known names.
+// A case from its description and meshing choices (built in, or read from a case file).
 template <class Kernel>
-Sweep_case<Kernel> builtin_case(const std::string& name) {
-  internal::Builtin_case_data d = internal::builtin_case_data(name);
-  Sweep_case<Kernel> c{name, d.about, make_sweep_volume<Kernel>(d.sweep)};
+Sweep_case<Kernel> make_sweep_case(const std::string& name, const internal::Builtin_case_data& d,
+                                   Sweep_volume_3<Kernel> volume) {
+  Sweep_case<Kernel> c{name, d.about, std::move(volume)};
   c.structured_cap = d.structured_cap;
   c.cap_corners = d.cap_corners;
   c.element_size = d.element_size;
   c.edge_nodes = d.edge_nodes;
   c.paper_hexes = d.paper_hexes;
   return c;
+}
+
+// Unknown name: Sweep_error(invalid_argument) listing the known names.
+template <class Kernel>
+Sweep_case<Kernel> builtin_case(const std::string& name) {
+  const internal::Builtin_case_data d = internal::builtin_case_data(name);
+  return make_sweep_case<Kernel>(name, d, make_sweep_volume<Kernel>(d.sweep));
 }
 
 } // namespace Sweep_mesher_3

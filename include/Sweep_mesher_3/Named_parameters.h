@@ -19,7 +19,10 @@
   X(newton_tolerance)                    \
   X(newton_max_iterations)               \
   X(threads)                             \
-  X(progress)
+  X(progress)                            \
+  X(method)                              \
+  X(cap_smoothing_threshold)             \
+  X(hex_smoothing_threshold)
 
 namespace Sweep_mesher_3 {
 namespace internal_np {

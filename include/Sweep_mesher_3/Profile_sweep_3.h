@@ -59,6 +59,7 @@ public:
     check_laws();
     orient_and_check_profiles();
     discretize();
+    check_curvature();
   }
 
   const Profile_sweep_3& description() const { return d_; }
@@ -223,7 +224,14 @@ private:
         mean_length[c] = 0.5 * (scale(0) * a.length() + scale(1) * b.length());
         given[c] = na > 0 || nb > 0;
         if (given[c]) count[c] = std::max(na, nb);
-        else if (d_.element_size > 0) count[c] = std::max<std::size_t>(1, std::size_t(std::lround(mean_length[c] / d_.element_size)));
+        else if (d_.element_size > 0) {
+          // Bounded like a given count (the case file's limit), before any allocation.
+          const double n = mean_length[c] / d_.element_size;
+          if (!(n <= 1e7))
+            fail(name + ": its length " + std::to_string(mean_length[c]) + " over the element size " +
+                 std::to_string(d_.element_size) + " asks for more than 10^7 segments");
+          count[c] = std::max<std::size_t>(1, std::size_t(std::lround(n)));
+        }
         else fail(name + " has no node count and the sweep no element size");
       }
       std::size_t total = 0;
@@ -260,6 +268,35 @@ private:
           }
         }
       }
+    }
+  }
+
+  // X = c + o with o = p N' + q B' has dX/ds = T (1 - kappa . o) + (normal terms): the sweep
+  // folds where a profile point reaches the path's centre of curvature (kappa . o >= 1).
+  // Sampled per piece of the path (a joint may turn the tangent), kappa by central differences.
+  void check_curvature() const {
+    const std::size_t samples = 512;
+    const double h = 0.25 / samples, length = d_.path.length();
+    const std::vector<double> joints = d_.path.joints();
+    for (std::size_t i = 0; i < samples; ++i) {
+      const double t = (i + 0.5) / samples;
+      if (std::any_of(joints.begin(), joints.end(), [&](double j) { return std::abs(j - t) < 2 * h; })) continue;
+      const Vector_3 kappa = (d_.path.tangent(t + h) - d_.path.tangent(t - h)) / (2 * h * length);
+      const double k = std::sqrt(kappa.squared_length());
+      if (!(k * length > 1e-9)) continue;
+      const Frame f = frame(t);
+      double reach = 0;
+      for (std::size_t l = 0; l < source_.size(); ++l)
+        for (std::size_t c = 0; c < source_[l].size(); ++c)
+          for (int m = 0; m < 32; ++m) {
+            const Point_2 p = profile_point(l, c, m / 32.0, t);
+            reach = std::max(reach, (p.x() * f.N + p.y() * f.B) * kappa / k);
+          }
+      if (reach * k >= 1)
+        fail("at t = " + std::to_string(t) + " the profile reaches " + std::to_string(reach) +
+                 " towards the path's centre of curvature, whose radius there is " + std::to_string(1 / k) +
+                 ": the sweep would fold over itself; make the profile smaller or the path bend less",
+             Error_code::invalid_surface);
     }
   }
 

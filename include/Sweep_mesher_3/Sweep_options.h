@@ -21,6 +21,14 @@ enum class Edge_nodes { follow, equidistant, parameter };
 // arc length from level 0 to level k along the linking sides' edges over their whole length.
 enum class Blend_weight { level_ratio, arc_length };
 
+// What runs around the paper's steps. `paper`: exactly as published, eq. (14)-(15) for the
+// target cap, eq. (24)-(26) for the levels, nothing else. `corrected` (the default): the misfit
+// of those affine maps at the loop nodes carried into the interior (a harmonic extension,
+// exact for affine data, so affine volumes are untouched), the target cap smoothed and
+// untangled in (u,v) where it is folded or poor, the hexes untangled and smoothed, boundary
+// fixed, where any is inverted or poor.
+enum class Sweep_method { paper, corrected };
+
 } // namespace Sweep_mesher_3
 
 #endif

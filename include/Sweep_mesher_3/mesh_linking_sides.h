@@ -11,6 +11,7 @@
 #include <Sweep_mesher_3/internal/transfinite.h>
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -71,12 +72,15 @@ struct Sampled_curve {
   }
 };
 
-// The edge mesher of Section 3: for each node of the followed edge, the parameter of the point
-// of `curve` nearest to it, searched forward from the previous node's (so that joining
-// segments cannot cross), refined by golden-section search between the neighbouring samples.
+// The edge mesher of Section 3. Node k of `curve` is where it crosses the plane through node k
+// of the followed edge normal to that edge's tangent (for parallel edges the nearest point
+// across the surface, and unlike the nearest point never pushed off the end when the edges
+// converge or diverge); searched forward from node k-1, so that joining segments cannot cross.
+// Where the curve does not cross that plane, the nearest point ahead.
 template <class F>
 std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
-                                 const std::vector<std::array<double, 3>>& followed)
+                                 const std::vector<std::array<double, 3>>& followed,
+                                 const std::vector<std::array<double, 3>>& tangents)
 {
   const std::size_t r = followed.size() - 1;
   std::vector<double> result(r + 1, 0.0);
@@ -85,33 +89,33 @@ std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
   const std::size_t last = curve.t.size() - 1;
   for (std::size_t k = 1; k < r; ++k) {
     const auto& d = followed[k];
-    const auto distance2 = [&](std::size_t j) {
-      return Sampled_curve::sq(curve.x[j] - d[0]) + Sampled_curve::sq(curve.y[j] - d[1]) +
-             Sampled_curve::sq(curve.z[j] - d[2]);
-    };
-    std::size_t best = previous;
-    double best_d = distance2(previous);
-    for (std::size_t j = previous + 1; j < last; ++j) {
-      const double dj = distance2(j);
-      if (dj < best_d) { best_d = dj; best = j; }
-    }
-    double lo = curve.t[best > previous ? best - 1 : previous];
-    double hi = curve.t[std::min(best + 1, last)];
-    lo = std::max(lo, result[k - 1]);
-    const auto exact_distance2 = [&](double tt) {
+    const auto& n = tangents[k];
+    const auto offset = [&](double x, double y, double z) { return (x - d[0]) * n[0] + (y - d[1]) * n[1] + (z - d[2]) * n[2]; };
+    const auto sample_offset = [&](std::size_t j) { return offset(curve.x[j], curve.y[j], curve.z[j]); };
+    const auto offset_at = [&](double tt) {
       const auto p = point_at(tt);
-      return Sampled_curve::sq(CGAL::to_double(p.x()) - d[0]) + Sampled_curve::sq(CGAL::to_double(p.y()) - d[1]) +
-             Sampled_curve::sq(CGAL::to_double(p.z()) - d[2]);
+      return offset(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     };
-    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-    double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
-    double fa = exact_distance2(a), fb = exact_distance2(b);
-    for (int it = 0; it < 40 && hi - lo > 1e-13; ++it) {
-      if (fa < fb) { hi = b; b = a; fb = fa; a = hi - golden * (hi - lo); fa = exact_distance2(a); }
-      else { lo = a; a = b; fa = fb; b = lo + golden * (hi - lo); fb = exact_distance2(b); }
+    double lo = -1, hi = -1;
+    for (std::size_t j = previous; j < last; ++j)
+      if (sample_offset(j) <= 0 && sample_offset(j + 1) > 0) { lo = curve.t[j]; hi = curve.t[j + 1]; previous = j; break; }
+    if (lo >= 0) {
+      lo = std::max(lo, result[k - 1]);
+      for (int it = 0; it < 60 && hi - lo > 1e-14; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (offset_at(mid) <= 0 ? lo : hi) = mid;
+      }
+    } else {
+      const auto distance2 = [&](std::size_t j) {
+        return Sampled_curve::sq(curve.x[j] - d[0]) + Sampled_curve::sq(curve.y[j] - d[1]) + Sampled_curve::sq(curve.z[j] - d[2]);
+      };
+      std::size_t best = previous;
+      for (std::size_t j = previous + 1; j < last; ++j)
+        if (distance2(j) < distance2(best)) best = j;
+      lo = hi = curve.t[best];
+      previous = best;
     }
     result[k] = std::min(std::max(0.5 * (lo + hi), result[k - 1]), 1.0);
-    previous = best;
   }
   return result;
 }
@@ -191,24 +195,21 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
     };
     for (const Edge& e : edges) curves.emplace_back(edge_curve(e), samples);
 
-    std::vector<std::array<double, 3>> followed;
+    std::vector<std::array<double, 3>> followed, tangents;
     if (mode == Edge_nodes::follow) {
       // The followed edge: the volume's spine if it has one, else the first edge; its nodes
       // lie by the level distribution over its arc length.
       std::vector<double> driver_t(r + 1);
-      if (volume.spine) {
-        const internal::Sampled_curve spine(volume.spine, samples);
-        for (int k = 0; k <= r; ++k) driver_t[k] = spine.t_at_length(fractions[k] * spine.total());
-        for (int k = 0; k <= r; ++k) {
-          const Point_3 p = volume.spine(driver_t[k]);
-          followed.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-        }
-      } else {
-        for (int k = 0; k <= r; ++k) driver_t[k] = curves[0].t_at_length(fractions[k] * curves[0].total());
-        for (int k = 0; k <= r; ++k) {
-          const Point_3 p = edge_curve(edges[0])(driver_t[k]);
-          followed.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-        }
+      const std::function<Point_3(double)> driver =
+          volume.spine ? volume.spine : std::function<Point_3(double)>(edge_curve(edges[0]));
+      const internal::Sampled_curve driver_curve(driver, samples);
+      for (int k = 0; k <= r; ++k) driver_t[k] = driver_curve.t_at_length(fractions[k] * driver_curve.total());
+      const double h = 0.5 / double(samples);
+      for (int k = 0; k <= r; ++k) {
+        const Point_3 p = driver(driver_t[k]);
+        const Point_3 a = driver(std::max(0.0, driver_t[k] - h)), b = driver(std::min(1.0, driver_t[k] + h));
+        followed.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+        tangents.push_back({CGAL::to_double(b.x() - a.x()), CGAL::to_double(b.y() - a.y()), CGAL::to_double(b.z() - a.z())});
       }
     }
     for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -222,7 +223,7 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
       } else if (mode == Edge_nodes::equidistant) {
         for (int k = 0; k <= r; ++k) t[k] = curve.t_at_length(fractions[k] * curve.total());
       } else {
-        t = internal::follow_nodes(edge_curve(edges[e]), curve, followed);
+        t = internal::follow_nodes(edge_curve(edges[e]), curve, followed, tangents);
       }
       for (int k = 0; k <= r; ++k) {
         if (mode != Edge_nodes::parameter) edge_t[e][k] = FT(t[k]);

@@ -12,8 +12,11 @@
 #include <Sweep_mesher_3/mesh_linking_sides.h>
 #include <Sweep_mesher_3/project_cap_mesh.h>
 #include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/residual_correction.h>
+#include <Sweep_mesher_3/smoothing.h>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <limits>
 
@@ -24,8 +27,15 @@ struct Sweep_statistics {
   double min_side_quad_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
   std::size_t normal_constrained_fits = 0;  // level maps that fell back from Knupp's fit
   bool reversed_source_faces = false;       // the source faces ran against the sweep
+  // Sweep_method::corrected: what the corrections did.
+  double cap_residual = 0, level_residual = 0;  // largest misfit of the affine maps at the loops
+  bool smoothed_target_cap = false, smoothed_hexes = false;
+  std::size_t folded_target_quads_before = 0, folded_target_quads = 0;  // in (u,v), before/after smoothing
+  std::size_t inverted_before_smoothing = 0;
+  double min_scaled_jacobian_before_smoothing = std::numeric_limits<double>::quiet_NaN();
   double seconds_target = 0, seconds_sides = 0, seconds_layers = 0, seconds_hexes = 0, seconds_quality = 0;
-  double seconds_meshing() const { return seconds_target + seconds_sides + seconds_layers + seconds_hexes; }
+  double seconds_hex_smoothing = 0;  // the cap's corrections count in seconds_target, the levels' in seconds_layers
+  double seconds_meshing() const { return seconds_target + seconds_sides + seconds_layers + seconds_hexes + seconds_hex_smoothing; }
 };
 
 template <class Kernel>
@@ -41,7 +51,10 @@ struct Sweep_result {
 // through `volume`. Named parameters: cap_projection (Cap_projection::least_squares_uv),
 // edge_nodes (Edge_nodes::follow), layer_fit (Layer_fit::knupp), blend_weight
 // (Blend_weight::level_ratio), threads (0: all cores), compute_quality (true), progress (a
-// std::function<void(const std::string& step, double fraction)> told of each step).
+// std::function<void(const std::string& step, double fraction)> told of each step), method
+// (Sweep_method::corrected), cap_smoothing_threshold (0.3: the target cap is smoothed when a
+// quad folds in (u,v) or its scaled Jacobian is below this), hex_smoothing_threshold (0.2: the
+// hexes are smoothed when one is inverted or below this).
 template <class Kernel, class NamedParameters = No_parameters>
 Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,
                            const NamedParameters& np = {})
@@ -81,6 +94,43 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       source_loop_points.push_back(source_mesh.point(v));
       target_loop_points.push_back(result.target_mesh.point(v));
     }
+  const Sweep_method method = internal::get_parameter<internal_np::method_t>(np, Sweep_method::corrected);
+  const bool corrected = method == Sweep_method::corrected;
+  std::optional<Residual_correction<Kernel>> correction;
+  if (corrected) {
+    correction.emplace(source_mesh, matched);
+    stats.cap_residual = correct_cap_uv<Kernel>(*correction, source_mesh, volume.source.loops, volume.target.loops,
+                                                volume.target.surface, result.target_mesh);
+  }
+  // The target cap's folded quads in (u,v) and its worst quad, by either method.
+  double worst_target_quad = 1;
+  {
+    const auto target_uv = uv_map<Kernel>(result.target_mesh);
+    for (auto f : result.target_mesh.faces()) {
+      std::array<Point_3, 4> q;
+      std::array<typename Kernel::Point_2, 4> p;
+      int i = 0;
+      for (Vertex v : CGAL::vertices_around_face(result.target_mesh.halfedge(f), result.target_mesh)) {
+        q[i] = result.target_mesh.point(v);
+        p[i++] = target_uv[v];
+      }
+      bool folded = false;
+      for (int a = 0; a < 4; ++a) folded = folded || CGAL::orientation(p[(a + 3) % 4], p[a], p[(a + 1) % 4]) != CGAL::LEFT_TURN;
+      stats.folded_target_quads_before += folded ? 1 : 0;
+      worst_target_quad = std::min(worst_target_quad, quad_quality(q).scaled_jacobian);
+    }
+    stats.folded_target_quads = stats.folded_target_quads_before;
+  }
+  if (corrected && (stats.folded_target_quads_before > 0 ||
+                    worst_target_quad < internal::get_parameter<internal_np::cap_smoothing_threshold_t>(np, 0.3))) {
+    // Smooth the folded or poor target cap in (u,v), its boundary fixed.
+    const auto smoothing = smooth_cap_mesh<Kernel>(result.target_mesh, volume.target.surface,
+                                                   border_vertices<Kernel>(result.target_mesh));
+    stats.smoothed_target_cap = true;
+    stats.folded_target_quads = smoothing.folded_after;
+  }
+  if (corrected)  // the corrections moved interior target nodes
+    for (Vertex v : source_mesh.vertices()) target_nodes[index[std::size_t(v)]] = result.target_mesh.point(v);
   stats.seconds_target = seconds_since(start);
 
   // Step 3.
@@ -102,6 +152,10 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio),
       internal::get_parameter<internal_np::threads_t>(np, 0u), mesh.points, progress);
   stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
+  if (corrected)
+    stats.level_residual = correct_levels<Kernel>(
+        *correction, result.level_loops, internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp),
+        internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio), mesh.points);
   stats.seconds_layers = seconds_since(start);
 
   // Step 5: hexes between consecutive levels, the source face's orientation decided once for
@@ -147,10 +201,38 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   }
   stats.seconds_hexes = seconds_since(start);
 
-  if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
+  const bool compute_quality = internal::get_parameter<internal_np::compute_quality_t>(np, true);
+  if (compute_quality) {
     tell("quality");
-    start = Clock::now();
+    const auto quality_start = Clock::now();
     result.report = quality_report<Kernel>(mesh);
+    stats.seconds_quality = seconds_since(quality_start);
+  }
+  if (corrected) {
+    // Untangle and smooth the hexes, boundary fixed, when one is inverted or poor.
+    const auto corrections_start = Clock::now();
+    const double hex_threshold = internal::get_parameter<internal_np::hex_smoothing_threshold_t>(np, 0.2);
+    bool needed = compute_quality && (result.report.inverted > 0 || result.report.min_scaled_jacobian < hex_threshold);
+    if (!compute_quality)
+      for (const auto& h : mesh.hexes) {
+        std::array<Point_3, 8> p;
+        for (int i = 0; i < 8; ++i) p[i] = mesh.points[h[i]];
+        // Below a positive bound: inverted hexes are among them.
+        if (hex_scaled_jacobian(p) < hex_threshold) { needed = true; break; }
+      }
+    if (needed) {
+      tell("hex smoothing");
+      const auto smoothing = smooth_hex_mesh<Kernel>(mesh, boundary_nodes(mesh));
+      stats.smoothed_hexes = true;
+      stats.inverted_before_smoothing = smoothing.inverted_before;
+      stats.min_scaled_jacobian_before_smoothing = smoothing.min_scaled_jacobian_before;
+      if (compute_quality) result.report = quality_report<Kernel>(mesh);
+    }
+    stats.seconds_hex_smoothing = seconds_since(corrections_start);
+  }
+
+  if (compute_quality) {
+    start = Clock::now();
     result.report.seconds = stats.seconds_meshing();
     double side_min = std::numeric_limits<double>::infinity();
     for (const auto& quad : result.level_loops.side_quads) {
@@ -159,7 +241,7 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       side_min = std::min(side_min, quad_quality(corners).scaled_jacobian);
     }
     if (!result.level_loops.side_quads.empty()) stats.min_side_quad_scaled_jacobian = side_min;
-    stats.seconds_quality = seconds_since(start);
+    stats.seconds_quality += seconds_since(start);
   }
   return result;
 }

@@ -7,7 +7,10 @@
 
 #include <Sweep_mesher_3/Quad_mesh.h>
 #include <Sweep_mesher_3/internal/atomic_file.h>
+#include <Sweep_mesher_3/internal/off_soup.h>
+#include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -61,73 +64,27 @@ Quad_mesh<Kernel> read_quad_mesh_off(const std::string& path, bool* has_uv = nul
   };
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': " + std::strerror(errno));
-  // Tokens with comments (# to the end of the line) removed.
-  std::vector<std::string> tokens;
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    std::string w;
-    while (words >> w) tokens.push_back(w);
-  }
-  if (in.bad()) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': read error");
-  if (tokens.empty()) fail("the file is empty");
-  std::size_t at = 0;
-  std::string header = tokens[at++];
-  const bool st = header == "STOFF";
-  if (header != "OFF" && !st)
-    fail("not an OFF file: it starts with '" + header.substr(0, 40) + "', expected OFF or STOFF");
-  const auto integer = [&](const std::string& what) -> long {
-    if (at >= tokens.size()) fail("the file ends before " + what);
-    const std::string& t = tokens[at++];
-    long value = 0;
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) fail("expected an integer for " + what + ", found '" + t + "'");
-    return value;
-  };
-  const auto real = [&](const std::string& what) -> double {
-    if (at >= tokens.size()) fail("the file ends before " + what);
-    const std::string& t = tokens[at++];
-    char* end = nullptr;
-    const double value = std::strtod(t.c_str(), &end);
-    if (end != t.c_str() + t.size()) fail("expected a number for " + what + ", found '" + t + "'");
-    if (!std::isfinite(value)) fail(what + " is NaN or infinite");
-    return value;
-  };
-  const long nv = integer("the vertex count"), nf = integer("the face count");
-  integer("the edge count");
-  if (nv < 0 || nf < 0) fail("negative vertex or face count");
-  if (nv == 0 || nf == 0) fail("the mesh has no " + std::string(nv == 0 ? "vertices" : "faces"));
+  const internal::Off_soup soup = internal::read_off_soup(path, in);
 
   Quad_mesh<Kernel> mesh;
-  auto uv = st ? uv_map<Kernel>(mesh) : typename Quad_mesh<Kernel>::template Property_map<typename Quad_mesh<Kernel>::Vertex_index, typename Kernel::Point_2>();
+  auto uv = soup.has_uv ? uv_map<Kernel>(mesh)
+                        : typename Quad_mesh<Kernel>::template Property_map<typename Quad_mesh<Kernel>::Vertex_index,
+                                                                             typename Kernel::Point_2>();
   std::vector<typename Quad_mesh<Kernel>::Vertex_index> vertices;
-  vertices.reserve(std::size_t(nv));
-  for (long i = 0; i < nv; ++i) {
-    const std::string name = "vertex " + std::to_string(i);
-    if (at >= tokens.size()) fail("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
-    const double x = real(name + "'s x"), y = real(name + "'s y"), z = real(name + "'s z");
-    const auto v = mesh.add_vertex(typename Kernel::Point_3(FT(x), FT(y), FT(z)));
-    if (st) {
-      const double u = real(name + "'s u"), w = real(name + "'s v");
-      uv[v] = typename Kernel::Point_2(FT(u), FT(w));
-    }
+  vertices.reserve(soup.points.size());
+  for (std::size_t i = 0; i < soup.points.size(); ++i) {
+    const auto& p = soup.points[i];
+    const auto v = mesh.add_vertex(typename Kernel::Point_3(FT(p[0]), FT(p[1]), FT(p[2])));
+    if (soup.has_uv) uv[v] = typename Kernel::Point_2(FT(soup.uv[i][0]), FT(soup.uv[i][1]));
     vertices.push_back(v);
   }
-  for (long f = 0; f < nf; ++f) {
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     const std::string name = "face " + std::to_string(f);
-    if (at >= tokens.size()) fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    const long degree = integer(name + "'s vertex count");
-    if (degree != 4)
-      fail(name + " has " + std::to_string(degree) + " vertices; only quadrilaterals are accepted");
+    const auto& face = soup.faces[f];
+    if (face.size() != 4)
+      fail(name + " has " + std::to_string(face.size()) + " vertices; only quadrilaterals are accepted");
     std::array<typename Quad_mesh<Kernel>::Vertex_index, 4> corners;
-    for (int c = 0; c < 4; ++c) {
-      const long index = integer(name + "'s vertex " + std::to_string(c));
-      if (index < 0 || index >= nv)
-        fail(name + " refers to vertex " + std::to_string(index) + ", outside 0.." + std::to_string(nv - 1));
-      corners[c] = vertices[std::size_t(index)];
-    }
+    for (int c = 0; c < 4; ++c) corners[c] = vertices[face[c]];
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b)
         if (corners[a] == corners[b]) fail(name + " repeats a vertex");
@@ -143,7 +100,7 @@ Quad_mesh<Kernel> read_quad_mesh_off(const std::string& path, bool* has_uv = nul
     for (auto h : CGAL::halfedges_around_target(v, mesh)) border += mesh.is_border(h) ? 1 : 0;
     if (border > 1) fail("vertex " + std::to_string(std::size_t(v)) + " is non-manifold: the faces around it do not form one fan");
   }
-  if (has_uv) *has_uv = st;
+  if (has_uv) *has_uv = soup.has_uv;
   return mesh;
 }
 

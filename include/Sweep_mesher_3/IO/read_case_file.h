@@ -759,13 +759,7 @@ Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string
     if (descents != 1) parser.fail(at, "the corners must follow the outer loop counter-clockwise");
   }
   try {
-    Sweep_case<Kernel> c{f.name, d.about, make_sweep_volume<Kernel>(map)};
-    c.structured_cap = d.structured_cap;
-    c.cap_corners = d.cap_corners;
-    c.element_size = d.element_size;
-    c.edge_nodes = d.edge_nodes;
-    c.paper_hexes = d.paper_hexes;
-    return c;
+    return make_sweep_case<Kernel>(f.name, d, make_sweep_volume<Kernel>(map));
   } catch (const Sweep_error& e) {
     parser.fail_whole(e.what());
   }
@@ -785,7 +779,7 @@ Sweep_case<Kernel> read_case_file(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     // Drop nlohmann's "[json.exception.parse_error.101] " tag, keep "parse error at line..".
     std::string m = e.what();
     const std::size_t tag = m.find("] ");

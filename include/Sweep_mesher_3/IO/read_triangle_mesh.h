@@ -5,6 +5,7 @@
 #ifndef SWEEP_MESHER_3_IO_READ_TRIANGLE_MESH_H
 #define SWEEP_MESHER_3_IO_READ_TRIANGLE_MESH_H
 
+#include <Sweep_mesher_3/internal/off_soup.h>
 #include <Sweep_mesher_3/surfaces/Triangle_mesh_surface_3.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Simple_cartesian.h>
@@ -24,64 +25,11 @@ namespace internal {
 
 using Soup_point = CGAL::Simple_cartesian<double>::Point_3;
 
-// OFF: "OFF", vertex, face and edge counts, x y z per vertex, then "n i_1 .. i_n" per face;
-// '#' starts a comment.
 inline void read_off_soup(const std::string& path, std::istream& in, std::vector<Soup_point>& points,
                           std::vector<std::vector<std::size_t>>& faces) {
-  const auto fail = [&](const std::string& what) { throw Sweep_error(Error_code::parse_error, "'" + path + "': " + what); };
-  std::vector<std::string> tokens;
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    std::string w;
-    while (words >> w) tokens.push_back(w);
-  }
-  if (in.bad()) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': read error");
-  if (tokens.empty()) fail("the file is empty");
-  std::size_t at = 0;
-  const std::string header = tokens[at++];
-  if (header != "OFF") fail("not an OFF file: it starts with '" + header.substr(0, 40) + "', expected OFF");
-  const auto integer = [&](const std::string& what) -> long {
-    if (at >= tokens.size()) fail("the file ends before " + what + " (truncated?)");
-    const std::string& t = tokens[at++];
-    long value = 0;
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) fail("expected an integer for " + what + ", found '" + t + "'");
-    return value;
-  };
-  const auto real = [&](const std::string& what) -> double {
-    if (at >= tokens.size()) fail("the file ends before " + what + " (truncated?)");
-    const std::string& t = tokens[at++];
-    char* end = nullptr;
-    const double value = std::strtod(t.c_str(), &end);
-    if (end != t.c_str() + t.size()) fail("expected a number for " + what + ", found '" + t + "'");
-    if (!std::isfinite(value)) fail(what + " is NaN or infinite");
-    return value;
-  };
-  const long nv = integer("the vertex count"), nf = integer("the face count");
-  integer("the edge count");
-  if (nv < 0 || nf < 0) fail("negative vertex or face count");
-  for (long i = 0; i < nv; ++i) {
-    const std::string name = "vertex " + std::to_string(i);
-    if (at >= tokens.size()) fail("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices (truncated)");
-    const double x = real(name + "'s x"), y = real(name + "'s y"), z = real(name + "'s z");
-    points.emplace_back(x, y, z);
-  }
-  for (long f = 0; f < nf; ++f) {
-    const std::string name = "face " + std::to_string(f);
-    if (at >= tokens.size()) fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces (truncated)");
-    const long degree = integer(name + "'s vertex count");
-    if (degree < 1) fail(name + " has " + std::to_string(degree) + " vertices");
-    faces.emplace_back();
-    for (long c = 0; c < degree; ++c) {
-      const long index = integer(name + "'s vertex " + std::to_string(c));
-      if (index < 0 || index >= nv)
-        fail(name + " refers to vertex " + std::to_string(index) + ", outside 0.." + std::to_string(nv - 1));
-      faces.back().push_back(std::size_t(index));
-    }
-  }
+  Off_soup soup = read_off_soup(path, in);
+  for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+  faces = std::move(soup.faces);
 }
 
 inline std::string lower_extension(const std::string& path) {

@@ -43,6 +43,8 @@ match_boundary_loops(const Quad_mesh<Kernel>& mesh,
   std::vector<std::vector<Vertex>> result;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const auto& loop = loops[l];
+    if (loop.empty())
+      throw Sweep_error(Error_code::loop_mismatch, "cap loop " + std::to_string(l) + " has no nodes");
     bool found = false;
     for (std::size_t ml = 0; ml < mesh_loops.size() && !found; ++ml) {
       if (used[ml]) continue;

@@ -1,0 +1,500 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Untangling and smoothing of the target cap mesh in (u,v) under the surface's first
+// fundamental form, and of a hex mesh in 3D: the regularized energy of Garanzha et al. 2021
+// with eps decreasing until no element folds, then the barrier energy, one node at a time.
+#ifndef SWEEP_MESHER_3_SMOOTHING_H
+#define SWEEP_MESHER_3_SMOOTHING_H
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/Quad_mesh.h>
+#include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/internal/smoothing_energy.h>
+#include <Sweep_mesher_3/quality.h>
+#include <CGAL/number_utils.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+struct Smoothing_options {
+  bool untangle = true;          // first remove folds with the regularized energy
+  int max_untangle_sweeps = 300;
+  int iterations = 30;           // Gauss-Seidel sweeps of the barrier energy (0: untangle only)
+  // Weight of the volume term against the shape term: larger keeps element sizes closer to
+  // the references (the initial mesh's own element sizes), which is what keeps a grading.
+  double size_weight = 0.1;
+  // A smoothing step may lower the worst quality (scaled Jacobian) around a node only down to
+  // min(its old value, max(quality_guard, the mesh's worst at the start)): the worst element
+  // never gets worse, and good elements may give up some quality down to quality_guard.
+  double quality_guard = 0.5;
+  double tolerance = 1e-3;      // a node rests once it moves less than this times its edges
+  // Smoothing moves the nodes within region_rings element rings of the elements whose scaled
+  // Jacobian is below region_quality (above 1: every free node); untangling, those within
+  // region_rings rings of the inverted elements.
+  double region_quality = 0.5;
+  int region_rings = 2;
+  bool use_surface_metric = true;  // caps: measure in the first fundamental form, not in (u,v)
+};
+
+// The cap's defaults: smoothing reaches every free node, to convergence (a cap has few).
+struct Cap_smoothing_options : Smoothing_options {
+  Cap_smoothing_options() {
+    region_quality = 2;
+    iterations = 100;
+  }
+};
+
+struct Cap_smoothing_result {
+  std::size_t folded_before = 0, folded_after = 0;  // quads with a (u,v) corner area <= 0
+  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();  // quads, 3D
+  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  int untangle_sweeps = 0, smoothing_sweeps = 0;
+  std::size_t moved_nodes = 0;
+};
+
+struct Hex_smoothing_result {
+  std::size_t inverted_before = 0, inverted_after = 0;  // as quality_report counts them
+  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();
+  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  int untangle_sweeps = 0, smoothing_sweeps = 0;
+  std::size_t moved_nodes = 0;
+};
+
+namespace internal {
+
+// Sweeps of relax_node over the nodes with movable[v]: a node is visited while it or a node
+// it shares an element with moved by more than tolerance times its length scale in the
+// previous sweep. `before_sweep(sweep)` may update the problem (metric, eps, movable) and
+// returns false to stop.
+template <int d, class Before_sweep>
+int relax_sweeps(Smoothing_problem<d>& problem, const std::vector<double>& scale, const std::vector<char>& movable,
+                 const Energy_parameters& parameters, double guard, int max_sweeps,
+                 double tolerance, Before_sweep before_sweep, bool every_node_each_sweep)
+{
+  const std::size_t n = problem.x.size();
+  std::vector<char> active(movable), next(n);
+  Relax_workspace<d> work;
+  int sweep = 0;
+  for (; sweep < max_sweeps; ++sweep) {
+    if (!before_sweep(sweep)) break;
+    if (every_node_each_sweep) active = movable;
+    std::fill(next.begin(), next.end(), 0);
+    bool any = false;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if (!active[v] || !movable[v]) continue;
+      const double step = relax_node<d>(problem, v, parameters, guard, work);
+      if (!(step > tolerance * scale[v])) continue;
+      any = true;
+      for (std::size_t s = problem.node_begin[v]; s < problem.node_begin[v + 1]; ++s) {
+        const auto e = problem.entry_element[problem.node_entry[s]];
+        for (std::size_t k = problem.element_begin[e]; k < problem.element_begin[e + 1]; ++k)
+          next[problem.entry_node[k]] = 1;
+      }
+    }
+    active.swap(next);
+    if (!any) { ++sweep; break; }
+  }
+  return sweep;
+}
+
+// Adds to `region` the free nodes within `rings` element rings of the elements whose Jacobian
+// `seed` selects (ring 0: the elements' own nodes).
+template <int d, class Seed>
+void grow_region(const Smoothing_problem<d>& problem, Seed seed, int rings, std::vector<char>& region) {
+  const std::size_t n = problem.x.size();
+  std::vector<char> reached(n, 0);
+  std::vector<std::uint32_t> frontier, next;
+  for (std::size_t e = 0; e < problem.elements(); ++e) {
+    if (!seed(problem.jacobian(e))) continue;
+    for (std::size_t k = problem.element_begin[e]; k < problem.element_begin[e + 1]; ++k)
+      if (!reached[problem.entry_node[k]]) {
+        reached[problem.entry_node[k]] = 1;
+        frontier.push_back(problem.entry_node[k]);
+      }
+  }
+  for (int ring = 0; ring < rings && !frontier.empty(); ++ring) {
+    next.clear();
+    for (auto v : frontier)
+      for (std::size_t s = problem.node_begin[v]; s < problem.node_begin[v + 1]; ++s) {
+        const auto e = problem.entry_element[problem.node_entry[s]];
+        for (std::size_t k = problem.element_begin[e]; k < problem.element_begin[e + 1]; ++k)
+          if (!reached[problem.entry_node[k]]) {
+            reached[problem.entry_node[k]] = 1;
+            next.push_back(problem.entry_node[k]);
+          }
+      }
+    frontier.swap(next);
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    if (reached[v] && problem.is_free[v]) region[v] = 1;
+}
+
+// Untangling with eps decreasing by Garanzha et al.'s rule, until the smallest determinant is
+// positive, over the nodes near inverted elements (the region grows with them). `update()`
+// refreshes what depends on the positions. Returns the sweeps run.
+template <int d, class Update>
+int untangle(Smoothing_problem<d>& problem, const std::vector<double>& scale,
+             const Smoothing_options& options, Update update)
+{
+  Energy_parameters p;
+  p.size_weight = options.size_weight;
+  update();
+  double min_det = problem.min_determinant();
+  if (min_det > barrier_floor) return 0;
+  const auto inverted = [](const Smoothing_matrix<d>& M) { return !(determinant<d>(M) > barrier_floor); };
+  std::vector<char> region(problem.x.size(), 0);
+  grow_region<d>(problem, inverted, options.region_rings, region);
+  // A start where every element is well inside the regularized zone.
+  p.eps = std::max(1e-3, 2 * std::sqrt(0.1 * (0.1 - std::min(min_det, 0.0))));
+  double E_prev = problem.energy(p);
+  const auto before = [&](int sweep) {
+    if (sweep == 0) return true;
+    update();
+    min_det = problem.min_determinant();
+    if (min_det > barrier_floor) return false;
+    grow_region<d>(problem, inverted, options.region_rings, region);
+    const double E = problem.energy(p);
+    p.eps = next_eps(p.eps, E_prev, E, min_det);
+    E_prev = problem.energy(p);
+    return true;
+  };
+  const int sweeps = relax_sweeps<d>(problem, scale, region, p, -1, options.max_untangle_sweeps, 0.0, before, true);
+  update();
+  return sweeps;
+}
+
+// The barrier energy over the nodes near elements of quality below options.region_quality;
+// no element ends below min(its quality, max(quality_guard, the worst quality at the start)).
+template <int d, class Update>
+int smooth_barrier(Smoothing_problem<d>& problem, const std::vector<double>& scale,
+                   const Smoothing_options& options, Update update)
+{
+  Energy_parameters p;
+  p.size_weight = options.size_weight;
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < problem.elements(); ++e) worst = std::min(worst, element_quality<d>(problem.jacobian(e)));
+  std::vector<char> region(problem.x.size(), 0);
+  const double threshold = options.region_quality;
+  grow_region<d>(problem, [threshold](const Smoothing_matrix<d>& M) { return element_quality<d>(M) < threshold; },
+                 options.region_rings, region);
+  const auto before = [&](int sweep) {
+    if (sweep > 0) update();
+    return true;
+  };
+  const int sweeps = relax_sweeps<d>(problem, scale, region, p, std::max(options.quality_guard, worst),
+                                     options.iterations, options.tolerance, before, false);
+  update();
+  return sweeps;
+}
+
+inline void check_smoothing_options(const Smoothing_options& o) {
+  if (o.max_untangle_sweeps < 0 || o.iterations < 0 || o.region_rings < 0)
+    throw Sweep_error(Error_code::invalid_argument, "smoothing: negative number of sweeps");
+  if (!(o.size_weight >= 0) || !std::isfinite(o.size_weight))
+    throw Sweep_error(Error_code::invalid_argument, "smoothing: size_weight must be finite and >= 0");
+  if (!(o.tolerance >= 0) || !(o.quality_guard <= 1))
+    throw Sweep_error(Error_code::invalid_argument, "smoothing: tolerance must be >= 0 and quality_guard <= 1");
+}
+
+// Which of the three axes of the hex (0: P0P1, 1: P0P3, 2: P0P4) the edge i-j runs along.
+inline int hex_edge_axis(int i, int j) {
+  if (i % 4 == j % 4) return 2;
+  const int a = std::min(i % 4, j % 4), b = std::max(i % 4, j % 4);
+  return (a == 0 && b == 1) || (a == 2 && b == 3) ? 0 : 1;
+}
+
+} // namespace internal
+
+// The nodes on the boundary of a hex mesh: those of faces that belong to one hex only.
+template <class Point_3>
+std::vector<bool> boundary_nodes(const Hex_mesh<Point_3>& mesh) {
+  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                      {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::vector<std::array<std::uint32_t, 4>> keys;
+  keys.reserve(6 * mesh.hexes.size());
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+    internal::check_hex_nodes(mesh, h);
+    for (const auto& f : faces) {
+      std::array<std::uint32_t, 4> key;
+      for (int i = 0; i < 4; ++i) key[i] = mesh.hexes[h][f[i]];
+      std::sort(key.begin(), key.end());
+      keys.push_back(key);
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<bool> on_boundary(mesh.points.size(), false);
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i + 1;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (j == i + 1)
+      for (auto v : keys[i]) on_boundary[v] = true;
+    i = j;
+  }
+  return on_boundary;
+}
+
+// Per vertex index: true on the mesh's border.
+template <class Kernel>
+std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
+  std::vector<bool> border(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), false);
+  for (auto v : mesh.vertices()) border[std::size_t(v)] = mesh.is_border(v);
+  return border;
+}
+
+// Untangles, then smooths, the quad mesh `mesh` of `surface` by moving its free vertices in
+// (u,v) ("v:uv"), each then lifted by `surface`: nodes never leave the surface. `fixed[i]` is
+// true for the vertex of index i that must stay (the boundary, typically). Distortion is
+// measured against each quad's initial size along its two directions, in the surface's first
+// fundamental form at the quad's centre. Only moved vertices are rewritten (as FT(double)).
+template <class Kernel, class Surface>
+Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& surface,
+                                     const std::vector<bool>& fixed,
+                                     const Smoothing_options& options = Cap_smoothing_options())
+{
+  using FT = typename Kernel::FT;
+  using Point_2 = typename Kernel::Point_2;
+  using Point_3 = typename Kernel::Point_3;
+  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
+  using Vec = internal::Smoothing_vector<2>;
+  internal::check_smoothing_options(options);
+  check_all_quads<Kernel>(mesh, "the cap mesh to smooth");
+  auto uv = uv_map<Kernel>(static_cast<const Quad_mesh<Kernel>&>(mesh));
+  std::size_t max_index = 0;
+  for (Vertex v : mesh.vertices()) max_index = std::max(max_index, std::size_t(v));
+  if (fixed.size() <= max_index)
+    throw Sweep_error(Error_code::invalid_argument,
+                      "smooth_cap_mesh: `fixed` has " + std::to_string(fixed.size()) +
+                          " entries, vertex index " + std::to_string(max_index) + " needs more");
+
+  // Compact numbering, quads in (u,v) orientation order.
+  std::vector<Vertex> vertex_of;
+  std::vector<std::uint32_t> index(max_index + 1, 0);
+  internal::Smoothing_problem<2> problem;
+  for (Vertex v : mesh.vertices()) {
+    index[std::size_t(v)] = std::uint32_t(vertex_of.size());
+    vertex_of.push_back(v);
+    const Vec p{CGAL::to_double(uv[v].x()), CGAL::to_double(uv[v].y())};
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+      throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: vertex " + std::to_string(std::size_t(v)) +
+                                                      " has a non-finite (u,v)");
+    problem.x.push_back(p);
+    problem.is_free.push_back(!fixed[std::size_t(v)]);
+  }
+  const std::vector<Vec> initial = problem.x;
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  double total_area = 0;
+  for (auto f : mesh.faces()) {
+    std::array<std::uint32_t, 4> q;
+    int i = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) q[i++] = index[std::size_t(v)];
+    for (int k = 0; k < 4; ++k) {
+      const Vec& a = problem.x[q[k]];
+      const Vec& b = problem.x[q[(k + 1) % 4]];
+      total_area += a[0] * b[1] - a[1] * b[0];
+    }
+    quads.push_back(q);
+  }
+  if (!(std::abs(total_area) > 0))
+    throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: the mesh encloses no area in (u,v)");
+  if (total_area < 0)
+    for (auto& q : quads) std::swap(q[1], q[3]);
+
+  const auto corner_area = [&](const std::array<std::uint32_t, 4>& q, int k) {
+    const Vec& c = problem.x[q[k]];
+    const Vec& a = problem.x[q[(k + 1) % 4]];
+    const Vec& b = problem.x[q[(k + 3) % 4]];
+    return (a[0] - c[0]) * (b[1] - c[1]) - (a[1] - c[1]) * (b[0] - c[0]);
+  };
+  const auto folded_quads = [&] {
+    std::size_t folded = 0;
+    for (const auto& q : quads)
+      for (int k = 0; k < 4; ++k)
+        if (!(corner_area(q, k) > 0)) { ++folded; break; }
+    return folded;
+  };
+  const auto min_quad_sj = [&] {
+    double m = std::numeric_limits<double>::infinity();
+    for (auto f : mesh.faces()) {
+      std::array<Point_3, 4> p;
+      int i = 0;
+      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[i++] = mesh.point(v);
+      m = std::min(m, quad_quality(p).scaled_jacobian);
+    }
+    return m;
+  };
+  Cap_smoothing_result result;
+  result.folded_before = folded_quads();
+  result.min_scaled_jacobian_before = min_quad_sj();
+
+  // The metric factor at the quad centres: P with P^T P the first fundamental form.
+  const auto& domain = surface.domain();
+  const double u_min = CGAL::to_double(domain.u_min), u_max = CGAL::to_double(domain.u_max);
+  const double v_min = CGAL::to_double(domain.v_min), v_max = CGAL::to_double(domain.v_max);
+  std::vector<internal::Smoothing_matrix<2>> quad_P(quads.size(), {{{1, 0}, {0, 1}}});
+  const auto update_metric = [&] {
+    if (!options.use_surface_metric) return;
+    for (std::size_t f = 0; f < quads.size(); ++f) {
+      double cu = 0, cv = 0;
+      for (auto v : quads[f]) { cu += problem.x[v][0] / 4; cv += problem.x[v][1] / 4; }
+      cu = std::clamp(cu, u_min, u_max);
+      cv = std::clamp(cv, v_min, v_max);
+      const auto su = surface.du(FT(cu), FT(cv));
+      const auto sv = surface.dv(FT(cu), FT(cv));
+      const double a[3] = {CGAL::to_double(su.x()), CGAL::to_double(su.y()), CGAL::to_double(su.z())};
+      const double b[3] = {CGAL::to_double(sv.x()), CGAL::to_double(sv.y()), CGAL::to_double(sv.z())};
+      const double E = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+      const double F = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      const double G = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+      const double rest = G - F * F / E;
+      // A singular point (a pole) keeps the factor of the last regular evaluation.
+      if (!(E > 0) || !(rest > 1e-12 * G) || !std::isfinite(rest)) continue;
+      const double e = std::sqrt(E);
+      quad_P[f] = {{{e, F / e}, {0, std::sqrt(rest)}}};
+    }
+    for (std::size_t f = 0; f < quads.size(); ++f)
+      for (int k = 0; k < 4; ++k) problem.P[4 * f + k] = quad_P[f];
+  };
+
+  // References: the quad's two mid-edge directions, at their initial lengths in the metric.
+  if (options.use_surface_metric) problem.P.resize(4 * quads.size());
+  update_metric();
+  std::vector<double> scale(problem.x.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t f = 0; f < quads.size(); ++f) {
+    const auto& q = quads[f];
+    const auto& P = quad_P[f];
+    const auto length = [&](const Vec& w) {
+      const double y0 = P[0][0] * w[0] + P[0][1] * w[1], y1 = P[1][1] * w[1];
+      return std::sqrt(y0 * y0 + y1 * y1);
+    };
+    const auto mid_edge = [&](int a, int b, int c, int e) {
+      const Vec &pa = problem.x[q[a]], &pb = problem.x[q[b]], &pc = problem.x[q[c]], &pe = problem.x[q[e]];
+      return length({(pb[0] - pa[0] + pc[0] - pe[0]) / 2, (pb[1] - pa[1] + pc[1] - pe[1]) / 2});
+    };
+    double ell[2] = {mid_edge(0, 1, 2, 3), mid_edge(0, 3, 2, 1)};
+    const double larger = std::max(ell[0], ell[1]);
+    if (!(larger > 0) || !std::isfinite(larger))
+      throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: a quad has collapsed to a point");
+    for (double& l : ell) l = std::max(l, 1e-3 * larger);
+    for (int k = 0; k < 4; ++k) {
+      // Corner k: J = [x_{k+1} - x_k, x_{k-1} - x_k]; edge k,k+1 runs along direction k % 2.
+      const double la = ell[k % 2], lb = ell[(k + 1) % 2];
+      problem.add_entry(q[k], {-1 / la, -1 / lb});
+      problem.add_entry(q[(k + 1) % 4], {1 / la, 0});
+      problem.add_entry(q[(k + 3) % 4], {0, 1 / lb});
+      problem.close_element();
+    }
+    // The tolerance compares (u,v) steps with the quad's (u,v) size.
+    const Vec d1{problem.x[q[1]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[3]][0],
+                 problem.x[q[1]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[3]][1]};
+    const Vec d2{problem.x[q[3]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[1]][0],
+                 problem.x[q[3]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[1]][1]};
+    const double size = std::min(std::hypot(d1[0], d1[1]), std::hypot(d2[0], d2[1])) / 2;
+    for (auto v : q) scale[v] = std::min(scale[v], size);
+  }
+  problem.index_nodes();
+
+  if (options.untangle) result.untangle_sweeps = internal::untangle<2>(problem, scale, options, update_metric);
+  if (options.iterations > 0) result.smoothing_sweeps = internal::smooth_barrier<2>(problem, scale, options, update_metric);
+
+  for (std::size_t i = 0; i < vertex_of.size(); ++i) {
+    if (problem.x[i] == initial[i]) continue;
+    const FT u(problem.x[i][0]), v(problem.x[i][1]);
+    uv[vertex_of[i]] = Point_2(u, v);
+    mesh.point(vertex_of[i]) = surface(u, v);
+    ++result.moved_nodes;
+  }
+  result.folded_after = folded_quads();
+  result.min_scaled_jacobian_after = min_quad_sj();
+  return result;
+}
+
+// Untangles, then smooths, the hexes of `mesh` in 3D by moving the nodes i with !fixed[i]
+// (fixed: the boundary, typically, from boundary_nodes(mesh); nodes do not slide on it). The
+// elements are the 8 corner tetrahedra and the centre of each hex, measured against a box with
+// the hex's initial edge lengths. Once no hex is inverted, the smallest scaled Jacobian never
+// decreases. Only moved nodes are rewritten (as FT(double)).
+template <class Kernel>
+Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, const std::vector<bool>& fixed,
+                                     const Smoothing_options& options = {})
+{
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  using Vec = internal::Smoothing_vector<3>;
+  internal::check_smoothing_options(options);
+  if (fixed.size() != mesh.points.size())
+    throw Sweep_error(Error_code::invalid_argument,
+                      "smooth_hex_mesh: `fixed` has " + std::to_string(fixed.size()) + " entries for " +
+                          std::to_string(mesh.points.size()) + " points");
+  Hex_smoothing_result result;
+  {
+    const Quality_report before = quality_report<Kernel>(mesh, 0);
+    result.inverted_before = before.inverted;
+    result.min_scaled_jacobian_before = before.min_scaled_jacobian;
+  }
+
+  internal::Smoothing_problem<3> problem;
+  const internal::Point_coordinates<Point_3> xyz(mesh.points);
+  problem.x.resize(mesh.points.size());
+  problem.is_free.resize(mesh.points.size());
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    const internal::Vec3 p = xyz[i];
+    problem.x[i] = {p.x, p.y, p.z};
+    problem.is_free[i] = !fixed[i];
+  }
+  const std::vector<Vec> initial = problem.x;
+  std::vector<double> scale(mesh.points.size(), std::numeric_limits<double>::infinity());
+  static constexpr double centre_sign[3][8] = {{-1, 1, 1, -1, -1, 1, 1, -1},
+                                               {-1, -1, 1, 1, -1, -1, 1, 1},
+                                               {-1, -1, -1, -1, 1, 1, 1, 1}};
+  problem.entry_node.reserve(mesh.hexes.size() * 40);
+  problem.entry_h.reserve(mesh.hexes.size() * 40);
+  for (const auto& hex : mesh.hexes) {
+    internal::Vec3 p[8];
+    for (int i = 0; i < 8; ++i) p[i] = xyz[hex[i]];
+    const auto X = internal::hex_axes(p);
+    double ell[3];
+    for (int a = 0; a < 3; ++a) ell[a] = internal::norm(X[a]) / 4;
+    const double larger = std::max({ell[0], ell[1], ell[2]});
+    if (!(larger > 0))
+      throw Sweep_error(Error_code::invalid_mesh, "smooth_hex_mesh: a hex has collapsed to a point");
+    for (double& l : ell) l = std::max(l, 1e-3 * larger);
+    for (const auto& k : internal::hex_corners) {
+      double l[3];
+      for (int c = 0; c < 3; ++c) l[c] = ell[internal::hex_edge_axis(k[0], k[c + 1])];
+      problem.add_entry(hex[k[0]], {-1 / l[0], -1 / l[1], -1 / l[2]});
+      problem.add_entry(hex[k[1]], {1 / l[0], 0, 0});
+      problem.add_entry(hex[k[2]], {0, 1 / l[1], 0});
+      problem.add_entry(hex[k[3]], {0, 0, 1 / l[2]});
+      problem.close_element();
+    }
+    for (int i = 0; i < 8; ++i)
+      problem.add_entry(hex[i], {centre_sign[0][i] / (4 * ell[0]), centre_sign[1][i] / (4 * ell[1]),
+                                 centre_sign[2][i] / (4 * ell[2])});
+    problem.close_element();
+    const double smallest = std::min({ell[0], ell[1], ell[2]});
+    for (auto v : hex) scale[v] = std::min(scale[v], smallest);
+  }
+  problem.index_nodes();
+
+  const auto nothing = [] {};
+  if (options.untangle) result.untangle_sweeps = internal::untangle<3>(problem, scale, options, nothing);
+  if (options.iterations > 0) result.smoothing_sweeps = internal::smooth_barrier<3>(problem, scale, options, nothing);
+
+  for (std::size_t i = 0; i < problem.x.size(); ++i) {
+    if (problem.x[i] == initial[i]) continue;
+    mesh.points[i] = Point_3(FT(problem.x[i][0]), FT(problem.x[i][1]), FT(problem.x[i][2]));
+    ++result.moved_nodes;
+  }
+  const Quality_report after = quality_report<Kernel>(mesh, 0);
+  result.inverted_after = after.inverted;
+  result.min_scaled_jacobian_after = after.min_scaled_jacobian;
+  return result;
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
