@@ -23,9 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Sweep_result<K> mesh_case(const std::string& name, Edge_nodes edge_nodes) {
+Sweep_result<K> mesh_case(const std::string& name, Edge_nodes edge_nodes,
+                          Sweep_method method = Sweep_method::corrected) {
   const auto c = builtin_case<K>(name);
-  return sweep<K>(c.volume, mesh_source_cap(c), parameters::edge_nodes(edge_nodes));
+  return sweep<K>(c.volume, mesh_source_cap(c), parameters::edge_nodes(edge_nodes).method(method));
 }
 
 Sweep_result<K> mesh_case(const std::string& name) {
@@ -142,10 +143,12 @@ TEST(Cases, TwistedBlockFollowsTheTwist) {
 }
 
 // Section 3: equidistant nodes on the omega's linking-side edges drift apart along its arcs;
-// the edge mesher that follows the opposite edge keeps the layers square to the path.
+// the edge mesher that follows the opposite edge keeps the layers square to the path. Without
+// the default's hex smoothing, which repairs part of the damage (to 0.24), at the cost of
+// seconds.
 TEST(Cases, OmegaNeedsTheEdgeMesherThatFollowsTheOppositeEdge) {
-  const auto follow = mesh_case("omega", Edge_nodes::follow);
-  const auto equidistant = mesh_case("omega", Edge_nodes::equidistant);
+  const auto follow = mesh_case("omega", Edge_nodes::follow, Sweep_method::paper);
+  const auto equidistant = mesh_case("omega", Edge_nodes::equidistant, Sweep_method::paper);
   EXPECT_EQ(follow.statistics.folded_side_quads, 0u);
   EXPECT_GT(follow.statistics.min_side_quad_scaled_jacobian, 0.99);
   EXPECT_GT(follow.report.min_scaled_jacobian, 0.99);
