@@ -76,11 +76,14 @@ struct Sampled_curve {
 // of the followed edge normal to that edge's tangent (for parallel edges the nearest point
 // across the surface, and unlike the nearest point never pushed off the end when the edges
 // converge or diverge); searched forward from node k-1, so that joining segments cannot cross.
-// Where the curve does not cross that plane, the nearest point ahead.
+// Where the curve does not cross such a plane ahead (a cap tilted against the followed edge's
+// normal plane), the whole edge takes its equidistant nodes, `fallback`: mixing the two would
+// let the nodes run backwards.
 template <class F>
 std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
                                  const std::vector<std::array<double, 3>>& followed,
-                                 const std::vector<std::array<double, 3>>& tangents)
+                                 const std::vector<std::array<double, 3>>& tangents,
+                                 const std::vector<double>& fallback)
 {
   const std::size_t r = followed.size() - 1;
   std::vector<double> result(r + 1, 0.0);
@@ -97,23 +100,18 @@ std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
       return offset(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     };
     double lo = -1, hi = -1;
+    // The edge may run either way through the plane: a change of sign between two samples.
     for (std::size_t j = previous; j < last; ++j)
-      if (sample_offset(j) <= 0 && sample_offset(j + 1) > 0) { lo = curve.t[j]; hi = curve.t[j + 1]; previous = j; break; }
+      if ((sample_offset(j) <= 0) != (sample_offset(j + 1) <= 0)) { lo = curve.t[j]; hi = curve.t[j + 1]; previous = j; break; }
     if (lo >= 0) {
       lo = std::max(lo, result[k - 1]);
+      const bool below_at_lo = offset_at(lo) <= 0;
       for (int it = 0; it < 60 && hi - lo > 1e-14; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (offset_at(mid) <= 0 ? lo : hi) = mid;
+        ((offset_at(mid) <= 0) == below_at_lo ? lo : hi) = mid;
       }
     } else {
-      const auto distance2 = [&](std::size_t j) {
-        return Sampled_curve::sq(curve.x[j] - d[0]) + Sampled_curve::sq(curve.y[j] - d[1]) + Sampled_curve::sq(curve.z[j] - d[2]);
-      };
-      std::size_t best = previous;
-      for (std::size_t j = previous + 1; j < last; ++j)
-        if (distance2(j) < distance2(best)) best = j;
-      lo = hi = curve.t[best];
-      previous = best;
+      return fallback;
     }
     result[k] = std::min(std::max(0.5 * (lo + hi), result[k - 1]), 1.0);
   }
@@ -217,13 +215,14 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
       if (!(curve.total() > 0))
         fail("the edge along the sweep at loop " + std::to_string(edges[e].loop) + ", side " +
              std::to_string(edges[e].chain) + " has zero length");
-      std::vector<double> t(r + 1);
+      std::vector<double> t(r + 1), equidistant(r + 1);
+      for (int k = 0; k <= r; ++k) equidistant[k] = curve.t_at_length(fractions[k] * curve.total());
       if (mode == Edge_nodes::parameter) {
         for (int k = 0; k <= r; ++k) t[k] = fractions[k];
       } else if (mode == Edge_nodes::equidistant) {
-        for (int k = 0; k <= r; ++k) t[k] = curve.t_at_length(fractions[k] * curve.total());
+        t = equidistant;
       } else {
-        t = internal::follow_nodes(edge_curve(edges[e]), curve, followed, tangents);
+        t = internal::follow_nodes(edge_curve(edges[e]), curve, followed, tangents, equidistant);
       }
       for (int k = 0; k <= r; ++k) {
         if (mode != Edge_nodes::parameter) edge_t[e][k] = FT(t[k]);

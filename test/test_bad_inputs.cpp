@@ -1,0 +1,574 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A catalogue of bad inputs, each with the error code and message it must give: loops, quad
+// and triangle meshes, level distributions, case files, folding caps and sweeps, and the
+// sweep_mesh tool (exit status, message naming the file, no partial output).
+#include <Sweep_mesher_3/Cap_3.h>
+#include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
+#include <Sweep_mesher_3/IO/read_case_file.h>
+#include <Sweep_mesher_3/IO/read_triangle_mesh.h>
+#include <Sweep_mesher_3/Least_squares_affine_map.h>
+#include <Sweep_mesher_3/Level_distribution.h>
+#include <Sweep_mesher_3/Quad_mesh.h>
+#include <Sweep_mesher_3/project_cap_mesh.h>
+#include <Sweep_mesher_3/surfaces/Function_surface_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace Sweep_mesher_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_2 = K::Point_2;
+using Loops = std::vector<std::vector<Point_2>>;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs `f`, which must throw Sweep_error with `code` and a message containing `part`.
+template <class F>
+void expect_error(F&& f, Error_code code, const std::string& part) {
+  try {
+    f();
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(int(e.code()), int(code)) << e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "message: " << e.what() << "\nexpected: " << part;
+    return;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a Sweep_error: " << e.what();
+    return;
+  }
+  ADD_FAILURE() << "no error; expected one containing '" << part << "'";
+}
+
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+const double infinity = std::numeric_limits<double>::infinity();
+
+// The counter-clockwise boundary of [0,n]^2 through the integer points, from (0,0).
+std::vector<Point_2> ring(int n) {
+  std::vector<Point_2> r;
+  for (int i = 0; i < n; ++i) r.emplace_back(i, 0);
+  for (int j = 0; j < n; ++j) r.emplace_back(n, j);
+  for (int i = n; i > 0; --i) r.emplace_back(i, n);
+  for (int j = n; j > 0; --j) r.emplace_back(0, j);
+  return r;
+}
+
+std::vector<Point_2> square(double x, double y, double h, bool clockwise = false) {
+  std::vector<Point_2> s{{x, y}, {x + h, y}, {x + h, y + h}, {x, y + h}};
+  if (clockwise) std::reverse(s.begin() + 1, s.end());
+  return s;
+}
+
+// The n x n quad grid on [0,n]^2 in the plane z = 0 with (u,v) = (x,y), faces counter-clockwise.
+Quad_mesh<K> grid(int n) {
+  Quad_mesh<K> mesh;
+  auto uv = uv_map<K>(mesh);
+  std::vector<Quad_mesh<K>::Vertex_index> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      v.push_back(mesh.add_vertex(K::Point_3(i, j, 0)));
+      uv[v.back()] = Point_2(i, j);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      mesh.add_face(v[j * (n + 1) + i], v[j * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i]);
+  return mesh;
+}
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("sweep_bad_inputs_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path path = scratch_dir() / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string off_file(const std::string& text) {
+  return write_file("mesh.off", text).string();
+}
+
+struct Command_result {
+  int status;
+  std::string out, err;
+};
+
+Command_result run_tool(const std::string& arguments) {
+  const fs::path dir = scratch_dir();
+  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+// Every file in `dir` (none may be left behind by a failed write).
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+// A small valid case: a square profile swept 1 up, structured cap, 2 layers.
+nlohmann::json base_case() {
+  return nlohmann::json::parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+    "profile": { "outer": { "polygon": { "vertices": [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]], "segments": 2 } } },
+    "layers": 2,
+    "mesher": { "structured": {} }
+  })");
+}
+
+// A quarter arc of radius 1 about the z-axis with a circular profile of `radius`.
+nlohmann::json arc_case(double radius) {
+  nlohmann::json j = base_case();
+  j["path"] = nlohmann::json::parse(
+      R"({ "arc": { "centre": [0, 0, 0], "start": [1, 0, 0], "axis": [0, 0, 1], "angle_degrees": 90 } })");
+  j["profile"] = {{"outer", {{"circle", {{"radius", radius}, {"segments", 16}}}}}};
+  j["mesher"] = nlohmann::json::parse(R"({ "unstructured": { "element_size": 0.2 } })");
+  return j;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- loops (Cap_3.h)
+
+TEST(BadLoops, DifferentLoopCounts) {
+  expect_error([] { check_loop_correspondence<K>({square(0, 0, 4), square(1, 1, 1, true)}, {square(0, 0, 4)}); },
+               Error_code::loop_mismatch, "the source cap has 2 boundary loops, the target cap 1");
+}
+
+TEST(BadLoops, DifferentNodeCounts) {
+  Loops target{square(0, 0, 4)};
+  target[0].insert(target[0].begin() + 1, Point_2(2, 0));
+  expect_error([&] { check_loop_correspondence<K>({square(0, 0, 4)}, target); }, Error_code::loop_mismatch,
+               "outer loop: the source has 4 nodes, the target 5");
+}
+
+TEST(BadLoops, OppositeOrientation) {
+  expect_error([] { check_loop_correspondence<K>({square(0, 0, 1)}, {square(0, 0, 1, true)}); },
+               Error_code::loop_mismatch, "run in opposite directions");
+}
+
+TEST(BadLoops, HoleRunningLikeTheOuterLoop) {
+  const Loops loops{square(0, 0, 4), square(1, 1, 1)};
+  expect_error([&] { check_loop_correspondence<K>(loops, loops); }, Error_code::loop_mismatch,
+               "hole loop 1 runs in the same direction as the outer loop");
+}
+
+TEST(BadLoops, CollinearLoopEnclosesNoArea) {
+  const Loops line{{Point_2(0, 0), Point_2(1, 1), Point_2(2, 2), Point_2(3, 3)}};
+  expect_error([&] { check_loop_correspondence<K>(line, line); }, Error_code::loop_mismatch, "encloses no area");
+}
+
+TEST(BadLoops, CollinearPointsMakeTheLeastSquaresMapSingular) {
+  const std::vector<Point_2> line{Point_2(0, 0), Point_2(1, 1), Point_2(2, 2), Point_2(3, 3)};
+  expect_error([&] { fit_affine_map_2<K>(line, square(0, 0, 1)); }, Error_code::degenerate_loops, "line");
+}
+
+TEST(BadLoops, FewerThanThreeNodes) {
+  const Loops two{{Point_2(0, 0), Point_2(1, 0)}};
+  expect_error([&] { check_loop_correspondence<K>(two, two); }, Error_code::loop_mismatch, "fewer than 3 nodes");
+}
+
+TEST(BadLoops, NaNNode) {
+  Loops target{square(0, 0, 1)};
+  target[0][2] = Point_2(not_a_number, 1);
+  expect_error([&] { check_loop_correspondence<K>({square(0, 0, 1)}, target); }, Error_code::loop_mismatch,
+               "outer loop of the target cap has a NaN or infinite co-ordinate");
+}
+
+TEST(BadLoops, InfiniteNode) {
+  Loops source{square(0, 0, 1)};
+  source[0][1] = Point_2(1, infinity);
+  expect_error([&] { check_loop_correspondence<K>(source, {square(0, 0, 1)}); }, Error_code::loop_mismatch,
+               "outer loop of the source cap has a NaN or infinite co-ordinate");
+}
+
+TEST(BadLoops, NoLoopAtAll) {
+  expect_error([] { check_loop_correspondence<K>({}, {}); }, Error_code::loop_mismatch, "no boundary loop");
+}
+
+// ---------------------------------------------------------------- matching a quad mesh to loops
+
+TEST(BadMatch, MeshHasOneLoopCapHasTwo) {
+  expect_error([] { match_boundary_loops<K>(grid(4), {ring(4), square(1, 1, 1, true)}); }, Error_code::loop_mismatch,
+               "the quad mesh has 1 boundary loops, the cap has 2");
+}
+
+TEST(BadMatch, ReversedLoop) {
+  auto loop = ring(4);
+  std::reverse(loop.begin() + 1, loop.end());
+  expect_error([&] { match_boundary_loops<K>(grid(4), {loop}); }, Error_code::loop_mismatch,
+               "does not pass through it in order");
+}
+
+TEST(BadMatch, LoopOffTheMesh) {
+  auto loop = ring(4);
+  for (auto& p : loop) p = Point_2(p.x() + 10, p.y());
+  expect_error([&] { match_boundary_loops<K>(grid(4), {loop}); }, Error_code::loop_mismatch,
+               "no boundary vertex of the quad mesh lies at its first node");
+}
+
+TEST(BadMatch, CoarserLoop) {
+  auto loop = ring(2);
+  for (auto& p : loop) p = Point_2(2 * p.x(), 2 * p.y());
+  expect_error([&] { match_boundary_loops<K>(grid(4), {loop}); }, Error_code::loop_mismatch,
+               "cap loop 0 has 8 nodes, the quad mesh's boundary loop through its first node has 16");
+}
+
+// Found by fuzz_loop_matching: an empty loop was read at loops[l][0].
+TEST(BadMatch, EmptyLoop) {
+  expect_error([] { match_boundary_loops<K>(grid(4), {std::vector<Point_2>{}}); }, Error_code::loop_mismatch,
+               "cap loop 0 has no nodes");
+}
+
+TEST(BadMatch, MeshWithoutUv) {
+  Quad_mesh<K> mesh;
+  const auto a = mesh.add_vertex(K::Point_3(0, 0, 0)), b = mesh.add_vertex(K::Point_3(1, 0, 0));
+  const auto c = mesh.add_vertex(K::Point_3(1, 1, 0)), d = mesh.add_vertex(K::Point_3(0, 1, 0));
+  mesh.add_face(a, b, c, d);
+  expect_error([&] { match_boundary_loops<K>(mesh, {square(0, 0, 1)}); }, Error_code::invalid_mesh, "no (u,v) map");
+}
+
+// ---------------------------------------------------------------- quad meshes in OFF files
+
+TEST(BadQuadOff, MissingFile) {
+  expect_error([] { read_quad_mesh_off<K>((scratch_dir() / "no_such.off").string()); }, Error_code::io_error,
+               "cannot read");
+}
+
+TEST(BadQuadOff, EmptyFile) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("")); }, Error_code::parse_error, "the file is empty");
+}
+
+TEST(BadQuadOff, NotAnOffHeader) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("PLY\n4 1 0\n")); }, Error_code::parse_error,
+               "not an OFF file: it starts with 'PLY'");
+}
+
+TEST(BadQuadOff, TruncatedVertices) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n4 1 0\n0 0 0\n1 0 0\n")); },
+               Error_code::parse_error, "the file ends after 2 of 4 vertices");
+}
+
+TEST(BadQuadOff, TruncatedFaces) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")); },
+               Error_code::parse_error, "the file ends after 1 of 2 faces");
+}
+
+// A header that claims more vertices than memory holds must not reserve them.
+TEST(BadQuadOff, HugeVertexCount) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n999999999999999 1 0\n0 0 0\n")); },
+               Error_code::parse_error, "the file ends after 1 of 999999999999999 vertices");
+}
+
+TEST(BadQuadOff, NegativeCount) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n-4 1 0\n")); }, Error_code::parse_error,
+               "negative vertex or face count");
+}
+
+TEST(BadQuadOff, FaceIndexOutOfRange) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 7\n")); },
+               Error_code::parse_error, "face 0 refers to vertex 7, outside 0..3");
+}
+
+TEST(BadQuadOff, TriangleFace) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")); },
+               Error_code::parse_error, "face 0 has 3 vertices; only quadrilaterals are accepted");
+}
+
+TEST(BadQuadOff, NaNCoordinate) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\n4 1 0\n0 0 0\n1 nan 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")); },
+               Error_code::parse_error, "vertex 1's y is NaN or infinite");
+}
+
+TEST(BadQuadOff, InfiniteUv) {
+  expect_error([] { read_quad_mesh_off<K>(off_file(
+                        "STOFF\n4 1 0\n0 0 0 0 0\n1 0 0 1 0\n1 1 0 inf 1\n0 1 0 0 1\n4 0 1 2 3\n")); },
+               Error_code::parse_error, "vertex 2's u is NaN or infinite");
+}
+
+TEST(BadQuadOff, EdgeWithThreeFaces) {
+  // Faces 0, 1 and 2 all contain the edge (0, 1).
+  expect_error([] { read_quad_mesh_off<K>(off_file(
+                        "OFF\n8 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n1 -1 0\n0 -1 0\n1 0 1\n0 0 1\n"
+                        "4 0 1 2 3\n4 1 0 5 4\n4 0 1 6 7\n")); },
+               Error_code::parse_error, "face 2 makes the mesh non-manifold");
+}
+
+TEST(BadQuadOff, PinchedVertex) {
+  // Two quads touching at vertex 2 only.
+  expect_error([] { read_quad_mesh_off<K>(off_file(
+                        "OFF\n7 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 1 0\n2 2 0\n1 2 0\n4 0 1 2 3\n4 2 4 5 6\n")); },
+               Error_code::parse_error, "vertex 2 is non-manifold");
+}
+
+TEST(BadQuadOff, NonNumericToken) {
+  expect_error([] { read_quad_mesh_off<K>(off_file("OFF\nfour 1 0\n")); }, Error_code::parse_error,
+               "expected an integer for the vertex count, found 'four'");
+}
+
+// ---------------------------------------------------------------- triangle-mesh caps
+
+TEST(BadTriangleCap, ClosedSurface) {
+  const auto path = write_file("tetrahedron.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  expect_error([&] { read_triangle_mesh<K>(path.string()); }, Error_code::invalid_mesh, "closed surface");
+}
+
+TEST(BadTriangleCap, TwoPieces) {
+  const auto path = write_file("two.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n");
+  expect_error([&] { read_triangle_mesh<K>(path.string()); }, Error_code::invalid_mesh, "2 connected components");
+}
+
+TEST(BadTriangleCap, BowTieVertex) {
+  const auto path = write_file("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n2 1 0\n2 2 0\n3 0 1 2\n3 2 3 4\n");
+  expect_error([&] { read_triangle_mesh<K>(path.string()); }, Error_code::invalid_mesh, "non-manifold");
+}
+
+TEST(BadTriangleCap, DegenerateTriangle) {
+  const auto path = write_file("flat.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 1 0 3\n");
+  expect_error([&] { read_triangle_mesh<K>(path.string()); }, Error_code::invalid_mesh, "collinear");
+}
+
+TEST(BadTriangleCap, UnknownFormat) {
+  const auto path = write_file("cap.xyz", "0 0 0\n");
+  expect_error([&] { read_triangle_mesh<K>(path.string()); }, Error_code::invalid_argument, "unknown mesh format 'xyz'");
+}
+
+// ---------------------------------------------------------------- level distributions
+
+TEST(BadLevels, ZeroLayers) {
+  expect_error([] { Level_distribution::uniform(0); }, Error_code::invalid_argument,
+               "the number of layers must be at least 1, got 0");
+}
+
+TEST(BadLevels, NegativeLayers) {
+  expect_error([] { Level_distribution::geometric(-3, 1.2); }, Error_code::invalid_argument, "got -3");
+}
+
+TEST(BadLevels, NaNRatio) {
+  expect_error([] { Level_distribution::geometric(4, not_a_number); }, Error_code::invalid_argument, "ratio must be a positive");
+}
+
+TEST(BadLevels, GivenLevelsThatDoNotIncrease) {
+  expect_error([] { Level_distribution::given({0, 0.5, 0.5, 1}); }, Error_code::invalid_argument,
+               "level 2 does not increase");
+}
+
+TEST(BadLevels, GivenLevelsNotEndingAtOne) {
+  expect_error([] { Level_distribution::given({0, 0.5, 0.9}); }, Error_code::invalid_argument, "the last 1");
+}
+
+// ---------------------------------------------------------------- case files (parse_case)
+
+TEST(BadCaseFile, TheBaseCaseIsValid) {
+  const auto c = parse_case<K>(base_case(), "base.json");
+  ASSERT_EQ(c.volume.source.loops.size(), 1u);
+  EXPECT_EQ(c.volume.source.loops[0].size(), 8u);
+  EXPECT_EQ(c.volume.levels.layers(), 2);
+}
+
+TEST(BadCaseFile, MissingPath) {
+  auto j = base_case();
+  j.erase("path");
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "c.json: /path");
+}
+
+TEST(BadCaseFile, MistypedLayers) {
+  auto j = base_case();
+  j["layers"] = "eight";
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "c.json: /layers: expected an integer");
+}
+
+TEST(BadCaseFile, ZeroLayers) {
+  auto j = base_case();
+  j["layers"] = 0;
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "/layers: must be at least 1, got 0");
+}
+
+TEST(BadCaseFile, NegativeRadius) {
+  auto j = arc_case(0.3);
+  j["profile"]["outer"]["circle"]["radius"] = -1;
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "/profile/outer/circle/radius");
+}
+
+TEST(BadCaseFile, MisspeltKey) {
+  auto j = base_case();
+  j["layer"] = 3;
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "layer");
+}
+
+TEST(BadCaseFile, ZeroLengthSegment) {
+  auto j = base_case();
+  j["path"]["segment"]["to"] = {0, 0, 0};
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "zero length");
+}
+
+TEST(BadCaseFile, PathPointOfTwoCoordinates) {
+  auto j = base_case();
+  j["path"]["segment"]["to"] = {0, 1};
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "/path/segment/to");
+}
+
+// nlohmann throws out_of_range, not parse_error, for a number that overflows a double.
+TEST(BadCaseFile, NumberThatOverflows) {
+  std::string text = base_case().dump();
+  text.replace(text.find("\"layers\":2"), 10, "\"layers\":2,\"element_size\":1e999");
+  const auto path = write_file("huge.json", text);
+  expect_error([&] { read_case_file<K>(path.string()); }, Error_code::parse_error, "huge.json: number overflow parsing '1e999'");
+}
+
+TEST(BadCaseFile, EmptyFile) {
+  const auto path = write_file("empty.json", "");
+  expect_error([&] { read_case_file<K>(path.string()); }, Error_code::parse_error, "empty.json: parse error");
+}
+
+TEST(BadCaseFile, TruncatedFile) {
+  const std::string text = base_case().dump();
+  const auto path = write_file("truncated.json", text.substr(0, text.size() / 2));
+  expect_error([&] { read_case_file<K>(path.string()); }, Error_code::parse_error, "truncated.json: parse error");
+}
+
+// ---------------------------------------------------------------- sweeps and caps that fold
+
+// A profile of radius 1.5 on an arc of radius 1: the inner side passes the centre of curvature.
+TEST(Folding, ProfileWiderThanThePathsRadiusOfCurvature) {
+  expect_error([] { parse_case<K>(arc_case(1.5), "c.json"); }, Error_code::parse_error,
+               "towards the path's centre of curvature, whose radius there is 1.0");
+  EXPECT_NO_THROW(parse_case<K>(arc_case(0.9), "c.json"));
+}
+
+// x = u + 0.3 sin(2 pi u) sin(pi v): the boundary is the unit square, but dx/du < 0 in the
+// middle, so the surface folds over itself.
+TEST(Folding, TargetCapSurfaceThatFoldsOver) {
+  const auto pi = std::acos(-1.0);
+  const auto fold = [pi](double a) {
+    return Function_surface_3<K>([a, pi](const K::FT& u, const K::FT& v) {
+      return K::Point_3(u + a * std::sin(2 * pi * u / 4) * std::sin(pi * v / 4), v, 1);
+    }, Parameter_domain<K::FT>{0, 4, 0, 4});
+  };
+  const auto source = grid(4);
+  const Loops loops{ring(4)};
+  expect_error([&] { project_cap_mesh<K>(source, loops, loops, fold(1.2)); }, Error_code::invalid_surface,
+               "the target cap's surface folds over near (u,v) = (2.0");
+  // The same surface bent less does not fold.
+  EXPECT_NO_THROW(project_cap_mesh<K>(source, loops, loops, fold(0.4)));
+}
+
+// ---------------------------------------------------------------- the tool
+
+TEST(BadTool, OutputInMissingDirectory) {
+  const fs::path out = scratch_dir() / "no_such_dir" / "mesh.vtu";
+  const auto r = run_tool("--case twisted_squares --quiet -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out.parent_path()));
+}
+
+TEST(BadTool, OutputOntoADirectoryLeavesNoTemporaryFile) {
+  const fs::path dir = scratch_dir() / "out_dir";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "mesh.vtu");
+  const auto r = run_tool("--case twisted_squares --quiet -o " + (dir / "mesh.vtu").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot write '" + (dir / "mesh.vtu").string() + "'"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"mesh.vtu"});
+  EXPECT_TRUE(fs::is_directory(dir / "mesh.vtu"));
+}
+
+TEST(BadTool, ReportInMissingDirectoryWritesNoMesh) {
+  const fs::path dir = scratch_dir() / "report_case";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path report = dir / "missing" / "r.json";
+  const auto r = run_tool("--case twisted_squares --quiet -o " + (dir / "mesh.vtu").string() + " --report " + report.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(report.string()), std::string::npos) << r.err;
+  EXPECT_TRUE(files_in(dir).empty());
+}
+
+TEST(BadTool, UnknownOutputExtension) {
+  const fs::path out = scratch_dir() / "mesh.xyz";
+  const auto r = run_tool("--case twisted_squares --quiet -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("mesh.xyz"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BadTool, ZeroLayers) {
+  const auto r = run_tool("--source-cap a.off --target-cap b.off --layers 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--layers: expected a count from 1 to 100000, got '0'"), std::string::npos) << r.err;
+}
+
+TEST(BadTool, MissingCaseFile) {
+  const fs::path path = scratch_dir() / "no_such_case.json";
+  const auto r = run_tool(path.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(path.string() + ": cannot open the case file"), std::string::npos) << r.err;
+}
+
+TEST(BadTool, CaseFileWithZeroLayersWritesNothing) {
+  auto j = base_case();
+  j["layers"] = 0;
+  const auto path = write_file("zero_layers.json", j.dump());
+  const fs::path out = scratch_dir() / "zero_layers.vtu";
+  const auto r = run_tool(path.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("zero_layers.json: /layers: must be at least 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BadTool, ClosedTriangleCap) {
+  const auto cap = write_file("closed.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  const auto r = run_tool("--source-cap " + cap.string() + " --target-cap " + cap.string() + " --layers 2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("closed.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("closed surface"), std::string::npos) << r.err;
+}
+
+TEST(BadTool, SourceMeshThatIsNotOff) {
+  const auto mesh = write_file("source.off", "solid nothing\n");
+  const auto r = run_tool("--case twisted_squares --source-mesh " + mesh.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not an OFF file"), std::string::npos) << r.err;
+}
+
+// Was exit 3 ("internal error"): the JSON reader's out_of_range escaped read_case_file.
+TEST(BadTool, CaseFileWithANumberThatOverflows) {
+  std::string text = base_case().dump();
+  text.replace(text.find("\"layers\":2"), 10, "\"layers\":2,\"element_size\":1e999");
+  const auto path = write_file("overflow.json", text);
+  const auto r = run_tool(path.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("overflow.json: number overflow"), std::string::npos) << r.err;
+}
+
+// Found by fuzz_case_file: a vertex at 2.8e16 with element_size 0.081 asked for 10^17 nodes.
+TEST(BadCaseFile, ElementSizeThatAsksForTooManySegments) {
+  auto j = base_case();
+  j["profile"]["outer"]["polygon"].erase("segments");
+  j["profile"]["outer"]["polygon"]["vertices"][1] = {2.8e16, -0.5};
+  j["element_size"] = 0.081;
+  expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "asks for more than 10^7 segments");
+}
