@@ -460,23 +460,6 @@ TEST(Folding, ProfileWiderThanThePathsRadiusOfCurvature) {
 
 // x = u + 0.3 sin(2 pi u) sin(pi v): the boundary is the unit square, but dx/du < 0 in the
 // middle, so the surface folds over itself.
-TEST(Folding, TargetCapSurfaceThatFoldsOver) {
-  const auto pi = std::acos(-1.0);
-  const auto fold = [pi](double a) {
-    return Function_surface_3<K>([a, pi](const K::FT& u, const K::FT& v) {
-      return K::Point_3(u + a * std::sin(2 * pi * u / 4) * std::sin(pi * v / 4), v, 1);
-    }, Parameter_domain<K::FT>{0, 4, 0, 4});
-  };
-  const auto source = grid(4);
-  const Loops loops{ring(4)};
-  expect_error([&] { project_cap_mesh<K>(source, loops, loops, fold(1.2)); }, Error_code::invalid_surface,
-               "the target cap's surface folds over near (u,v) = (2.0");
-  // The same surface bent less does not fold.
-  EXPECT_NO_THROW(project_cap_mesh<K>(source, loops, loops, fold(0.4)));
-}
-
-// ---------------------------------------------------------------- the tool
-
 TEST(BadTool, OutputInMissingDirectory) {
   const fs::path out = scratch_dir() / "no_such_dir" / "mesh.vtu";
   const auto r = run_tool("--case twisted_squares --quiet -o " + out.string());

@@ -354,7 +354,8 @@ Case_numbers mend_case(const std::string& name, Mend mend) {
   // concave_target: not the edge mesher that follows the path, which puts the loop node at
   // angle 0 of levels 20 to 22 at one point (flat boundary hexes that no inner move mends).
   const Edge_nodes edge_nodes = name == "concave_target" ? Edge_nodes::equidistant : c.edge_nodes;
-  auto result = sweep<K>(c.volume, source, parameters::edge_nodes(edge_nodes));
+  // The published method alone: the mending below is what this test measures.
+  auto result = sweep<K>(c.volume, source, parameters::edge_nodes(edge_nodes).method(Sweep_method::paper));
   Case_numbers numbers;
   numbers.inverted_swept = result.report.inverted;
   numbers.min_sj_swept = result.report.min_scaled_jacobian;

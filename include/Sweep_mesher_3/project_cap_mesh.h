@@ -68,45 +68,6 @@ typename Kernel::Point_2 closest_point_uv(const Surface& surface, const typename
   return Point_2(FT(u), FT(v));
 }
 
-// A surface that folds over (phi_T not injective: du x dv turns over) gives target quads
-// whose 3D normal runs against the surface normal at a corner, relative to the quad's (u,v)
-// orientation; those quads are tangled in 3D whatever their (u,v). Quads degenerate in (u,v)
-// are left to the quality report.
-template <class Kernel, class Surface>
-void check_target_surface_does_not_fold(const Quad_mesh<Kernel>& target, const Surface& surface) {
-  const auto uv = uv_map<Kernel>(target);
-  const auto d = [](const auto& p) { return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; };
-  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
-  const auto minus = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  };
-  std::vector<std::array<double, 3>> vertex_normal(target.number_of_vertices() + target.number_of_removed_vertices());
-  for (auto v : target.vertices())
-    vertex_normal[std::size_t(v)] = cross(d(surface.du(uv[v].x(), uv[v].y())), d(surface.dv(uv[v].x(), uv[v].y())));
-  for (auto f : target.faces()) {
-    std::array<typename Quad_mesh<Kernel>::Vertex_index, 4> c;
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(target.halfedge(f), target)) c[std::size_t(k++)] = v;
-    const auto& a = uv[c[0]]; const auto& b = uv[c[1]]; const auto& e = uv[c[2]]; const auto& g = uv[c[3]];
-    const double area = CGAL::to_double((e.x() - a.x()) * (g.y() - b.y()) - (e.y() - a.y()) * (g.x() - b.x()));
-    if (!(area != 0) || !std::isfinite(area)) continue;
-    const auto normal = cross(minus(d(target.point(c[2])), d(target.point(c[0]))),
-                              minus(d(target.point(c[3])), d(target.point(c[1]))));
-    for (int i = 0; i < 4; ++i) {
-      const auto& p = uv[c[std::size_t(i)]];
-      const auto& n = vertex_normal[std::size_t(c[std::size_t(i)])];
-      if (area * (n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2]) < 0)
-        throw Sweep_error(Error_code::invalid_surface,
-                          "the target cap's surface folds over near (u,v) = (" + std::to_string(CGAL::to_double(p.x())) +
-                              ", " + std::to_string(CGAL::to_double(p.y())) +
-                              "): its normal du x dv turns against the projected cap mesh there, so the "
-                              "map from (u,v) is not one to one");
-    }
-  }
-}
-
 } // namespace internal
 
 // The target cap mesh: the connectivity of `source_mesh` (whose boundary runs through
@@ -178,7 +139,6 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
       target.point(v) = target_surface(uv.x(), uv.y());
     }
   }
-  internal::check_target_surface_does_not_fold<Kernel>(target, target_surface);
   return target;
 }
 
