@@ -9,7 +9,9 @@
 #include <Sweep_mesher_3/Least_squares_affine_map.h>
 #include <Sweep_mesher_3/Level_distribution.h>
 #include <Sweep_mesher_3/Quad_mesh.h>
+#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/project_cap_mesh.h>
+#include <Sweep_mesher_3/sweep.h>
 #include <Sweep_mesher_3/surfaces/Function_surface_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -458,8 +460,106 @@ TEST(Folding, ProfileWiderThanThePathsRadiusOfCurvature) {
   EXPECT_NO_THROW(parse_case<K>(arc_case(0.9), "c.json"));
 }
 
-// x = u + 0.3 sin(2 pi u) sin(pi v): the boundary is the unit square, but dx/du < 0 in the
-// middle, so the surface folds over itself.
+namespace {
+
+// The surface folded in (u,v) over the bounding box of its first loop: u + 0.3 w sin(2 pi s)
+// sin(pi t) for (s,t) in the box's [0,1]^2, which is u on the box's boundary (so the loops
+// and the sides still fit) but runs backwards (du < 0) in the middle.
+Function_surface_3<K> folded(const Function_surface_3<K>& surface, const std::vector<Point_2>& loop) {
+  double u0 = infinity, u1 = -infinity, v0 = infinity, v1 = -infinity;
+  for (const auto& p : loop) {
+    u0 = std::min(u0, p.x()); u1 = std::max(u1, p.x());
+    v0 = std::min(v0, p.y()); v1 = std::max(v1, p.y());
+  }
+  const double pi = std::acos(-1.0);
+  return Function_surface_3<K>(
+      [=](double u, double v) {
+        const double s = (u - u0) / (u1 - u0), t = (v - v0) / (v1 - v0);
+        const bool inside = s > 0 && s < 1 && t > 0 && t < 1;
+        return surface(inside ? u + 0.3 * (u1 - u0) * std::sin(2 * pi * s) * std::sin(pi * t) : u, v);
+      },
+      surface.domain());
+}
+
+Sweep_case<K> square_case() {
+  auto j = base_case();
+  j["profile"]["outer"]["polygon"]["segments"] = 8;
+  return parse_case<K>(j, "square.json");
+}
+
+// A helix of radius 2 about z, 1.5 turns, with a circular profile of radius 0.5: turns
+// `pitch` apart overlap when pitch < 1. The frame's curvature test passes (radius 2.03).
+nlohmann::json helix_case(double pitch) {
+  auto j = base_case();
+  j["path"] = {{"helix", {{"axis_point", {0, 0, 0}}, {"axis", {0, 0, 1}}, {"start", {2, 0, 0}},
+                          {"pitch", pitch}, {"angle_degrees", 540}}}};
+  j["profile"] = {{"outer", {{"circle", {{"radius", 0.5}, {"segments", 12}}}}}};
+  j["mesher"] = nlohmann::json::parse(R"({ "unstructured": { "element_size": 0.25 } })");
+  j["layers"] = 60;
+  return j;
+}
+
+} // namespace
+
+TEST(Folding, TargetCapSurfaceThatFoldsOver) {
+  Sweep_case<K> c = square_case();
+  c.volume.target.surface = folded(c.volume.target.surface, c.volume.target.loops[0]);
+  const auto source = mesh_source_cap(c);
+  expect_error([&] { sweep<K>(c.volume, source); }, Error_code::invalid_surface,
+               "the target cap's surface folds over between (u,v) = ");
+  expect_error([&] { sweep<K>(c.volume, source, parameters::method(Sweep_method::paper)); }, Error_code::invalid_surface,
+               "du x dv turns by more than 90 degrees along one mesh edge");
+}
+
+TEST(Folding, SourceCapSurfaceThatFoldsOver) {
+  Sweep_case<K> c = square_case();
+  c.volume.source.surface = folded(c.volume.source.surface, c.volume.source.loops[0]);
+  const auto source = mesh_source_cap(c);
+  expect_error([&] { sweep<K>(c.volume, source); }, Error_code::invalid_surface,
+               "the source cap's surface folds over");
+}
+
+TEST(Folding, UnfoldedSquareSweepsCleanly) {
+  const Sweep_case<K> c = square_case();
+  const auto result = sweep<K>(c.volume, mesh_source_cap(c));
+  EXPECT_EQ(result.report.inverted, 0u);
+  EXPECT_EQ(result.report.boundary_intersections, 0u);
+  // 8 x 8 quads on each cap, 32 border edges x 2 layers.
+  EXPECT_EQ(result.report.boundary_faces, 2u * 64 + 2u * 32);
+}
+
+TEST(Folding, HelixWhoseTurnsOverlap) {
+  const auto overlapping = parse_case<K>(helix_case(0.6), "helix.json");
+  const auto result = sweep<K>(overlapping.volume, mesh_source_cap(overlapping));
+  EXPECT_EQ(result.report.inverted, 0u) << "the overlap is made of valid hexes: only the boundary shows it";
+  EXPECT_GT(result.report.boundary_intersections, 0u);
+  ASSERT_FALSE(result.report.intersecting_boundary_faces.empty());
+  // The pairs found lie a turn apart (20 of the 60 layers), never in neighbouring layers.
+  for (const auto& [a, b] : result.report.intersecting_boundary_faces)
+    EXPECT_GE(std::abs(result.mesh.hex_layer[a.hex] - result.mesh.hex_layer[b.hex]), 10);
+  // The boundary the sweep knows from its structure is the one found by sorting all faces.
+  const Boundary_check generic = check_boundary(result.mesh);
+  EXPECT_EQ(generic.faces, result.report.boundary_faces);
+  EXPECT_EQ(generic.intersecting_pairs, result.report.boundary_intersections);
+
+  const auto apart = parse_case<K>(helix_case(1.5), "helix.json");
+  const auto fine = sweep<K>(apart.volume, mesh_source_cap(apart));
+  EXPECT_EQ(fine.report.inverted, 0u);
+  EXPECT_EQ(fine.report.boundary_intersections, 0u);
+}
+
+TEST(BadTool, SweepThatOverlapsItselfFailsTheGate) {
+  const fs::path dir = scratch_dir() / "overlap";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = write_file("overlap/helix.json", helix_case(0.6).dump());
+  const auto r = run_tool(file.string() + " --quiet -o " + (dir / "mesh.vtu").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("the mesh's boundary intersects itself"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not written"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"helix.json"});
+}
+
 TEST(BadTool, OutputInMissingDirectory) {
   const fs::path out = scratch_dir() / "no_such_dir" / "mesh.vtu";
   const auto r = run_tool("--case twisted_squares --quiet -o " + out.string());

@@ -439,3 +439,83 @@ TEST(Quality, epick_report_agrees_with_exact_predicate_near_flat_corners) {
 }
 
 } // namespace
+
+namespace {
+
+// Unit cubes at the given offsets, each with its own 8 nodes.
+S::Hex_mesh<Epick::Point_3> cubes(const std::vector<std::array<double, 3>>& offsets) {
+  S::Hex_mesh<Epick::Point_3> mesh;
+  for (const auto& o : offsets) {
+    const auto first = std::uint32_t(mesh.points.size());
+    for (const auto& c : unit_cube) mesh.points.emplace_back(c[0] + o[0], c[1] + o[1], c[2] + o[2]);
+    mesh.hexes.push_back({first, first + 1, first + 2, first + 3, first + 4, first + 5, first + 6, first + 7});
+  }
+  return mesh;
+}
+
+} // namespace
+
+TEST(Boundary, conforming_block_has_no_intersection) {
+  // The 2x2x2 block: 24 boundary faces, each on a side of the block (its four nodes share a
+  // grid co-ordinate, 0 or 2); neighbours meet in edges and nodes only.
+  const auto mesh = two_by_two_by_two<Epick>();
+  const auto faces = S::boundary_faces(mesh);
+  EXPECT_EQ(faces.size(), 24u);
+  for (const auto& f : faces) {
+    bool on_a_side = false;
+    for (std::uint32_t axis = 0, stride = 1; axis < 3; ++axis, stride *= 3) {
+      const std::uint32_t first = mesh.hexes[f.hex][S::hex_face_nodes[f.face][0]] / stride % 3;
+      bool same = first != 1;
+      for (int i : S::hex_face_nodes[f.face]) same = same && mesh.hexes[f.hex][i] / stride % 3 == first;
+      on_a_side = on_a_side || same;
+    }
+    EXPECT_TRUE(on_a_side) << "hex " << f.hex << " face " << int(f.face);
+  }
+  const auto report = S::quality_report<Epick>(mesh);
+  EXPECT_EQ(report.boundary_faces, 24u);
+  EXPECT_EQ(report.boundary_intersections, 0u);
+  EXPECT_TRUE(report.intersecting_boundary_faces.empty());
+}
+
+TEST(Boundary, overlapping_and_coincident_cubes_are_found) {
+  EXPECT_EQ(S::check_boundary(cubes({{0, 0, 0}, {3, 0, 0}})).intersecting_pairs, 0u);
+  const auto overlap = S::check_boundary(cubes({{0, 0, 0}, {0.5, 0.25, 0.125}}));
+  EXPECT_EQ(overlap.faces, 12u);
+  EXPECT_GT(overlap.intersecting_pairs, 0u);
+  for (const auto& [a, b] : overlap.intersections) EXPECT_NE(a.hex, b.hex);
+  // Side by side without shared nodes: the mesh is not conforming, the faces at x = 1 overlap.
+  const auto coincident = S::check_boundary(cubes({{0, 0, 0}, {1, 0, 0}}));
+  bool found = false;
+  for (const auto& [a, b] : coincident.intersections)
+    found = found || (a.hex == 0 && a.face == 3 && b.hex == 1 && b.face == 5);
+  EXPECT_TRUE(found) << "face x = 1 of cube 0 against face x = 1 of cube 1";
+  // A cube inside another crosses no face: that is for the inversion test to see, not this one.
+  auto nested = cubes({{0, 0, 0}});
+  for (const auto& c : unit_cube) nested.points.emplace_back(0.25 + 0.5 * c[0], 0.25 + 0.5 * c[1], 0.25 + 0.5 * c[2]);
+  nested.hexes.push_back({8, 9, 10, 11, 12, 13, 14, 15});
+  EXPECT_EQ(S::check_boundary(nested).intersecting_pairs, 0u);
+}
+
+TEST(Boundary, hex_folded_back_over_its_neighbour) {
+  // A second hex on the face x = 1 of the unit cube whose far face lies at x = 0.5, inside
+  // the cube: it is inverted, and its faces cross the cube's, sharing edges and nodes with them.
+  auto mesh = cubes({{0, 0, 0}});
+  const std::uint32_t a = 8;
+  for (const auto& p : {std::array<double, 3>{0.5, 0, 0}, {0.5, 1, 0}, {0.5, 1, 1}, {0.5, 0, 1}})
+    mesh.points.emplace_back(p[0], p[1], p[2]);
+  mesh.hexes.push_back({1, a, a + 1, 2, 5, a + 3, a + 2, 6});
+  const auto check = S::check_boundary(mesh);
+  EXPECT_EQ(check.faces, 10u);
+  EXPECT_GT(check.intersecting_pairs, 0u);
+  EXPECT_EQ(S::quality_report<Epick>(mesh).inverted, 1u);
+}
+
+TEST(Boundary, bad_faces_are_named) {
+  const auto mesh = cubes({{0, 0, 0}});
+  try {
+    S::check_boundary(mesh, {{3, 0}});
+    ADD_FAILURE() << "no error";
+  } catch (const S::Sweep_error& e) {
+    EXPECT_NE(std::string(e.what()).find("face 0 of hex 3 is not in the mesh"), std::string::npos) << e.what();
+  }
+}

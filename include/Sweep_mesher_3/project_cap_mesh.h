@@ -12,7 +12,9 @@
 #include <Sweep_mesher_3/Quad_mesh.h>
 #include <Sweep_mesher_3/Sweep_options.h>
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,44 @@ typename Kernel::Point_2 closest_point_uv(const Surface& surface, const typename
 }
 
 } // namespace internal
+
+// Throws Error_code::invalid_surface when `surface` folds over under `mesh` (phi not one to
+// one): its normal du x dv at the two ends of a mesh edge points in opposite directions.
+// Unlike a test of the quads' orientation, this looks at the surface alone, so a mesh that
+// folds in (u,v) on a good surface (the projection's failure, which smoothing mends) passes.
+// Nodes where du x dv vanishes (a patch's collapsed edge) are skipped. `cap` names it.
+template <class Kernel, class Surface>
+void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& surface, const std::string& cap) {
+  const auto uv = uv_map<Kernel>(mesh);
+  std::vector<std::array<double, 3>> normal(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  double largest = 0;
+  for (auto v : mesh.vertices()) {
+    const auto a = surface.du(uv[v].x(), uv[v].y());
+    const auto b = surface.dv(uv[v].x(), uv[v].y());
+    const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y()), az = CGAL::to_double(a.z());
+    const double bx = CGAL::to_double(b.x()), by = CGAL::to_double(b.y()), bz = CGAL::to_double(b.z());
+    auto& n = normal[std::size_t(v)];
+    n = {ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx};
+    largest = std::max(largest, std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
+  }
+  const double negligible = 1e-9 * largest;
+  const auto length = [](const std::array<double, 3>& n) { return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]); };
+  for (auto e : mesh.edges()) {
+    const auto a = mesh.vertex(e, 0), b = mesh.vertex(e, 1);
+    const auto& na = normal[std::size_t(a)];
+    const auto& nb = normal[std::size_t(b)];
+    if (length(na) <= negligible || length(nb) <= negligible) continue;
+    if (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < 0) {
+      std::ostringstream where;
+      where << "(" << CGAL::to_double(uv[a].x()) << ", " << CGAL::to_double(uv[a].y()) << ") and ("
+            << CGAL::to_double(uv[b].x()) << ", " << CGAL::to_double(uv[b].y()) << ")";
+      throw Sweep_error(Error_code::invalid_surface,
+                        "the " + cap + " cap's surface folds over between (u,v) = " + where.str() +
+                            ": its normal du x dv turns by more than 90 degrees along one mesh edge, so the map "
+                            "from (u,v) to space is not one to one there");
+    }
+  }
+}
 
 // The target cap mesh: the connectivity of `source_mesh` (whose boundary runs through
 // `source_loops`, matched node by node), vertices in (u,v) ("v:uv") and on `target_surface`.

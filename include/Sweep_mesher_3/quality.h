@@ -6,6 +6,7 @@
 #define SWEEP_MESHER_3_QUALITY_H
 
 #include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/enum.h>
 #include <CGAL/number_utils.h>
@@ -61,6 +62,10 @@ struct Quality_report {
   std::vector<Layer_quality> layers;        // ascending layer; empty without mesh.hex_layer
   std::vector<Worst_hex> worst;             // ascending scaled Jacobian, then index
   std::vector<std::size_t> inverted_hexes;  // the first max_listed_inverted, ascending
+  // The boundary (faces in one hex) and the pairs of its faces that intersect although they
+  // share no edge: a volume that overlaps itself (boundary_check.h).
+  std::size_t boundary_faces = 0, boundary_intersections = 0;
+  std::vector<std::pair<Hex_face, Hex_face>> intersecting_boundary_faces;  // the first Boundary_check::max_listed
 };
 
 namespace internal {
@@ -378,9 +383,11 @@ std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
 
 // One pass over the hexes. `inverted` follows is_inverted<Kernel>: a double filter settles
 // most corners and the kernel's orientation predicate decides the rest.
+// `boundary`: the mesh's boundary faces when the caller knows them (a sweep does); null to
+// find them by sorting all faces.
 template <class Kernel>
 Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh,
-                              std::size_t worst_count = 10) {
+                              std::size_t worst_count = 10, const std::vector<Hex_face>* boundary = nullptr) {
   using internal::Vec3;
   internal::check_hex_arrays(mesh);
   const internal::Point_coordinates<typename Kernel::Point_3> xyz(mesh.points);
@@ -474,6 +481,10 @@ Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh,
     }
     report.worst.push_back(w);
   }
+  const Boundary_check check = boundary ? check_boundary(mesh, *boundary) : check_boundary(mesh);
+  report.boundary_faces = check.faces;
+  report.boundary_intersections = check.intersecting_pairs;
+  report.intersecting_boundary_faces = check.intersections;
   return report;
 }
 
@@ -504,6 +515,14 @@ inline std::string to_json(const Quality_report& r) {
   o << (r.worst.empty() ? "" : "\n  ") << "],\n  \"inverted_hexes\": [";
   for (std::size_t i = 0; i < r.inverted_hexes.size(); ++i)
     o << (i ? ", " : "") << r.inverted_hexes[i];
+  o << "],\n  \"boundary_faces\": " << r.boundary_faces
+    << ",\n  \"boundary_intersections\": " << r.boundary_intersections
+    << ",\n  \"intersecting_boundary_faces\": [";
+  for (std::size_t i = 0; i < r.intersecting_boundary_faces.size(); ++i) {
+    const auto& [a, b] = r.intersecting_boundary_faces[i];
+    o << (i ? ", " : "") << "[{\"hex\": " << a.hex << ", \"face\": " << int(a.face) << "}, {\"hex\": " << b.hex
+      << ", \"face\": " << int(b.face) << "}]";
+  }
   o << "]\n}\n";
   return o.str();
 }
@@ -528,7 +547,12 @@ inline std::string to_text(const Quality_report& r) {
       << text_number(w.centroid[0]) << ", " << text_number(w.centroid[1]) << ", "
       << text_number(w.centroid[2]) << ")\n";
   }
-  o << "computed in " << text_number(r.seconds) << " s\n";
+  o << "boundary: " << r.boundary_faces << " faces, " << r.boundary_intersections << " pairs intersecting";
+  if (!r.intersecting_boundary_faces.empty()) {
+    const auto& [a, b] = r.intersecting_boundary_faces.front();
+    o << " (hex #" << a.hex << " with hex #" << b.hex << (r.boundary_intersections > 1 ? ", ...)" : ")");
+  }
+  o << "\ncomputed in " << text_number(r.seconds) << " s\n";
   return o.str();
 }
 

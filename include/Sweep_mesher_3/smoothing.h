@@ -212,28 +212,10 @@ inline int hex_edge_axis(int i, int j) {
 // The nodes on the boundary of a hex mesh: those of faces that belong to one hex only.
 template <class Point_3>
 std::vector<bool> boundary_nodes(const Hex_mesh<Point_3>& mesh) {
-  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                      {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::vector<std::array<std::uint32_t, 4>> keys;
-  keys.reserve(6 * mesh.hexes.size());
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
-    internal::check_hex_nodes(mesh, h);
-    for (const auto& f : faces) {
-      std::array<std::uint32_t, 4> key;
-      for (int i = 0; i < 4; ++i) key[i] = mesh.hexes[h][f[i]];
-      std::sort(key.begin(), key.end());
-      keys.push_back(key);
-    }
-  }
-  std::sort(keys.begin(), keys.end());
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) internal::check_hex_nodes(mesh, h);
   std::vector<bool> on_boundary(mesh.points.size(), false);
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i + 1;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    if (j == i + 1)
-      for (auto v : keys[i]) on_boundary[v] = true;
-    i = j;
-  }
+  for (const Hex_face& f : boundary_faces(mesh))
+    for (int i : hex_face_nodes[f.face]) on_boundary[mesh.hexes[f.hex][i]] = true;
   return on_boundary;
 }
 
@@ -431,7 +413,8 @@ Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, c
                           std::to_string(mesh.points.size()) + " points");
   Hex_smoothing_result result;
   {
-    const Quality_report before = quality_report<Kernel>(mesh, 0);
+    const std::vector<Hex_face> unchecked_boundary;  // only the hexes' quality counts here
+    const Quality_report before = quality_report<Kernel>(mesh, 0, &unchecked_boundary);
     result.inverted_before = before.inverted;
     result.min_scaled_jacobian_before = before.min_scaled_jacobian;
   }
@@ -489,7 +472,8 @@ Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, c
     mesh.points[i] = Point_3(FT(problem.x[i][0]), FT(problem.x[i][1]), FT(problem.x[i][2]));
     ++result.moved_nodes;
   }
-  const Quality_report after = quality_report<Kernel>(mesh, 0);
+  const std::vector<Hex_face> unchecked_boundary;
+  const Quality_report after = quality_report<Kernel>(mesh, 0, &unchecked_boundary);
   result.inverted_after = after.inverted;
   result.min_scaled_jacobian_after = after.min_scaled_jacobian;
   return result;

@@ -14,6 +14,7 @@
 #include <Sweep_mesher_3/quality.h>
 #include <Sweep_mesher_3/residual_correction.h>
 #include <Sweep_mesher_3/smoothing.h>
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -77,6 +78,8 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   result.target_mesh = project_cap_mesh<Kernel>(
       source_mesh, volume.source.loops, volume.target.loops, volume.target.surface,
       parameters::cap_projection(internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv)));
+  check_surface_does_not_fold<Kernel>(source_mesh, volume.source.surface, "source");
+  check_surface_does_not_fold<Kernel>(result.target_mesh, volume.target.surface, "target");
   const auto matched = match_boundary_loops<Kernel>(source_mesh, volume.source.loops);
   // Compact node numbers: v's position among the mesh's vertices.
   std::vector<std::size_t> index(source_mesh.number_of_vertices() + source_mesh.number_of_removed_vertices(), 0);
@@ -201,11 +204,38 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   }
   stats.seconds_hexes = seconds_since(start);
 
+  // The boundary: the source cap under layer 0, the target cap over layer r - 1 and, in every
+  // layer, the sides over the cap's border edges (those in one quad).
+  std::vector<Hex_face> boundary;
+  {
+    std::vector<std::pair<std::array<std::uint32_t, 2>, Hex_face>> edges;
+    edges.reserve(4 * quads.size());
+    for (std::size_t f = 0; f < quads.size(); ++f)
+      for (std::uint8_t i = 0; i < 4; ++i) {
+        const std::uint32_t a = quads[f][i], b = quads[f][(i + 1) % 4];
+        edges.push_back({{std::min(a, b), std::max(a, b)}, {std::uint32_t(f), std::uint8_t(2 + i)}});
+      }
+    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Hex_face> border;
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i + 1;
+      while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+      if (j == i + 1) border.push_back(edges[i].second);
+      i = j;
+    }
+    const std::size_t faces = quads.size();
+    boundary.reserve(2 * faces + std::size_t(r) * border.size());
+    for (std::size_t f = 0; f < faces; ++f) boundary.push_back({std::uint32_t(f), 0});
+    for (std::size_t f = 0; f < faces; ++f) boundary.push_back({std::uint32_t(std::size_t(r - 1) * faces + f), 1});
+    for (int k = 0; k < r; ++k)
+      for (const Hex_face& side : border) boundary.push_back({std::uint32_t(std::size_t(k) * faces + side.hex), side.face});
+  }
+
   const bool compute_quality = internal::get_parameter<internal_np::compute_quality_t>(np, true);
   if (compute_quality) {
     tell("quality");
     const auto quality_start = Clock::now();
-    result.report = quality_report<Kernel>(mesh);
+    result.report = quality_report<Kernel>(mesh, 10, &boundary);
     stats.seconds_quality = seconds_since(quality_start);
   }
   if (corrected) {
@@ -222,11 +252,14 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       }
     if (needed) {
       tell("hex smoothing");
-      const auto smoothing = smooth_hex_mesh<Kernel>(mesh, boundary_nodes(mesh));
+      std::vector<bool> fixed(mesh.points.size(), false);
+      for (const Hex_face& f : boundary)
+        for (int i : hex_face_nodes[f.face]) fixed[mesh.hexes[f.hex][i]] = true;
+      const auto smoothing = smooth_hex_mesh<Kernel>(mesh, fixed);
       stats.smoothed_hexes = true;
       stats.inverted_before_smoothing = smoothing.inverted_before;
       stats.min_scaled_jacobian_before_smoothing = smoothing.min_scaled_jacobian_before;
-      if (compute_quality) result.report = quality_report<Kernel>(mesh);
+      if (compute_quality) result.report = quality_report<Kernel>(mesh, 10, &boundary);
     }
     stats.seconds_hex_smoothing = seconds_since(corrections_start);
   }
