@@ -4,6 +4,7 @@
 #include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/Power_chain.h>
 #include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
+#include <Sweep_mesher_3/IO/read_assembly_file.h>
 #include <Sweep_mesher_3/IO/read_case_file.h>
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
@@ -28,6 +29,7 @@
 #include <sstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 
 using namespace Sweep_mesher_3;
@@ -42,7 +44,8 @@ const char* usage =
     "\n"
     "  --case NAME          the built-in case to mesh (default: twisted_squares)\n"
     "  --list-cases         print the built-in case names, one a line\n"
-    "  CASE.json            a case file (doc/case_file.md); the built-in cases are in cases/\n"
+    "  CASE.json            a case file (doc/case_file.md): one sweep volume, or an assembly of\n"
+    "                       volumes meshed conformally (\"volumes\"); the built-in cases are in cases/\n"
     "  --source-cap FILE    the source cap as a triangle mesh (.off, .stl, .ply, .obj), a disk\n"
     "                       with any holes; with --target-cap and --layers: the volume between\n"
     "                       the two caps, their loops joined by ruled sides\n"
@@ -61,7 +64,8 @@ const char* usage =
     "  --report FILE.json   write the quality report as JSON\n"
     "  --min-scaled-jacobian X\n"
     "                       quality gate: fail (exit 1, no mesh written) when a hex has a scaled\n"
-    "                       Jacobian <= X or is inverted (default 0)\n"
+    "                       Jacobian <= X or is inverted (default 0), or when the mesh's boundary\n"
+    "                       intersects itself (the volume overlaps itself)\n"
     "  --keep-invalid       write the mesh even when it fails the quality gate\n"
     "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
     "                       the opposite edge, default), equidistant, parameter\n"
@@ -241,7 +245,7 @@ int run(int argc, char** argv) {
     if (show_progress) std::fprintf(stderr, "\r%-14s %3.0f%%", step.c_str(), 100 * fraction), std::fflush(stderr);
   };
 
-  // What was meshed: a single sweep volume, or the power_chain assembly.
+  // What was meshed: a single sweep volume, or an assembly.
   struct Meshed {
     std::string name, about;
     std::size_t paper_hexes = 0;
@@ -256,13 +260,32 @@ int run(int argc, char** argv) {
         .progress(std::function<void(const std::string&, double)>(progress));
   };
   const auto start = std::chrono::steady_clock::now();
-  if (o.case_name == "power_chain" && o.case_file.empty() && o.source_cap.empty()) {
-    if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to the power_chain assembly");
+  const bool caps = !o.source_cap.empty() || !o.target_cap.empty();
+  // An assembly: the built-in power_chain, or a case file with "volumes".
+  std::optional<Assembly_case<K>> assembly_file;
+  if (!o.case_file.empty() && !caps) {
+    const auto j = internal::read_json_file(o.case_file);
+    if (is_assembly(j)) assembly_file = parse_assembly<K>(j, o.case_file);
+  }
+  if ((o.case_name == "power_chain" && o.case_file.empty() && !caps) || assembly_file) {
+    const std::string what = assembly_file ? "an assembly" : "the power_chain assembly";
+    if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to " + what);
+    if (o.layers > 0 || !o.path.empty() || o.element_size > 0)
+      usage_error("--layers, --path and --element-size go with --source-cap and --target-cap");
     progress("assembly", 0);
-    auto assembly = mesh_power_chain<K>({}, step_parameters(o.edge_nodes));
-    result.name = "power_chain";
-    result.about = power_chain_about;
-    result.paper_hexes = power_chain_paper_hexes;
+    Assembly_result<K> assembly;
+    if (assembly_file) {
+      const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : assembly_file->edge_nodes;
+      assembly = mesh_assembly<K>(*assembly_file, step_parameters(edge_nodes));
+      result.name = assembly_file->name;
+      result.about = assembly_file->about;
+      result.paper_hexes = assembly_file->paper_hexes;
+    } else {
+      assembly = mesh_power_chain<K>({}, step_parameters(o.edge_nodes));
+      result.name = "power_chain";
+      result.about = power_chain_about;
+      result.paper_hexes = power_chain_paper_hexes;
+    }
     result.mesh = std::move(assembly.mesh);
     result.report = std::move(assembly.report);
     result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -298,7 +321,8 @@ int run(int argc, char** argv) {
     for (std::size_t h = 0; h < fails.size(); ++h)
       if (fails[h]) failing.push_back(h);
   }
-  const bool passes = failing.empty() && result.report.inverted == 0;
+  // A volume that overlaps itself may consist of valid hexes only: its boundary shows it.
+  const bool passes = failing.empty() && result.report.inverted == 0 && result.report.boundary_intersections == 0;
 
   if (!o.report.empty()) {
     // The library's report plus what the tool knows: the case and the linking sides.
@@ -342,11 +366,22 @@ int run(int argc, char** argv) {
     }
   }
   if (!passes) {
-    std::cerr << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
-              << o.min_scaled_jacobian << " or inverted):";
-    for (std::size_t i = 0; i < std::min<std::size_t>(failing.size(), 10); ++i)
-      std::cerr << " #" << failing[i] << " (layer " << mesh.hex_layer[failing[i]] << ", " << scaled_jacobian[failing[i]] << ")";
-    std::cerr << (failing.size() > 10 ? " ..." : "") << "\n";
+    if (!failing.empty()) {
+      std::cerr << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
+                << o.min_scaled_jacobian << " or inverted):";
+      for (std::size_t i = 0; i < std::min<std::size_t>(failing.size(), 10); ++i)
+        std::cerr << " #" << failing[i] << " (layer " << mesh.hex_layer[failing[i]] << ", " << scaled_jacobian[failing[i]] << ")";
+      std::cerr << (failing.size() > 10 ? " ..." : "") << "\n";
+    }
+    if (result.report.boundary_intersections > 0) {
+      std::cerr << "sweep_mesh: the mesh's boundary intersects itself (" << result.report.boundary_intersections
+                << " pairs of boundary faces cross), so the volume overlaps itself: a path that comes back on itself, "
+                   "or a cap or side surface that folds. Pairs (hex, hex):";
+      const auto& pairs = result.report.intersecting_boundary_faces;
+      for (std::size_t i = 0; i < std::min<std::size_t>(pairs.size(), 5); ++i)
+        std::cerr << " (#" << pairs[i].first.hex << ", #" << pairs[i].second.hex << ")";
+      std::cerr << (result.report.boundary_intersections > 5 ? " ..." : "") << "\n";
+    }
     if (!o.keep_invalid) {
       if (!o.output.empty()) std::cerr << "sweep_mesh: " << o.output << " not written (--keep-invalid writes it anyway)\n";
       return 1;

@@ -120,6 +120,7 @@ TEST(Case_file, cases_directory_holds_exactly_the_builtin_cases) {
   std::set<std::string> files, names;
   for (const auto& entry : fs::directory_iterator(source_dir + "/cases")) files.insert(entry.path().filename().string());
   for (const auto& n : builtin_case_names()) names.insert(n + ".json");
+  names.insert("power_chain.json");  // an assembly: test_assembly_file.cpp
   EXPECT_EQ(files, names);
 }
 
@@ -260,6 +261,7 @@ TEST(Case_file, every_example_in_the_documentation_parses) {
     json j;
     ASSERT_NO_THROW(j = json::parse(body));
     ASSERT_TRUE(j.is_object());
+    if (j.contains("volumes")) continue;  // an assembly: test_assembly_file.cpp
     json c = json::parse(R"({
       "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
       "profile": { "outer": { "polygon": { "vertices": [[0, 0], [2, 0], [2, 1], [0, 1]], "segments": [20, 10, 20, 10] } } },

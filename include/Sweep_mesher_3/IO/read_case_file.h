@@ -196,6 +196,8 @@ struct Case_file_data {
   std::string name;
   Builtin_case_data data;
   bool corners_given = false;
+  bool levels_given = false;            // layers or levels in the file (else: the assembly's matching)
+  std::string mesher_pointer = "/mesher";  // where the mesher was given, for later messages
 };
 
 class Case_file_parser {
@@ -203,25 +205,37 @@ public:
   using json = nlohmann::json;
   using Keys = std::vector<std::string>;
 
-  explicit Case_file_parser(std::string source) : source_(std::move(source)) {}
+  // `label` follows the JSON pointer in messages: " (volume 'pin')" inside an assembly.
+  explicit Case_file_parser(std::string source, std::string label = "")
+    : source_(std::move(source)), label_(std::move(label)) {}
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-    throw Sweep_error(Error_code::parse_error,
-                      source_ + ": " + (pointer.empty() ? std::string("(top level)") : pointer) + ": " + message);
+    throw Sweep_error(Error_code::parse_error, source_ + ": " +
+                                                   (pointer.empty() ? std::string("(top level)") : pointer) + label_ +
+                                                   ": " + message);
   }
   // An error found once the whole description is assembled (the sweep's own checks).
   [[noreturn]] void fail_whole(const std::string& message) const {
     throw Sweep_error(Error_code::parse_error, source_ + ": " + message);
   }
+  // At `pointer`, or about the whole file when it is empty.
+  [[noreturn]] void fail_in(const std::string& pointer, const std::string& message) const {
+    if (pointer.empty()) fail_whole(message);
+    fail(pointer, message);
+  }
+  const std::string& source() const { return source_; }
 
   Case_file_data parse(const json& root) const {
+    expect_object(root, "");
+    if (root.contains("volumes"))
+      fail("/volumes", "this file describes an assembly of sweep volumes; read it with read_assembly_file "
+                       "(IO/read_assembly_file.h)");
     only_keys(root, "",
               {"$schema", "name", "about", "path", "initial_normal", "profile", "target_profile", "blend", "scale",
                "twist", "caps", "element_size", "even_loops", "layers", "levels", "mesher", "edge_nodes",
                "paper_hexes", "frame_samples"});
     Case_file_data f;
     Builtin_case_data& d = f.data;
-    Profile_sweep_3& s = d.sweep;
     if (const json* j = find(root, "name")) {
       f.name = string(*j, "/name");
       if (f.name.empty()) fail("/name", "must not be empty");
@@ -229,47 +243,65 @@ public:
       f.name = std::filesystem::path(source_).stem().string();
     }
     if (const json* j = find(root, "about")) d.about = string(*j, "/about");
-
-    s.path = path(need(root, "", "path"), "/path", std::nullopt);
-    if (const json* j = find(root, "initial_normal")) s.initial_normal = vector3(*j, "/initial_normal");
-    s.source = profile(need(root, "", "profile"), "/profile", false);
-    if (const json* j = find(root, "target_profile")) s.target = profile(*j, "/target_profile", true);
-    if (const json* j = find(root, "blend")) {
-      if (!s.target) fail("/blend", "a blend law needs a target_profile");
-      s.blend = law(*j, "/blend");
-    }
-    if (const json* j = find(root, "scale")) s.scale = law(*j, "/scale");
-    if (const json* j = find(root, "twist")) s.twist = twist(*j, "/twist");
-    if (const json* j = find(root, "caps")) {
-      only_keys(*j, "/caps", {"source_height", "target_height"});
-      if (const json* h = find(*j, "source_height")) s.source_height = height(*h, "/caps/source_height");
-      if (const json* h = find(*j, "target_height")) s.target_height = height(*h, "/caps/target_height");
-    }
-    s.levels = levels(root);
-    if (const json* j = find(root, "frame_samples")) s.frame_samples = std::size_t(integer(*j, "/frame_samples", 1, max_count));
-
-    mesher(need(root, "", "mesher"), "/mesher", f);
-    s.element_size = d.structured_cap ? 0.0 : d.element_size;
-    if (const json* j = find(root, "element_size")) s.element_size = positive(*j, "/element_size");
-    s.even_loops = !d.structured_cap;
-    if (const json* j = find(root, "even_loops")) s.even_loops = boolean(*j, "/even_loops");
-    if (const json* j = find(root, "edge_nodes")) {
-      const std::string e = choice(*j, "/edge_nodes", {"follow", "equidistant", "parameter"});
-      d.edge_nodes = e == "follow" ? Edge_nodes::follow : e == "equidistant" ? Edge_nodes::equidistant : Edge_nodes::parameter;
-    }
-    if (const json* j = find(root, "paper_hexes")) d.paper_hexes = std::size_t(integer(*j, "/paper_hexes", 0, max_integer));
+    volume(root, "", nullptr, false, f);
+    if (const json* j = find(root, "edge_nodes")) d.edge_nodes = edge_nodes(*j, "/edge_nodes");
+    if (const json* j = find(root, "paper_hexes")) d.paper_hexes = paper_hexes(*j, "/paper_hexes");
     return f;
   }
 
-private:
-  using P2 = Path_kernel::Point_2;
-  using P3 = Path_kernel::Point_3;
-  using V3 = Path_kernel::Vector_3;
-  // Counts beyond these would only exhaust memory.
-  static constexpr long long max_count = 10000000;
-  static constexpr long long max_integer = 1000000000000LL;
+  // The sweep-volume keys of object `j` at JSON pointer `at` (the caller checks which keys may
+  // appear): path, profiles, laws, caps, levels, mesher, element_size, even_loops. A missing
+  // mesher is `default_mesher` (with its own pointer); `levels_optional`: neither layers nor
+  // levels is fine (an assembly's interval matching chooses the count).
+  void volume(const json& j, const std::string& at, const std::pair<const json*, std::string>* default_mesher,
+              bool levels_optional, Case_file_data& f) const {
+    Builtin_case_data& d = f.data;
+    Profile_sweep_3& s = d.sweep;
+    s.path = path(need(j, at, "path"), child(at, "path"), std::nullopt);
+    if (const json* v = find(j, "initial_normal")) s.initial_normal = vector3(*v, child(at, "initial_normal"));
+    s.source = profile(need(j, at, "profile"), child(at, "profile"), false);
+    if (const json* v = find(j, "target_profile")) s.target = profile(*v, child(at, "target_profile"), true);
+    if (const json* v = find(j, "blend")) {
+      if (!s.target) fail(child(at, "blend"), "a blend law needs a target_profile");
+      s.blend = law(*v, child(at, "blend"));
+    }
+    if (const json* v = find(j, "scale")) s.scale = law(*v, child(at, "scale"));
+    if (const json* v = find(j, "twist")) s.twist = twist(*v, child(at, "twist"));
+    if (const json* v = find(j, "caps")) {
+      const std::string cp = child(at, "caps");
+      only_keys(*v, cp, {"source_height", "target_height"});
+      if (const json* h = find(*v, "source_height")) s.source_height = height(*h, child(cp, "source_height"));
+      if (const json* h = find(*v, "target_height")) s.target_height = height(*h, child(cp, "target_height"));
+    }
+    f.levels_given = find(j, "layers") || find(j, "levels");
+    if (f.levels_given || !levels_optional) s.levels = levels(j, at);
+    if (const json* v = find(j, "frame_samples"))
+      s.frame_samples = std::size_t(integer(*v, child(at, "frame_samples"), 1, max_count));
 
-  // ---- JSON shapes
+    if (const json* m = find(j, "mesher")) {
+      f.mesher_pointer = child(at, "mesher");
+      mesher(*m, f.mesher_pointer, f);
+    } else if (default_mesher && default_mesher->first) {
+      f.mesher_pointer = default_mesher->second;
+      mesher(*default_mesher->first, f.mesher_pointer, f);
+    } else {
+      need(j, at, "mesher");
+    }
+    s.element_size = d.structured_cap ? 0.0 : d.element_size;
+    if (const json* v = find(j, "element_size")) s.element_size = positive(*v, child(at, "element_size"));
+    s.even_loops = !d.structured_cap;
+    if (const json* v = find(j, "even_loops")) s.even_loops = boolean(*v, child(at, "even_loops"));
+  }
+
+  Edge_nodes edge_nodes(const json& j, const std::string& pointer) const {
+    const std::string e = choice(j, pointer, {"follow", "equidistant", "parameter"});
+    return e == "follow" ? Edge_nodes::follow : e == "equidistant" ? Edge_nodes::equidistant : Edge_nodes::parameter;
+  }
+  std::size_t paper_hexes(const json& j, const std::string& pointer) const {
+    return std::size_t(integer(j, pointer, 0, max_integer));
+  }
+
+  // ---- JSON shapes, for the assembly reader too
 
   static std::string kind(const json& j) {
     switch (j.type()) {
@@ -307,6 +339,30 @@ private:
     if (!v) fail(child(pointer, key), "missing");
     return *v;
   }
+  std::string string(const json& j, const std::string& pointer) const {
+    if (!j.is_string()) fail(pointer, "expected a string, got " + kind(j));
+    return j.get<std::string>();
+  }
+  double positive(const json& j, const std::string& pointer) const {
+    const double x = number(j, pointer);
+    if (!(x > 0)) fail(pointer, "must be positive, got " + j.dump());
+    return x;
+  }
+  const json& array(const json& j, const std::string& pointer, std::size_t least, const std::string& what) const {
+    if (!j.is_array()) fail(pointer, "expected an array of " + what + ", got " + kind(j));
+    if (j.size() < least)
+      fail(pointer, "needs at least " + std::to_string(least) + " " + what + ", got " + std::to_string(j.size()));
+    return j;
+  }
+
+private:
+  using P2 = Path_kernel::Point_2;
+  using P3 = Path_kernel::Point_3;
+  using V3 = Path_kernel::Vector_3;
+  // Counts beyond these would only exhaust memory.
+  static constexpr long long max_count = 10000000;
+  static constexpr long long max_integer = 1000000000000LL;
+
   // An object with exactly one of `keys`: which one, and its value.
   std::pair<std::string, const json*> one_of(const json& j, const std::string& pointer, const Keys& keys) const {
     only_keys(j, pointer, keys);
@@ -324,11 +380,6 @@ private:
     if (!std::isfinite(x)) fail(pointer, "must be finite, got " + j.dump());
     return x;
   }
-  double positive(const json& j, const std::string& pointer) const {
-    const double x = number(j, pointer);
-    if (!(x > 0)) fail(pointer, "must be positive, got " + j.dump());
-    return x;
-  }
   long long integer(const json& j, const std::string& pointer, long long least, long long most) const {
     if (!j.is_number_integer()) fail(pointer, "expected an integer, got " + (j.is_number() ? j.dump() : kind(j)));
     if (j.is_number_unsigned() && j.get<std::uint64_t>() > std::uint64_t(most))
@@ -342,21 +393,11 @@ private:
     if (!j.is_boolean()) fail(pointer, "expected true or false, got " + kind(j));
     return j.get<bool>();
   }
-  std::string string(const json& j, const std::string& pointer) const {
-    if (!j.is_string()) fail(pointer, "expected a string, got " + kind(j));
-    return j.get<std::string>();
-  }
   std::string choice(const json& j, const std::string& pointer, const Keys& words) const {
     const std::string s = string(j, pointer);
     if (std::find(words.begin(), words.end(), s) == words.end())
       fail(pointer, "expected one of " + join(words) + ", got '" + s + "'");
     return s;
-  }
-  const json& array(const json& j, const std::string& pointer, std::size_t least, const std::string& what) const {
-    if (!j.is_array()) fail(pointer, "expected an array of " + what + ", got " + kind(j));
-    if (j.size() < least)
-      fail(pointer, "needs at least " + std::to_string(least) + " " + what + ", got " + std::to_string(j.size()));
-    return j;
   }
   template <std::size_t N>
   std::array<double, N> numbers(const json& j, const std::string& pointer) const {
@@ -677,14 +718,15 @@ private:
     };
   }
 
-  Level_distribution levels(const json& root) const {
-    const json* layers = find(root, "layers");
-    const json* given = find(root, "levels");
-    if (layers && given) fail("/levels", "give either layers or levels, not both");
-    if (layers) return Level_distribution::uniform(int(integer(*layers, "/layers", 1, max_count)));
-    if (!given) fail("/layers", "missing; give layers or levels");
-    const auto [key, body] = one_of(*given, "/levels", {"uniform", "geometric", "given"});
-    const std::string at = child("/levels", key);
+  Level_distribution levels(const json& j, const std::string& pointer) const {
+    const json* layers = find(j, "layers");
+    const json* given = find(j, "levels");
+    const std::string lp = child(pointer, "levels");
+    if (layers && given) fail(lp, "give either layers or levels, not both");
+    if (layers) return Level_distribution::uniform(int(integer(*layers, child(pointer, "layers"), 1, max_count)));
+    if (!given) fail(child(pointer, "layers"), "missing; give layers or levels");
+    const auto [key, body] = one_of(*given, lp, {"uniform", "geometric", "given"});
+    const std::string at = child(lp, key);
     if (key == "uniform") return Level_distribution::uniform(int(integer(*body, at, 1, max_count)));
     if (key == "geometric") {
       only_keys(*body, at, {"layers", "ratio"});
@@ -718,8 +760,74 @@ private:
     }
   }
 
-  std::string source_;
+  friend class Assembly_file_parser;  // reads each volume of an assembly with these helpers
+  std::string source_, label_;
 };
+
+} // namespace internal
+
+namespace internal {
+
+// The Sweep_case of parsed data: the sweep's own checks and the structured cap's corners.
+// Their errors are reported at `at`, the volume's JSON pointer ("": the whole file).
+template <class Kernel>
+Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at) {
+  std::shared_ptr<const Profile_sweep_map> map;
+  try {
+    map = std::make_shared<const Profile_sweep_map>(f.data.sweep);
+  } catch (const Sweep_error& e) {
+    parser.fail_in(at, e.what());
+  }
+  Builtin_case_data& d = f.data;
+  if (d.structured_cap) {
+    // Corners default to the outer loop's four piece starts; given ones must be the indices
+    // of distinct loop nodes in counter-clockwise order.
+    const std::string corners = f.mesher_pointer + "/structured/corners";
+    const std::size_t nodes = map->loop_nodes(0, Sweep_end::source).size();
+    if (!f.corners_given) {
+      const auto starts = map->chain_starts(0);
+      if (starts.size() != 4)
+        parser.fail(corners, "missing; the outer loop has " + std::to_string(starts.size()) +
+                                 " pieces, so there are no four piece corners to take");
+      std::copy(starts.begin(), starts.end(), d.cap_corners.begin());
+    }
+    std::size_t descents = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (d.cap_corners[i] >= nodes)
+        parser.fail(corners + "/" + std::to_string(i), "the outer loop has " + std::to_string(nodes) +
+                                                           " nodes, got index " + std::to_string(d.cap_corners[i]));
+      if (d.cap_corners[(i + 1) % 4] == d.cap_corners[i]) parser.fail(corners, "the corners must be distinct nodes");
+      if (d.cap_corners[(i + 1) % 4] < d.cap_corners[i]) ++descents;
+    }
+    if (descents != 1) parser.fail(corners, "the corners must follow the outer loop counter-clockwise");
+  }
+  try {
+    return make_sweep_case<Kernel>(f.name, d, make_sweep_volume<Kernel>(map));
+  } catch (const Sweep_error& e) {
+    parser.fail_in(at, e.what());
+  }
+}
+
+// The JSON document in the file `path`. A file that cannot be read: Sweep_error(io_error);
+// one that is not JSON: parse_error with nlohmann's line and column.
+inline nlohmann::json read_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Sweep_error(Error_code::io_error, path + ": is a directory, not a case file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Sweep_error(Error_code::io_error, path + ": cannot open the case file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
+    // Drop nlohmann's "[json.exception.parse_error.101] " tag, keep "parse error at line..".
+    std::string m = e.what();
+    const std::size_t tag = m.find("] ");
+    if (m.rfind("[json.exception.", 0) == 0 && tag != std::string::npos) m = m.substr(tag + 2);
+    throw Sweep_error(Error_code::parse_error, path + ": " + m);
+  }
+}
 
 } // namespace internal
 
@@ -729,64 +837,14 @@ template <class Kernel>
 Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string& source_name) {
   const internal::Case_file_parser parser(source_name);
   internal::Case_file_data f = parser.parse(case_json);
-  std::shared_ptr<const Profile_sweep_map> map;
-  try {
-    map = std::make_shared<const Profile_sweep_map>(f.data.sweep);
-  } catch (const Sweep_error& e) {
-    parser.fail_whole(e.what());
-  }
-  internal::Builtin_case_data& d = f.data;
-  if (d.structured_cap) {
-    // Corners default to the outer loop's four piece starts; given ones must be the indices
-    // of distinct loop nodes in counter-clockwise order.
-    const std::string at = "/mesher/structured/corners";
-    const std::size_t nodes = map->loop_nodes(0, Sweep_end::source).size();
-    if (!f.corners_given) {
-      const auto starts = map->chain_starts(0);
-      if (starts.size() != 4)
-        parser.fail(at, "missing; the outer loop has " + std::to_string(starts.size()) +
-                            " pieces, so there are no four piece corners to take");
-      std::copy(starts.begin(), starts.end(), d.cap_corners.begin());
-    }
-    std::size_t descents = 0;
-    for (std::size_t i = 0; i < 4; ++i) {
-      if (d.cap_corners[i] >= nodes)
-        parser.fail(at + "/" + std::to_string(i), "the outer loop has " + std::to_string(nodes) + " nodes, got index " +
-                                                       std::to_string(d.cap_corners[i]));
-      if (d.cap_corners[(i + 1) % 4] == d.cap_corners[i]) parser.fail(at, "the corners must be distinct nodes");
-      if (d.cap_corners[(i + 1) % 4] < d.cap_corners[i]) ++descents;
-    }
-    if (descents != 1) parser.fail(at, "the corners must follow the outer loop counter-clockwise");
-  }
-  try {
-    return make_sweep_case<Kernel>(f.name, d, make_sweep_volume<Kernel>(map));
-  } catch (const Sweep_error& e) {
-    parser.fail_whole(e.what());
-  }
+  return internal::make_case_from_file<Kernel>(parser, f, "");
 }
 
 // The case in the JSON file `path`. A file that cannot be read: Sweep_error(io_error); one
 // that is not JSON: parse_error with nlohmann's line and column; a bad case: as parse_case.
 template <class Kernel>
 Sweep_case<Kernel> read_case_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw Sweep_error(Error_code::io_error, path + ": is a directory, not a case file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Sweep_error(Error_code::io_error, path + ": cannot open the case file");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    // Drop nlohmann's "[json.exception.parse_error.101] " tag, keep "parse error at line..".
-    std::string m = e.what();
-    const std::size_t tag = m.find("] ");
-    if (m.rfind("[json.exception.", 0) == 0 && tag != std::string::npos) m = m.substr(tag + 2);
-    throw Sweep_error(Error_code::parse_error, path + ": " + m);
-  }
-  return parse_case<Kernel>(j, path);
+  return parse_case<Kernel>(internal::read_json_file(path), path);
 }
 
 } // namespace Sweep_mesher_3

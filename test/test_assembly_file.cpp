@@ -1,0 +1,481 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Assembly files (IO/read_assembly_file.h): cases/power_chain.json meshes to the built-in power
+// chain's mesh, conformally, through the library and the tool; counts given in a file propagate
+// through shared loops and sides; bad files get messages that name the volume and the field.
+#include <Sweep_mesher_3/IO/read_assembly_file.h>
+#include <Sweep_mesher_3/Power_chain.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numeric>
+#include <regex>
+#include <set>
+#include <sstream>
+
+using namespace Sweep_mesher_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+using Mesh = Hex_mesh<K::Point_3>;
+
+namespace {
+
+const std::string source_dir = SWEEP_MESHER_3_SOURCE_DIR;
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// Outward faces of a positively oriented VTK hexahedron.
+constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+struct Face_use {
+  std::size_t hex;
+  std::array<std::uint32_t, 4> nodes;  // outward cycle
+};
+
+std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces_of(const Mesh& mesh) {
+  std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces;
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+    for (const auto& f : hex_faces) {
+      Face_use use{h, {mesh.hexes[h][f[0]], mesh.hexes[h][f[1]], mesh.hexes[h][f[2]], mesh.hexes[h][f[3]]}};
+      auto key = use.nodes;
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(use);
+    }
+  return faces;
+}
+
+bool opposite(const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
+  for (int s = 0; s < 4; ++s) {
+    bool all = true;
+    for (int i = 0; i < 4 && all; ++i) all = a[i] == b[(s + 4 - i) % 4];
+    if (all) return true;
+  }
+  return false;
+}
+
+// Conformity: no two equal points, every face in one or two hexes (two: opposite cycles), each
+// boundary edge in two boundary faces once each way. Returns the faces between different
+// volumes, per pair of tags.
+std::map<std::pair<int, int>, std::size_t> check_conforming(const Mesh& mesh) {
+  std::set<std::array<double, 3>> distinct;
+  for (const auto& p : mesh.points) distinct.insert({p.x(), p.y(), p.z()});
+  EXPECT_EQ(distinct.size(), mesh.points.size()) << "duplicated points";
+  std::size_t crowded = 0, same_orientation = 0;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  std::map<std::pair<int, int>, std::size_t> between;
+  for (const auto& [key, uses] : faces_of(mesh)) {
+    if (uses.size() > 2) ++crowded;
+    if (uses.size() == 2) {
+      same_orientation += !opposite(uses[0].nodes, uses[1].nodes);
+      const int a = mesh.hex_volume[uses[0].hex], b = mesh.hex_volume[uses[1].hex];
+      if (a != b) ++between[{std::min(a, b), std::max(a, b)}];
+    }
+    if (uses.size() == 1)
+      for (int i = 0; i < 4; ++i) ++directed[{uses[0].nodes[i], uses[0].nodes[(i + 1) % 4]}];
+  }
+  EXPECT_EQ(crowded, 0u);
+  EXPECT_EQ(same_orientation, 0u);
+  std::size_t open = 0;
+  for (const auto& [edge, n] : directed) {
+    const auto back = directed.find({edge.second, edge.first});
+    open += n != 1 || back == directed.end() || back->second != 1;
+  }
+  EXPECT_EQ(open, 0u) << "boundary edges not in two boundary faces, once each way";
+  return between;
+}
+
+// The largest distance from a point of `a` to the point of `b` in the same place (matched on
+// a grid of 1e-7), infinity when some point has no partner.
+double largest_point_difference(const Mesh& a, const Mesh& b) {
+  if (a.points.size() != b.points.size()) return HUGE_VAL;
+  const auto cell = [](const K::Point_3& p) {
+    return std::array<long long, 3>{std::llround(p.x() * 1e7), std::llround(p.y() * 1e7), std::llround(p.z() * 1e7)};
+  };
+  std::map<std::array<long long, 3>, K::Point_3> in_b;
+  for (const auto& p : b.points) in_b.emplace(cell(p), p);
+  double worst = 0;
+  for (const auto& p : a.points) {
+    const auto it = in_b.find(cell(p));
+    if (it == in_b.end()) return HUGE_VAL;
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(p, it->second)));
+  }
+  return worst;
+}
+
+std::size_t interval(const std::vector<std::pair<std::string, std::size_t>>& intervals, const std::string& name) {
+  for (const auto& [n, c] : intervals)
+    if (n == name) return c;
+  ADD_FAILURE() << "no interval " << name;
+  return 0;
+}
+
+// The file's mesh against mesh_power_chain at one element size.
+void compare_with_builtin(const json& file, double element_size) {
+  const auto a = mesh_assembly<K>(parse_assembly<K>(file, "power_chain.json"));
+  Power_chain_parameters p;
+  p.element_size = element_size;
+  const auto b = mesh_power_chain<K>(p);
+  std::printf("element size %g: file %zu hexes, %zu nodes, min SJ %.15f; built-in %zu, %zu, %.15f; points within %.3g\n",
+              element_size, a.mesh.hexes.size(), a.mesh.points.size(), a.report.min_scaled_jacobian,
+              b.mesh.hexes.size(), b.mesh.points.size(), b.report.min_scaled_jacobian,
+              largest_point_difference(a.mesh, b.mesh));
+  EXPECT_EQ(a.mesh.hexes.size(), b.mesh.hexes.size());
+  EXPECT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  EXPECT_EQ(a.report.inverted, 0u);
+  EXPECT_NEAR(a.report.min_scaled_jacobian, b.report.min_scaled_jacobian, 1e-12);
+  EXPECT_NEAR(a.report.mean_scaled_jacobian, b.report.mean_scaled_jacobian, 1e-12);
+  EXPECT_LE(largest_point_difference(a.mesh, b.mesh), 1e-12);
+  ASSERT_EQ(a.volumes.size(), b.volumes.size());
+  for (std::size_t v = 0; v < a.volumes.size(); ++v) {
+    EXPECT_EQ(a.volumes[v].name, b.volumes[v].name);
+    EXPECT_EQ(a.volumes[v].hexes, b.volumes[v].hexes) << a.volumes[v].name;
+    EXPECT_EQ(a.volumes[v].cap_quads, b.volumes[v].cap_quads) << a.volumes[v].name;
+    EXPECT_EQ(a.volumes[v].layers, b.volumes[v].layers) << a.volumes[v].name;
+    EXPECT_EQ(a.volumes[v].shared_sides, b.volumes[v].shared_sides) << a.volumes[v].name;
+  }
+  EXPECT_EQ(a.mesh.hex_volume.size(), a.mesh.hexes.size());
+  for (std::size_t h = 0; h < a.mesh.hexes.size(); h += 97) EXPECT_EQ(a.mesh.hex_volume[h], b.mesh.hex_volume[h]);
+  // The loops' counts, which the file leaves to the matching, are the built-in ones.
+  for (const char* loop : {"pin A circle at z=0", "pin B circle at z=1.25", "plate 1 outline at z=0", "plate 2 outline at z=1"})
+    EXPECT_EQ(interval(a.intervals, std::string("loop '") + loop + "'"), interval(b.intervals, loop)) << loop;
+  EXPECT_EQ(interval(a.intervals, "layers of 'pin A segment 3'"), interval(b.intervals, "pin A segment 3"));
+
+  const auto between = check_conforming(a.mesh);
+  // A plate shares its hole's side with the pin segment in it; stacked segments a disk.
+  const std::size_t rim = interval(a.intervals, "loop 'pin A circle at z=0'");
+  EXPECT_EQ(between.at({0, 3}), rim * std::size_t(a.volumes[0].layers));
+  EXPECT_EQ(between.at({1, 10}), rim * std::size_t(a.volumes[1].layers));
+  EXPECT_EQ(between.at({2, 3}), a.volumes[2].cap_quads);
+  EXPECT_EQ(between.size(), 12u);
+}
+
+struct Command_result {
+  int status;
+  std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("assembly_file_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::remove(dir / name);
+  return dir / name;
+}
+
+Command_result run_tool(const std::string& arguments) {
+  const std::string out = scratch("stdout").string(), err = scratch("stderr").string();
+  const int raw = std::system((std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " >" + out + " 2>" + err).c_str());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(raw), slurp(out), slurp(err)};
+}
+
+// A square plate with a round hole and the pin that fills it: the test case spoilt below.
+json plate_and_pin() {
+  return json::parse(R"({
+    "name": "plate_and_pin",
+    "mesher": { "unstructured": { "element_size": 0.2 } },
+    "volumes": [
+      {
+        "name": "plate",
+        "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 0.5] } },
+        "initial_normal": [1, 0, 0],
+        "profile": {
+          "outer": { "polygon": { "vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]] } },
+          "holes": [{ "circle": { "radius": 0.4 } }]
+        },
+        "source_cap": "plate bottom", "target_cap": "plate top",
+        "source_loops": ["outer bottom", "rim bottom"], "target_loops": ["outer top", "rim top"]
+      },
+      {
+        "name": "pin",
+        "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 0.5] } },
+        "initial_normal": [1, 0, 0],
+        "profile": { "outer": { "circle": { "radius": 0.4 } } },
+        "source_cap": "pin bottom", "target_cap": "pin top",
+        "source_loops": ["rim bottom"], "target_loops": ["rim top"]
+      }
+    ]
+  })");
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+// The message of the error that reading and meshing `j` gives, after "bad.json: ".
+std::string error_of(const json& j) {
+  try {
+    mesh_assembly<K>(parse_assembly<K>(j, "bad.json"), parameters::compute_quality(false));
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::parse_error) << e.what();
+    const std::string m = e.what();
+    EXPECT_EQ(m.substr(0, 10), "bad.json: ");
+    return m.substr(std::min<std::size_t>(10, m.size()));
+  }
+  ADD_FAILURE() << "no error for " << j.dump(2);
+  return "";
+}
+
+} // namespace
+
+TEST(Assembly_file, power_chain_file_gives_the_builtin_mesh) {
+  const json file = read_json(source_dir + "/cases/power_chain.json");
+  const auto c = parse_assembly<K>(file, "power_chain.json");
+  EXPECT_EQ(c.name, "power_chain");
+  EXPECT_EQ(c.about, power_chain_about);
+  EXPECT_EQ(c.paper_hexes, power_chain_paper_hexes);
+  ASSERT_EQ(c.volumes.size(), 12u);
+  EXPECT_EQ(c.loops.size(), 4u + 12u);
+  // Meshed: the plates' bottoms and each pin's lowest disk; the other caps projected.
+  std::size_t meshed = 0;
+  for (const auto& cap : c.caps) meshed += cap.meshed_by != Assembly_case<K>::npos;
+  EXPECT_EQ(c.caps.size(), 4u + 12u);
+  EXPECT_EQ(meshed, 4u);
+  compare_with_builtin(file, 0.0556);
+  // Another element size, where the matching chooses other counts for both.
+  json coarse = file;
+  coarse["mesher"]["unstructured"]["element_size"] = 0.12;
+  compare_with_builtin(coarse, 0.12);
+}
+
+TEST(Assembly_file, tool_meshes_the_power_chain_file_as_the_builtin_case) {
+  const auto mesh = scratch("chain.vtu"), from_file = scratch("file.json"), builtin = scratch("builtin.json");
+  const auto r = run_tool(source_dir + "/cases/power_chain.json -o " + mesh.string() + " --report " + from_file.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("case power_chain: Fig. 9"), std::string::npos) << r.out;
+  ASSERT_EQ(run_tool("--case power_chain --report " + builtin.string()).status, 0);
+  const json a = read_json(from_file.string()), b = read_json(builtin.string());
+  EXPECT_EQ(a.at("hexes"), b.at("hexes"));
+  EXPECT_EQ(a.at("nodes"), b.at("nodes"));
+  EXPECT_NEAR(a.at("min_scaled_jacobian").get<double>(), b.at("min_scaled_jacobian").get<double>(), 1e-12);
+  EXPECT_EQ(a.at("paper_hexes").get<int>(), 33940);
+  std::ifstream in(mesh, std::ios::binary);
+  const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vtu.find("Name=\"volume\""), std::string::npos);  // the per-volume tag
+  // Options of single volumes do not apply.
+  const auto bad = run_tool(source_dir + "/cases/power_chain.json --layers 3");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--layers, --path and --element-size go with --source-cap"), std::string::npos) << bad.err;
+}
+
+TEST(Assembly_file, counts_given_in_one_volume_propagate_through_loops_and_sides) {
+  json j = plate_and_pin();
+  j["volumes"][1]["profile"]["outer"]["circle"]["segments"] = 16;  // the pin's rim
+  j["volumes"][1]["layers"] = 3;
+  const auto c = parse_assembly<K>(j, "plate_and_pin.json");
+  EXPECT_EQ(interval(c.intervals, "loop 'rim bottom'"), 16u);
+  EXPECT_EQ(interval(c.intervals, "loop 'rim top'"), 16u);
+  EXPECT_EQ(interval(c.intervals, "loop 'outer bottom'"), 40u);  // 8 / 0.2
+  EXPECT_EQ(interval(c.intervals, "layers of 'plate'"), 3u);     // through the side it shares
+  EXPECT_EQ(c.volumes[0].sweep.volume.source.loops[1].size(), 16u);
+  // The plate's hole runs clockwise, the pin's rim counter-clockwise: one of them reversed.
+  EXPECT_NE(c.caps[0].uses[1].reversed, c.caps[2].uses[0].reversed);
+  EXPECT_EQ(c.caps[0].uses[1].loop, c.caps[2].uses[0].loop);
+  const auto r = mesh_assembly<K>(c);
+  EXPECT_EQ(r.report.inverted, 0u);
+  EXPECT_EQ(r.volumes[0].layers, 3);
+  EXPECT_EQ(r.volumes[1].shared_sides, 1u);
+  const auto between = check_conforming(r.mesh);
+  EXPECT_EQ(between.at({0, 1}), 16u * 3u);
+  // Nodes: 4 levels of the plate's cap and of the disk's inside, nothing twice; the pin's top
+  // was projected and its rim is the plate's top hole.
+  std::size_t disk_vertices = 0;
+  for (const auto& p : r.mesh.points) disk_vertices += std::hypot(p.x(), p.y()) < 0.4 - 1e-9 && p.z() == 0;
+  EXPECT_EQ(r.mesh.points.size(),
+            4 * (r.volumes[0].cap_quads + (40 + 16) / 2 + disk_vertices));  // annulus: V = F + E_boundary / 2
+  std::size_t top_rim = 0;
+  for (const auto& p : r.mesh.points) top_rim += std::abs(std::hypot(p.x(), p.y()) - 0.4) < 1e-9 && p.z() == 0.5;
+  EXPECT_EQ(top_rim, 16u);
+}
+
+TEST(Assembly_file, conflicting_counts_name_both_fields_and_the_chain) {
+  json j = plate_and_pin();
+  j["volumes"][0]["profile"]["holes"][0]["circle"]["segments"] = 16;
+  j["volumes"][1]["profile"]["outer"]["circle"]["segments"] = 20;
+  EXPECT_EQ(error_of(j), "interval matching: edge '/volumes/0/profile/holes/0 (volume 'plate')' is fixed to 16 "
+                         "intervals and edge '/volumes/1/profile/outer (volume 'pin')' to 20, but they must agree: "
+                         "'/volumes/0/profile/holes/0 (volume 'plate')' = '/volumes/1/profile/outer (volume 'pin')' "
+                         "(both run along loop 'rim bottom')");
+
+  j = plate_and_pin();
+  j["volumes"][0]["layers"] = 4;
+  j["volumes"][1]["levels"] = {{"geometric", {{"layers", 3}, {"ratio", 1.2}}}};
+  EXPECT_EQ(error_of(j), "interval matching: edge '/volumes/0/layers (volume 'plate')' is fixed to 4 intervals and edge "
+                         "'/volumes/1/levels (volume 'pin')' to 3, but they must agree: '/volumes/0/layers (volume "
+                         "'plate')' = '/volumes/1/levels (volume 'pin')' (both sweep the side between loops 'rim "
+                         "bottom' and 'rim top')");
+
+  j = plate_and_pin();
+  j["volumes"][1]["profile"]["outer"]["circle"]["segments"] = 15;
+  EXPECT_EQ(error_of(j), "interval matching: edge '/volumes/1/profile/outer (volume 'pin')' is fixed to 15 intervals, "
+                         "but edge '/volumes/0/profile/holes/0 (volume 'plate')' bounds an unstructured quad cap and "
+                         "needs an even count: '/volumes/1/profile/outer (volume 'pin')' = '/volumes/0/profile/holes/0 "
+                         "(volume 'plate')' (both run along loop 'rim bottom')");
+}
+
+TEST(Assembly_file, bad_files_name_the_volume_and_the_field) {
+  json j = plate_and_pin();
+  j["volumes"][1].erase("source_cap");
+  EXPECT_EQ(error_of(j), "/volumes/1/source_cap (volume 'pin'): missing");
+
+  j = plate_and_pin();
+  j["volumes"][0]["source_loops"] = {"outer bottom"};
+  EXPECT_EQ(error_of(j), "/volumes/0/source_loops (volume 'plate'): expected 2 names, one per profile loop (the outer "
+                         "loop, then the holes), got 1");
+  j["volumes"][0]["source_loops"] = {"outer bottom", "outer bottom"};
+  EXPECT_EQ(error_of(j), "/volumes/0/source_loops/1 (volume 'plate'): loop 'outer bottom' is named twice; a cap's "
+                         "loops are different loops");
+
+  j = plate_and_pin();
+  j["volumes"][1]["name"] = "plate";
+  EXPECT_EQ(error_of(j), "/volumes/1/name: the name 'plate' is taken by /volumes/0; volume names must differ");
+
+  j = plate_and_pin();
+  j["volumes"][1]["target_cap"] = "pin bottom";
+  EXPECT_EQ(error_of(j), "/volumes/1/target_cap (volume 'pin'): is source_cap too; a volume sweeps its source cap onto "
+                         "another cap");
+
+  // A second pin segment above the first: its source cap is the first one's target.
+  j = plate_and_pin();
+  json upper = j["volumes"][1];
+  upper["name"] = "upper pin";
+  upper["path"]["segment"] = {{"from", {0, 0, 0.5}}, {"to", {0, 0, 1}}};
+  upper["source_cap"] = "pin top";
+  upper["target_cap"] = "upper pin top";
+  upper["source_loops"] = {"rim at z=0.5"};
+  upper["target_loops"] = {"rim at z=1"};
+  j["volumes"].push_back(upper);
+  EXPECT_EQ(error_of(j), "/volumes/2/source_loops/0 (volume 'upper pin'): cap 'pin top' has loop 'rim top' here, as "
+                         "volume 'pin' names it (/volumes/1/target_loops/0); a shared cap has the same loops in the "
+                         "same order");
+  j["volumes"][2].erase("source_loops");  // taken from the cap
+  j["volumes"][2]["profile"]["outer"]["circle"]["radius"] = 0.41;
+  EXPECT_PRED2(starts_with, error_of(j), "/volumes/2/source_cap (volume 'upper pin'): cap 'pin top', loop 'rim top': node 0 lies at");
+  j["volumes"][2]["profile"]["outer"]["circle"]["radius"] = 0.4;
+  EXPECT_NO_THROW(mesh_assembly<K>(parse_assembly<K>(j, "good.json"), parameters::compute_quality(false)));
+
+  // The pin swept downwards: the side from 'rim top' to 'rim bottom' against the plate's.
+  j = plate_and_pin();
+  j["volumes"][1]["path"]["segment"] = {{"from", {0, 0, 0.5}}, {"to", {0, 0, 0}}};
+  j["volumes"][1]["source_cap"] = "pin top";
+  j["volumes"][1]["target_cap"] = "pin bottom";
+  j["volumes"][1]["source_loops"] = {"rim top"};
+  j["volumes"][1]["target_loops"] = {"rim bottom"};
+  EXPECT_EQ(error_of(j), "/volumes/1/target_loops/0 (volume 'pin'): volume 'plate' sweeps the side between loops 'rim "
+                         "bottom' and 'rim top' from 'rim bottom'; the volumes that share a side sweep it one way");
+
+  j = plate_and_pin();
+  j["volumes"][1]["target_loops"] = {"rim bottom"};
+  EXPECT_EQ(error_of(j), "/volumes/1/target_loops/0 (volume 'pin'): loop 'rim bottom' is both source and target loop 0; "
+                         "a linking side runs between two different loops");
+
+  // Loops of one name start at one node.
+  j = plate_and_pin();
+  j["volumes"][1]["profile"]["outer"]["circle"]["start_degrees"] = 90;
+  const std::string start = error_of(j);
+  EXPECT_PRED2(starts_with, start, "/volumes/1/source_loops/0 (volume 'pin'): loop 'rim bottom' starts at (");
+  EXPECT_NE(start.find("in cap 'plate bottom' of volume 'plate' (/volumes/0/source_loops/1); loops that share a name "
+                       "must start at the same node"), std::string::npos) << start;
+
+  // The single-volume vocabulary's own messages, with the volume named.
+  j = plate_and_pin();
+  j["volumes"][1]["profile"]["outer"]["circle"]["radius"] = -1;
+  EXPECT_EQ(error_of(j), "/volumes/1/profile/outer/circle/radius (volume 'pin'): must be positive, got -1");
+  j = plate_and_pin();
+  j["volumes"][0]["edge_nodes"] = "follow";
+  EXPECT_PRED2(starts_with, error_of(j), "/volumes/0 (volume 'plate'): unknown key 'edge_nodes'; expected one of name, path,");
+  j = plate_and_pin();
+  j["path"] = j["volumes"][0]["path"];
+  EXPECT_EQ(error_of(j), "(top level): unknown key 'path'; expected one of $schema, name, about, paper_hexes, "
+                         "element_size, mesher, edge_nodes, volumes");
+  j = plate_and_pin();
+  j["volumes"] = json::array();
+  EXPECT_EQ(error_of(j), "/volumes: needs at least 1 volumes, got 0");
+  j = plate_and_pin();
+  j.erase("mesher");
+  EXPECT_EQ(error_of(j), "/volumes/0/mesher (volume 'plate'): missing");
+
+  // An assembly is not a single case, and the other way round.
+  try {
+    parse_case<K>(plate_and_pin(), "assembly.json");
+    ADD_FAILURE() << "read_case_file took an assembly";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(std::string(e.what()), "assembly.json: /volumes: this file describes an assembly of sweep volumes; read it "
+                                     "with read_assembly_file (IO/read_assembly_file.h)");
+  }
+  EXPECT_EQ(error_of(json::parse(R"({"path": {}})")), "/volumes: missing; a single sweep volume is read by read_case_file");
+}
+
+TEST(Assembly_file, a_cap_meshed_before_its_volume_needs_the_mesh_of_that_volumes_source) {
+  // A pin cut at z = 0.5, the upper segment listed first: it meshes the middle cap as its
+  // source, which the lower segment then needs as its target.
+  json j = json::parse(R"({
+    "mesher": { "unstructured": { "element_size": 0.2 } },
+    "volumes": [
+      {
+        "name": "upper",
+        "path": { "segment": { "from": [0, 0, 0.5], "to": [0, 0, 1] } },
+        "initial_normal": [1, 0, 0],
+        "profile": { "outer": { "circle": { "radius": 0.4, "segments": 16 } } },
+        "source_cap": "middle", "target_cap": "top"
+      },
+      {
+        "name": "lower",
+        "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 0.5] } },
+        "initial_normal": [1, 0, 0],
+        "profile": { "outer": { "circle": { "radius": 0.4 } } },
+        "mesher": { "unstructured": { "element_size": 0.08 } },
+        "source_cap": "bottom", "target_cap": "middle"
+      }
+    ]
+  })");
+  const std::string m = error_of(j);
+  EXPECT_PRED2(starts_with, m, "/volumes/1/target_cap (volume 'lower'): cap 'middle' (meshed as the source of volume "
+                               "'upper', ");
+  EXPECT_NE(m.find("source cap 'bottom' (meshed as the source of volume 'lower', "), std::string::npos) << m;
+  EXPECT_NE(m.find("have different meshes; a volume's target cap must carry its source cap's mesh"), std::string::npos) << m;
+  // Meshed alike (the same (u,v) loops and element size), the two meet on the middle cap.
+  j["volumes"][1].erase("mesher");
+  const auto c = parse_assembly<K>(j, "two_segments.json");
+  EXPECT_EQ(c.caps[0].meshed_by, 0u);
+  EXPECT_EQ(c.caps[2].meshed_by, 1u);
+  EXPECT_EQ(interval(c.intervals, "loop 'middle, loop 0'"), 16u);  // unnamed loops are named after their cap
+  const auto r = mesh_assembly<K>(c);
+  EXPECT_EQ(r.report.inverted, 0u);
+  const auto between = check_conforming(r.mesh);
+  EXPECT_EQ(between.at({0, 1}), r.volumes[0].cap_quads);
+}
+
+// Every ```json block of the manual that is an assembly reads and meshes.
+TEST(Assembly_file, every_assembly_example_in_the_documentation_meshes) {
+  std::ifstream in(source_dir + "/doc/case_file.md");
+  ASSERT_TRUE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::regex block("```json\n([^`]*)```");
+  int assemblies = 0;
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+    const json j = json::parse(std::string((*it)[1]));
+    if (!is_assembly(j)) continue;
+    ++assemblies;
+    SCOPED_TRACE(j.dump());
+    const auto r = mesh_assembly<K>(parse_assembly<K>(j, "doc.json"));
+    EXPECT_EQ(r.report.inverted, 0u);
+    check_conforming(r.mesh);
+  }
+  EXPECT_GE(assemblies, 1);
+}
