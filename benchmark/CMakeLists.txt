@@ -11,3 +11,8 @@ foreach(source ${benchmark_sources})
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
   endif()
 endforeach()
+
+# The non-affine study (doc/non_affine.md, scripts/non-affine-table): a program that prints
+# tables, not a timing benchmark.
+add_executable(study_non_affine ${CMAKE_CURRENT_SOURCE_DIR}/study_non_affine.cpp)
+target_link_libraries(study_non_affine PRIVATE Sweep_mesher_3::Sweep_mesher_3)
