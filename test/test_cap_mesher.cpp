@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of mesh_cap_unstructured: all-quad, counter-clockwise in (u,v), boundary exactly the
-// loop nodes, empty holes, Verdict scaled Jacobian on the surface, sizes measured in 3D.
+// loop nodes, empty holes, Verdict scaled Jacobian on the surface, sizes measured in 3D, no
+// collapsed edges.
+#include "../benchmark/non_affine_cases.h"
+#include <Sweep_mesher_3/Profile_sweep_3.h>
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/surfaces/Function_surface_3.h>
 #include <Sweep_mesher_3/surfaces/Plane_patch_3.h>
@@ -13,6 +16,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <string>
 
 namespace {
@@ -370,6 +374,78 @@ TEST(Cap_mesher, Four_node_loop_is_one_quad) {
   const auto mesh = SM::mesh_cap_unstructured<K>(xy_plane(), loops);
   EXPECT_EQ(mesh.number_of_faces(), 1u);
   check_cap<K>(mesh, xy_plane(), loops, "four nodes");
+}
+
+
+// The shortest edge of `mesh` not on the boundary, measured on the surface.
+double shortest_interior_edge(const SM::Quad_mesh<K>& mesh) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (auto e : mesh.edges())
+    if (!mesh.is_border(e))
+      shortest = std::min(shortest, std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1)))));
+  return shortest;
+}
+
+// The source cap of a profile sweep, checked as every cap is, and its shortest interior edge
+// at least 0.15 h (the smoother used to collapse edges to 1e-16 h on these).
+void expect_no_collapsed_edge(const SM::Profile_sweep_3& sweep, double h, const std::string& name) {
+  const auto volume = SM::make_sweep_volume<K>(sweep);
+  const auto mesh = SM::mesh_cap_unstructured<K>(volume.source.surface, volume.source.loops, h);
+  check_cap<K>(mesh, volume.source.surface, volume.source.loops, name);
+  const double shortest = shortest_interior_edge(mesh) / h;
+  std::cout << "[cap] " << name << ": shortest interior edge " << shortest << " h\n";
+  EXPECT_GE(shortest, 0.15) << name;
+}
+
+TEST(Cap_mesher, Quality_for_the_repair_sees_an_edge_collapse) {
+  // A quad whose edge P1P2 has shrunk to 1e-9: the triangle (0,0), (1,0), (0,1) with P2 set off
+  // at 67.5 degrees. Its scaled Jacobian keeps the triangle's corner sines (min sin 45 degrees),
+  // as Verdict's does; the repair quality falls to 1.5 times the worst corner's 2ab / (a^2 + b^2),
+  // at P2: a = 1e-9, b = |P3 - P2| = sqrt 2.
+  const double phi = 67.5 * pi / 180, eps = 1e-9;
+  SM::internal::Quad_cap_work_mesh m;
+  m.uv = {{0, 0}, {1, 0}, {1 + eps * std::cos(phi), eps * std::sin(phi)}, {0, 1}};
+  for (const auto& p : m.uv) m.xyz.push_back({p[0], p[1], 0});
+  m.fixed.assign(4, false);
+  m.quads = {{0, 1, 2, 3}};
+  EXPECT_NEAR(SM::internal::cap_quad_quality(m, m.quads[0]), std::sqrt(0.5), 1e-8);
+  EXPECT_NEAR(SM::internal::cap_quad_repair_quality(m, m.quads[0]), 1.5 * std::sqrt(2.0) * eps, 1e-12);
+  EXPECT_TRUE(SM::internal::has_collapsing_edge(m, 0.6));
+  // The unit square: both qualities 1, nothing collapsing.
+  m.uv[2] = {1, 1};
+  m.xyz[2] = {1, 1, 0};
+  EXPECT_DOUBLE_EQ(SM::internal::cap_quad_repair_quality(m, m.quads[0]), 1.0);
+  EXPECT_FALSE(SM::internal::has_collapsing_edge(m, 0.6));
+}
+
+TEST(Cap_mesher, No_collapsed_edges_next_to_hole_corners) {
+  // The rectangle [-1,1] x [-0.6,0.6] with the hole [-0.4,0.4] x [-0.25,0.25] (hole corners on
+  // nodes the coarse level skips), swept by 90 degrees about the y axis.
+  using P2 = SM::Path_kernel::Point_2;
+  using P3 = SM::Path_kernel::Point_3;
+  using V3 = SM::Path_kernel::Vector_3;
+  const auto sweep = [&](double h, bool domed) {
+    SM::Profile_sweep_3 s;
+    s.path = SM::Sweep_path::arc(P3(0, 0, 0), P3(2.5, 0, 0), V3(0, -1, 0), pi / 2);
+    s.initial_normal = V3(1, 0, 0);
+    s.source = SM::Profile(SM::Profile_loop::polygon({P2(-1, -0.6), P2(1, -0.6), P2(1, 0.6), P2(-1, 0.6)}),
+                           {SM::Profile_loop::polygon({P2(-0.4, -0.25), P2(0.4, -0.25), P2(0.4, 0.25), P2(-0.4, 0.25)})});
+    if (domed) s.source_height = [](double p, double q) { return 0.4 * (1 - p * p) * (1 - q * q / 0.36); };
+    s.element_size = h;
+    s.even_loops = true;
+    s.levels = SM::Level_distribution::uniform(6);
+    return s;
+  };
+  expect_no_collapsed_edge(sweep(0.2, true), 0.2, "holed rectangle, domed cap, h = 0.2");
+  expect_no_collapsed_edge(sweep(0.18, false), 0.18, "holed rectangle, flat cap, h = 0.18");
+  expect_no_collapsed_edge(sweep(0.3, true), 0.3, "holed rectangle, domed cap, h = 0.3");
+}
+
+TEST(Cap_mesher, No_collapsed_edges_next_to_anisotropic_corners) {
+  // The square 1.6 x 1.6 whose nodes follow the graded thin rectangle's counts: at its corners
+  // the spacing is 1:3, and the smoother used to collapse an edge there to 0.0034 h.
+  for (const auto& pair : SM::non_affine::cap_pairs(0.1))
+    if (pair.name == "square_to_thin_rectangle") expect_no_collapsed_edge(pair.sweep, 0.1, "square_to_thin_rectangle, h = 0.1");
 }
 
 } // namespace

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Unstructured all-quad mesh of a cap (a trimmed parametric surface) in its (u,v) space, the
-// source mesh of step 1: coarse Delaunay triangles sized on the surface, paired into quads,
-// every polygon split into quads at edge midpoints, then quality-guarded smoothing.
+// Unstructured all-quad mesh of a cap in its (u,v) space, the source mesh of step 1: coarse
+// Delaunay triangles sized on the surface, paired into quads, split at edge midpoints, then
+// quality-guarded smoothing that keeps edges from collapsing.
 #ifndef SWEEP_MESHER_3_MESH_CAP_UNSTRUCTURED_H
 #define SWEEP_MESHER_3_MESH_CAP_UNSTRUCTURED_H
 
@@ -10,9 +10,11 @@
 #include <Sweep_mesher_3/Quad_mesh.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/number_utils.h>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Sweep_mesher_3 {
@@ -36,6 +38,114 @@ inline int coarse_parity(const std::vector<Uv_2>& scaled_loop) {
     cost[1 - k % 2] += turn * turn;  // cost of keeping parity p: turns at the skipped nodes
   }
   return cost[0] <= cost[1] ? 0 : 1;
+}
+
+// The smoother's quality (quad_smoothing.h) capped by 1.5 times the quad's worst edge balance
+// 2ab / (a^2 + b^2), a and b the two edges at a corner, in 3D. The scaled Jacobian alone does
+// not see an edge collapse: a quad whose edge shrinks to a point keeps the corner sines of the
+// triangle it becomes (up to 0.87), so the smoother may collapse one to raise a neighbour. The
+// balance falls to 0 there, and binds below 0.6 only at an edge ratio under about 1:5.
+inline double cap_quad_repair_quality(const Quad_cap_work_mesh& m, const std::array<int, 4>& q)
+{
+  double length[4], balance = 1;
+  for (int k = 0; k < 4; ++k) length[k] = norm3(sub3(m.xyz[q[(k + 1) % 4]], m.xyz[q[k]]));
+  for (int k = 0; k < 4; ++k) {
+    const double a = length[(k + 3) % 4], b = length[k];
+    balance = std::min(balance, a > 0 && b > 0 ? 2 * a * b / (a * a + b * b) : 0.0);
+  }
+  return std::min(cap_quad_quality(m, q), 1.5 * balance);
+}
+
+// Whether the edge balance, not the scaled Jacobian, makes some quad poorer than `target`.
+inline bool has_collapsing_edge(const Quad_cap_work_mesh& m, double target)
+{
+  for (const auto& q : m.quads) {
+    const double r = cap_quad_repair_quality(m, q);
+    if (r < target && r < cap_quad_quality(m, q)) return true;
+  }
+  return false;
+}
+
+// The worst repair quality, then the worst scaled Jacobian: the order candidates are ranked in.
+inline std::pair<double, double> worst_cap_qualities(const Quad_cap_work_mesh& m)
+{
+  std::pair<double, double> worst = {2, 2};
+  for (const auto& q : m.quads) {
+    worst.first = std::min(worst.first, cap_quad_repair_quality(m, q));
+    worst.second = std::min(worst.second, cap_quad_quality(m, q));
+  }
+  return worst;
+}
+
+// A pattern search like the smoother's (steps along the edges to the neighbours) raising the
+// worst repair quality around every free node where it is below `target`. A move must not take
+// the scaled Jacobian around the node below min(what it was, target), so that pulling an edge
+// apart does not cost the angles; nor can it fold a quad, whose quality is below -1.
+template <class Evaluate>
+void smooth_cap_against_collapse(Quad_cap_work_mesh& m, const Evaluate& evaluate, double target,
+                                 int sweeps = 8)
+{
+  std::vector<std::vector<std::pair<int, int>>> incident(m.uv.size());  // (quad, corner)
+  for (std::size_t f = 0; f < m.quads.size(); ++f)
+    for (int k = 0; k < 4; ++k) incident[m.quads[f][k]].push_back({int(f), k});
+  const auto local_min = [&](int v, double (*quality)(const Quad_cap_work_mesh&, const std::array<int, 4>&)) {
+    double worst = 2;
+    for (const auto& fc : incident[v]) worst = std::min(worst, quality(m, m.quads[fc.first]));
+    return worst;
+  };
+  for (int s = 0; s < sweeps; ++s) {
+    bool moved = false;
+    for (int v = 0; v < int(m.uv.size()); ++v) {
+      if (m.fixed[v]) continue;
+      double best = local_min(v, cap_quad_repair_quality);
+      if (!(best < target)) continue;
+      std::vector<Uv_2> directions;
+      for (const auto& fc : incident[v])
+        for (int side : {1, 2, 3}) {
+          const Uv_2& p = m.uv[m.quads[fc.first][(fc.second + side) % 4]];
+          directions.push_back({p[0] - m.uv[v][0], p[1] - m.uv[v][1]});
+          directions.push_back({m.uv[v][0] - p[0], m.uv[v][1] - p[1]});
+        }
+      for (double t = 0.25; t > 0.01; t *= 0.5)
+        for (int round = 0; round < 4; ++round) {
+          const Uv_2 start_uv = m.uv[v];
+          const Xyz_3 start_xyz = m.xyz[v];
+          const double floor = std::min(local_min(v, cap_quad_quality), target);
+          Uv_2 best_uv = start_uv;
+          Xyz_3 best_xyz = start_xyz;
+          for (const Uv_2& d : directions) {
+            m.uv[v] = {start_uv[0] + t * d[0], start_uv[1] + t * d[1]};
+            m.xyz[v] = evaluate(m.uv[v][0], m.uv[v][1]);
+            const double q = local_min(v, cap_quad_repair_quality);
+            if (q > best + 1e-12 && local_min(v, cap_quad_quality) >= floor) {
+              best = q;
+              best_uv = m.uv[v];
+              best_xyz = m.xyz[v];
+            }
+          }
+          m.uv[v] = best_uv;
+          m.xyz[v] = best_xyz;
+          if (best_uv == start_uv) break;
+          moved = true;
+        }
+    }
+    if (!moved) break;
+  }
+}
+
+// The smoother of quad_smoothing.h, and where it collapsed an edge, a repair: the search above
+// run from the smoother's result and from its Laplacian stage (before the optimization that
+// collapses), keeping the better. The higher target (0.75) wins back the angles.
+template <class Evaluate>
+void smooth_cap_quads(Quad_cap_work_mesh& m, const Evaluate& evaluate)
+{
+  smooth_quad_cap(m, evaluate, 5, 0);
+  Quad_cap_work_mesh laplacian = m;
+  smooth_quad_cap(m, evaluate, 0);
+  if (!has_collapsing_edge(m, 0.6)) return;
+  smooth_cap_against_collapse(m, evaluate, 0.75);
+  smooth_cap_against_collapse(laplacian, evaluate, 0.75);
+  if (worst_cap_qualities(laplacian) > worst_cap_qualities(m)) m = std::move(laplacian);
 }
 
 } // namespace internal
@@ -200,7 +310,7 @@ Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
     work.fixed.resize(work.uv.size(), false);
     work.xyz.resize(work.uv.size());
     for (std::size_t v = fine_uv.size(); v < work.uv.size(); ++v) work.xyz[v] = point_at(work.uv[v][0], work.uv[v][1]);
-    internal::smooth_quad_cap(work, point_at);
+    internal::smooth_cap_quads(work, point_at);
   }
 
   for (std::size_t f = 0; f < work.quads.size(); ++f) {
