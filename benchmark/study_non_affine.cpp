@@ -35,9 +35,10 @@ struct Method {
   SM::Layer_fit fit;
 };
 const Method inner_methods[] = {{"paper, knupp", SM::Sweep_method::paper, SM::Layer_fit::knupp},
+                                {"paper, centred", SM::Sweep_method::paper, SM::Layer_fit::centred},
                                 {"paper, normal_constrained", SM::Sweep_method::paper, SM::Layer_fit::normal_constrained},
                                 {"corrected, knupp", SM::Sweep_method::corrected, SM::Layer_fit::knupp},
-                                {"corrected, normal_constrained", SM::Sweep_method::corrected, SM::Layer_fit::normal_constrained}};
+                                {"corrected, centred (default)", SM::Sweep_method::corrected, SM::Layer_fit::centred}};
 
 SM::Sweep_result<K> run(const SM::Sweep_volume_3<K>& volume, const SM::Quad_mesh<K>& cap, const Method& m,
                         SM::Edge_nodes edges) {
@@ -298,7 +299,7 @@ void study_pairs(double pair_h, bool json, Json& out) {
            "corrections that ran |\n"
         << "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   const Method methods[] = {{"paper", SM::Sweep_method::paper, SM::Layer_fit::knupp},
-                            {"corrected", SM::Sweep_method::corrected, SM::Layer_fit::knupp}};
+                            {"corrected", SM::Sweep_method::corrected, SM::Layer_fit::centred}};
   for (const auto& pair : SM::non_affine::cap_pairs(pair_h)) {
     const auto volume = SM::make_sweep_volume<K>(pair.sweep);
     const auto cap = SM::mesh_cap_unstructured<K>(volume.source.surface, volume.source.loops, pair_h);

@@ -69,7 +69,8 @@ const char* usage =
     "  --keep-invalid       write the mesh even when it fails the quality gate\n"
     "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
     "                       the opposite edge, default), equidistant, parameter\n"
-    "  --layer-fit FIT      knupp (the paper's eq. (18)-(24), default) or normal_constrained\n"
+    "  --layer-fit FIT      the inner levels' maps: centred (default), knupp (the paper's eq.\n"
+    "                       (18)-(24), default with --method paper) or normal_constrained\n"
     "  --blend WEIGHT       weight of eq. (26): level_ratio (k/r, default) or arc_length\n"
     "  --projection METHOD  target cap: least_squares_uv (eq. (15), default) or closest_point\n"
     "  --method METHOD      corrected (default: residual correction of the affine maps, smoothing of\n"
@@ -104,7 +105,7 @@ struct Options {
   int layer = -1;
   double min_scaled_jacobian = 0;
   Edge_nodes edge_nodes = Edge_nodes::follow;
-  Layer_fit layer_fit = Layer_fit::knupp;
+  std::optional<Layer_fit> layer_fit;  // default: centred, knupp with --method paper
   Blend_weight blend = Blend_weight::level_ratio;
   Cap_projection projection = Cap_projection::least_squares_uv;
   Sweep_method method = Sweep_method::corrected;
@@ -214,7 +215,8 @@ int run(int argc, char** argv) {
       o.edge_nodes = parse_choice<Edge_nodes>(a, value(), {{"follow", Edge_nodes::follow}, {"equidistant", Edge_nodes::equidistant}, {"parameter", Edge_nodes::parameter}});
       o.edge_nodes_given = true;
     } else if (a == "--layer-fit")
-      o.layer_fit = parse_choice<Layer_fit>(a, value(), {{"knupp", Layer_fit::knupp}, {"normal_constrained", Layer_fit::normal_constrained}});
+      o.layer_fit = parse_choice<Layer_fit>(a, value(), {{"knupp", Layer_fit::knupp}, {"centred", Layer_fit::centred},
+                                                        {"normal_constrained", Layer_fit::normal_constrained}});
     else if (a == "--blend")
       o.blend = parse_choice<Blend_weight>(a, value(), {{"level_ratio", Blend_weight::level_ratio}, {"arc_length", Blend_weight::arc_length}});
     else if (a == "--projection")
@@ -255,7 +257,8 @@ int run(int argc, char** argv) {
     double seconds_cap = 0;
   } result;
   const auto step_parameters = [&](Edge_nodes edge_nodes) {
-    return parameters::edge_nodes(edge_nodes).layer_fit(o.layer_fit).blend_weight(o.blend)
+    const Layer_fit fit = o.layer_fit.value_or(o.method == Sweep_method::paper ? Layer_fit::knupp : Layer_fit::centred);
+    return parameters::edge_nodes(edge_nodes).layer_fit(fit).blend_weight(o.blend)
         .cap_projection(o.projection).threads(o.threads).method(o.method)
         .progress(std::function<void(const std::string&, double)>(progress));
   };

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The non-affine cap pairs of doc/non_affine.md (benchmark/non_affine_cases.h): the paper's
-// plain map folds on every non-affine pair, the corrected default leaves no inverted hex, and
-// where it cannot (moving_hole at the table's size) the quality report names the inverted hexes.
+// plain map folds on every non-affine pair, and the corrected default leaves no inverted hex on
+// any of them, at the table's size and a coarse one (moving_hole, the hardest, also between).
 #include "../benchmark/non_affine_cases.h"
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/sweep.h>
@@ -70,33 +70,27 @@ TEST(NonAffine, CoarsePairsPlainFoldsCorrectedIsValidEverywhere) {
   for (const auto& o : outcomes) expect_valid(o);
 }
 
-TEST(NonAffine, TablePairsCorrectedIsValidExceptMovingHoleWhichTheReportNames) {
+TEST(NonAffine, TablePairsPlainFoldsCorrectedIsValidEverywhere) {
   const auto outcomes = mesh_pairs(table_size);
   expect_the_set(outcomes);
   expect_plain_map_folds_exactly_the_non_affine_pairs(outcomes);
-  for (const auto& o : outcomes) {
-    if (o.name != "moving_hole") {
-      expect_valid(o);
-      continue;
+  for (const auto& o : outcomes) expect_valid(o);
+}
+
+// The hole moves by 1.2 in a box 2.5 wide: the harmonic extension folds 66 target quads, and
+// the cap untangler, against the source quads' shapes, must leave none and a usable mesh.
+TEST(NonAffine, MovingHoleIsValidAtEverySize) {
+  for (const double h : {table_size, 0.12}) {
+    for (const auto& pair : non_affine::cap_pairs(h)) {
+      if (pair.name != "moving_hole") continue;
+      const auto volume = make_sweep_volume<K>(pair.sweep);
+      const auto result = sweep<K>(volume, mesh_cap_unstructured<K>(volume.source.surface, volume.source.loops, h));
+      EXPECT_GT(result.statistics.folded_target_quads_before, 10u) << h;
+      EXPECT_TRUE(result.statistics.smoothed_target_cap) << h;
+      EXPECT_EQ(result.statistics.folded_target_quads, 0u) << h;
+      EXPECT_EQ(result.report.inverted, 0u) << h;
+      EXPECT_GT(result.report.min_scaled_jacobian, 0.15) << h;
     }
-    // The harmonic extension of the hole's displacement folds the target cap and the cap
-    // untangler does not recover (doc/non_affine.md); the gate must see every inverted hex.
-    // When this starts to pass, update doc/non_affine.md and move the pair to expect_valid.
-    const auto& r = o.corrected.report;
-    ASSERT_GT(r.inverted, 0u) << "moving_hole is now fixed: update doc/non_affine.md and this test";
-    EXPECT_GT(o.corrected.statistics.folded_target_quads, 0u);
-    EXPECT_TRUE(o.corrected.statistics.smoothed_target_cap);
-    EXPECT_TRUE(o.corrected.statistics.smoothed_hexes);
-    EXPECT_EQ(r.inverted_hexes.size(), std::min<std::size_t>(r.inverted, Quality_report::max_listed_inverted));
-    const auto& mesh = o.corrected.mesh;
-    for (std::size_t h : r.inverted_hexes) {
-      std::array<K::Point_3, 8> p;
-      for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
-      EXPECT_TRUE(is_inverted<K>(p)) << "listed hex " << h;
-    }
-    ASSERT_FALSE(r.worst.empty());
-    EXPECT_LT(r.worst.front().scaled_jacobian, 0);
-    EXPECT_EQ(r.worst.front().scaled_jacobian, r.min_scaled_jacobian);
   }
 }
 

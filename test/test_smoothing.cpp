@@ -125,6 +125,15 @@ TEST(Cap_smoothing, KeepsTheGradingOfAGradedCap) {
   EXPECT_GT(r.min_scaled_jacobian_after, 0.85);
 }
 
+// The (u,v) of every vertex, by vertex index.
+template <class K>
+std::vector<typename K::Point_2> uv_vector(const Quad_mesh<K>& mesh) {
+  const auto uv = uv_map<K>(mesh);
+  std::vector<typename K::Point_2> out(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) out[std::size_t(v)] = uv[v];
+  return out;
+}
+
 TEST(Cap_smoothing, RejectsBadInput) {
   using K = Epick;
   const auto surface = saddle<K>();
@@ -139,6 +148,54 @@ TEST(Cap_smoothing, RejectsBadInput) {
   Smoothing_options bad;
   bad.size_weight = -1;
   EXPECT_THROW(smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), bad), Sweep_error);
+  bad = Cap_smoothing_options();
+  bad.max_min_sweeps = -1;
+  EXPECT_THROW(smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), bad), Sweep_error);
+  // References: one per vertex index, and a valid mesh.
+  auto reference = uv_vector<K>(mesh);
+  try {
+    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(),
+                       std::vector<K::Point_2>(reference.begin(), reference.begin() + 2));
+    FAIL() << "a short `reference_uv` was accepted";
+  } catch (const Sweep_error& e) {
+    EXPECT_NE(std::string(e.what()).find("`reference_uv` has 2 entries"), std::string::npos) << e.what();
+  }
+  std::swap(reference[0], reference[1]);  // folds the corner quad
+  try {
+    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(), reference);
+    FAIL() << "a folded reference was accepted";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::invalid_argument);
+    EXPECT_NE(std::string(e.what()).find("reference folds"), std::string::npos) << e.what();
+  }
+}
+
+// With references that are valid where the start is folded (the grid itself, before a node is
+// dragged across its neighbours), the cap comes back unfolded and near the grid.
+TEST(Cap_smoothing, TakesItsReferencesFromAValidMeshWithTheSameQuads) {
+  using K = Epick;
+  const auto surface = saddle<K>();
+  std::vector<double> xs;
+  for (int i = 0; i <= 8; ++i) xs.push_back(i / 8.0);
+  auto mesh = grid_mesh<K>(surface, xs);
+  const auto reference = uv_vector<K>(mesh);
+  auto uv = uv_map<K>(mesh);
+  // Shift a 2 x 2 block of interior nodes by 1.5 cells: the quads around it fold.
+  for (auto v : mesh.vertices()) {
+    const double u = CGAL::to_double(uv[v].x()), w = CGAL::to_double(uv[v].y());
+    if (u > 0.3 && u < 0.6 && w > 0.3 && w < 0.6) {
+      uv[v] = K::Point_2(u + 1.5 / 8, w);
+      mesh.point(v) = surface(uv[v].x(), uv[v].y());
+    }
+  }
+  const Cap_smoothing_result r =
+      smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(), reference);
+  EXPECT_GT(r.folded_before, 2u);
+  EXPECT_EQ(r.folded_after, 0u);
+  EXPECT_GT(r.min_scaled_jacobian_after, 0.5);
+  for (auto v : mesh.vertices())
+    EXPECT_LT(std::sqrt(CGAL::to_double(CGAL::squared_distance(uv[v], reference[std::size_t(v)]))), 0.1)
+        << "vertex " << std::size_t(v);
 }
 
 namespace {

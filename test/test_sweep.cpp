@@ -115,32 +115,38 @@ class Affine_sweep : public ::testing::Test {};
 using Kernels = ::testing::Types<Epick, Epeck>;
 TYPED_TEST_SUITE(Affine_sweep, Kernels);
 
+// Planar loops: Knupp's system is regular when the level's centroid leaves the loops' plane;
+// the centred fit, the default, is singular on planar loops, so every level map falls back to
+// the normal-constrained fit. Both are exact for these affine levels.
 TYPED_TEST(Affine_sweep, InnerNodesAreAtTheirAnalyticPositions) {
-  using K = TypeParam;
-  using FT = typename K::FT;
-  const int n = 4, r = 5;
-  Box_volume<K> box(affine_levels<K>, n, Level_distribution::uniform(r));
-  const auto result = sweep<K>(box.volume, box.source_mesh, parameters::edge_nodes(Edge_nodes::parameter));
-  const auto& mesh = result.mesh;
-  ASSERT_EQ(mesh.hexes.size(), std::size_t(n * n * r));
-  ASSERT_EQ(mesh.points.size(), std::size_t((n + 1) * (n + 1) * (r + 1)));
-  const auto uv = uv_map<K>(box.source_mesh);
-  const std::size_t nodes = box.source_mesh.number_of_vertices();
-  std::size_t v_index = 0;
-  for (auto v : box.source_mesh.vertices()) {
-    for (int k = 0; k <= r; ++k) {
-      const auto expected = box.X(uv[v].x(), uv[v].y(), FT(k) / FT(r));
-      const auto& actual = mesh.points[std::size_t(k) * nodes + v_index];
-      if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(actual, expected) << "node " << v_index << " level " << k;
-      else EXPECT_LT(std::sqrt(CGAL::squared_distance(actual, expected)), 1e-12) << "node " << v_index << " level " << k;
+  for (const Layer_fit fit : {Layer_fit::centred, Layer_fit::knupp}) {
+    SCOPED_TRACE(fit == Layer_fit::knupp ? "knupp" : "centred");
+    using K = TypeParam;
+    using FT = typename K::FT;
+    const int n = 4, r = 5;
+    Box_volume<K> box(affine_levels<K>, n, Level_distribution::uniform(r));
+    const auto result = sweep<K>(box.volume, box.source_mesh, parameters::edge_nodes(Edge_nodes::parameter).layer_fit(fit));
+    const auto& mesh = result.mesh;
+    ASSERT_EQ(mesh.hexes.size(), std::size_t(n * n * r));
+    ASSERT_EQ(mesh.points.size(), std::size_t((n + 1) * (n + 1) * (r + 1)));
+    const auto uv = uv_map<K>(box.source_mesh);
+    const std::size_t nodes = box.source_mesh.number_of_vertices();
+    std::size_t v_index = 0;
+    for (auto v : box.source_mesh.vertices()) {
+      for (int k = 0; k <= r; ++k) {
+        const auto expected = box.X(uv[v].x(), uv[v].y(), FT(k) / FT(r));
+        const auto& actual = mesh.points[std::size_t(k) * nodes + v_index];
+        if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(actual, expected) << "node " << v_index << " level " << k;
+        else EXPECT_LT(std::sqrt(CGAL::squared_distance(actual, expected)), 1e-12) << "node " << v_index << " level " << k;
+      }
+      ++v_index;
     }
-    ++v_index;
+    EXPECT_EQ(result.report.inverted, 0u);
+    EXPECT_EQ(result.statistics.folded_side_quads, 0u);
+    EXPECT_EQ(result.statistics.normal_constrained_fits, fit == Layer_fit::knupp ? 0u : 2u * (r - 1));
+    EXPECT_EQ(check_conformity(mesh), std::size_t(2 * n * n + 4 * n * r));
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) EXPECT_EQ(mesh.hex_layer[h], int(h / (n * n)));
   }
-  EXPECT_EQ(result.report.inverted, 0u);
-  EXPECT_EQ(result.statistics.folded_side_quads, 0u);
-  EXPECT_EQ(result.statistics.normal_constrained_fits, 0u);
-  EXPECT_EQ(check_conformity(mesh), std::size_t(2 * n * n + 4 * n * r));
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) EXPECT_EQ(mesh.hex_layer[h], int(h / (n * n)));
 }
 
 TYPED_TEST(Affine_sweep, HexesArePositiveWhicheverWayTheSourceFacesRun) {
@@ -184,6 +190,42 @@ TYPED_TEST(Affine_sweep, SingularKnuppSystemFallsBackToTheNormalConstrainedFit) 
   // The unit normal goes to the unit normal (both loops have the same size here).
   const Point_3 up = fit.map(Point_3(FT(1), FT(1) / FT(2), FT(1)));
   EXPECT_NEAR(CGAL::to_double(up.z()), 1.0, 1e-12);
+}
+
+// Non-planar loops (a square with its corners lifted alternately) under a rotation about an
+// axis far from them, and under a general affine map: the centred fit reproduces both
+// exactly (== with exact FT); Knupp's linear map in shifted co-ordinates only the affine map
+// that fixes the shift direction, and the normal-constrained fit only the rotation.
+TYPED_TEST(Affine_sweep, CentredFitIsExactForAffineImagesOfNonPlanarLoops) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  using Point_3 = typename K::Point_3;
+  // A quarter turn about the z-axis through (10, 0, 0).
+  const auto turn = [](const Point_3& p) -> Point_3 { return Point_3(FT(10) - p.y(), p.x() - FT(10), p.z()); };
+  const auto affine = [](const Point_3& p) -> Point_3 {
+    return Point_3(FT(2) * p.x() + p.y() + FT(1), FT(3) * p.y() - p.z(), p.x() + FT(1) / FT(2) * p.z() + FT(5));
+  };
+  std::vector<Point_3> from;
+  for (const auto& p : {Point_3(0, 0, 1), Point_3(2, 0, -1), Point_3(2, 2, 1), Point_3(0, 2, -1), Point_3(1, 0, 0),
+                        Point_3(2, 1, 0), Point_3(1, 2, 0), Point_3(0, 1, 0)})
+    from.push_back(p);
+  const Point_3 probe(FT(1) / FT(3), FT(5) / FT(7), FT(2));
+  const auto error = [&](const Affine_fit_3_result<K>& fit, const Point_3& expected) {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(fit.map(probe), expected)));
+  };
+  for (const auto& image : {std::function<Point_3(const Point_3&)>(turn), std::function<Point_3(const Point_3&)>(affine)}) {
+    std::vector<Point_3> to;
+    for (const auto& p : from) to.push_back(image(p));
+    const auto centred = fit_affine_map_3<K>(from, to, {8}, Layer_fit::centred);
+    EXPECT_FALSE(centred.used_normal_constrained_fit);
+    if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(centred.map(probe), image(probe));
+    else EXPECT_LT(error(centred, image(probe)), 1e-12);
+  }
+  std::vector<Point_3> turned, mapped;
+  for (const auto& p : from) { turned.push_back(turn(p)); mapped.push_back(affine(p)); }
+  EXPECT_GT(error(fit_affine_map_3<K>(from, turned, {8}, Layer_fit::knupp), turn(probe)), 0.1);
+  EXPECT_LT(error(fit_affine_map_3<K>(from, turned, {8}, Layer_fit::normal_constrained), turn(probe)), 1e-12);
+  EXPECT_GT(error(fit_affine_map_3<K>(from, mapped, {8}, Layer_fit::normal_constrained), affine(probe)), 0.01);
 }
 
 // A first layer a millionth of the sweep's length makes (23) nearly singular in double: the

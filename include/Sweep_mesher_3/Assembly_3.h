@@ -380,7 +380,7 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
   std::map<std::pair<std::size_t, std::size_t>, Side> sides;
 
   const auto edge_nodes = internal::get_parameter<internal_np::edge_nodes_t>(np, Edge_nodes::follow);
-  const auto fit = internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp);
+  const auto fit = internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::centred);
   const auto weight = internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio);
   const unsigned threads = internal::get_parameter<internal_np::threads_t>(np, 0u);
   const auto projection = internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);

@@ -107,9 +107,16 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
   return map;
 }
 
-// How a level's map is fitted: the paper's fit in Knupp's co-ordinates (18) with a well-posed
-// fit where (23) is singular or nearly so, or always the well-posed fit.
-enum class Layer_fit { knupp, normal_constrained };
+// How a level's map is fitted:
+// - knupp: the paper's fit in Knupp's co-ordinates (18), a linear map between shifted points;
+//   exact for translations, not for rotations about an axis away from the loops (a revolve);
+// - centred: the least-squares affine map between the centred loops, exact for every affine
+//   image of loops that do not lie in one plane;
+// - normal_constrained: centred, with the loops' area vectors mapped onto each other as an
+//   extra condition, which fixes the direction planar loops leave free; exact for rigid images.
+// knupp and centred fall back to normal_constrained where their system is singular or nearly
+// so (planar loops).
+enum class Layer_fit { knupp, centred, normal_constrained };
 
 template <class Kernel>
 struct Affine_fit_3_result {
@@ -200,12 +207,28 @@ Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::P
   return map;
 }
 
+// Whether the 3x3 Gram matrix of the loop points is safe to solve: its condition number is
+// at most 1e10 (inexact FT); with exact FT the exact solve decides.
+template <class Kernel, class Matrix>
+bool well_conditioned(const Matrix& G) {
+  if constexpr (Sweep_traits_3<Kernel>::is_exact) {
+    return true;
+  } else {
+    Eigen::Matrix3d g;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) g(i, j) = CGAL::to_double(G[i][j]);
+    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(g, Eigen::EigenvaluesOnly).eigenvalues();
+    return ev(0) > 1e-10 * ev(2);
+  }
+}
+
 } // namespace internal
 
 // The map from the loops `from` (level 0 or r) to the loops `to` (level k), both the
 // concatenation of the same loops with sizes `loop_sizes`. With Layer_fit::knupp, eq. (18)-(24)
-// in the basis (22), N of (23) solved as a 9x9 system; when that N is singular (exact FT) or its
-// 3x3 block has a condition number above 1e10 (inexact FT), the normal-constrained fit instead.
+// in the basis (22), N of (23) solved as a 9x9 system; with Layer_fit::centred the centred
+// 3x3 normal equations. When the system is singular (exact FT) or its 3x3 block has a
+// condition number above 1e10 (inexact FT), the normal-constrained fit instead.
 template <class Kernel>
 Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::Point_3>& from,
                                              const std::vector<typename Kernel::Point_3>& to,
@@ -237,17 +260,7 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
       for (int r = 0; r < 3; ++r)
         for (int j = 0; j < 3; ++j) d[3 * r + j] = d[3 * r + j] + x[j] * y[r];
     }
-    bool well_conditioned;
-    if constexpr (Traits::is_exact) {
-      well_conditioned = true;  // decided by the exact solve below
-    } else {
-      Eigen::Matrix3d g;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) g(i, j) = CGAL::to_double(G[i][j]);
-      const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(g, Eigen::EigenvaluesOnly).eigenvalues();
-      well_conditioned = ev(0) > 1e-10 * ev(2);
-    }
-    if (well_conditioned) {
+    if (internal::well_conditioned<Kernel>(G)) {
       // N_{ij} = <h_i, h_j>: block diagonal with three copies of G in the ordering of (22).
       typename Traits::template Matrix<9> N;
       for (auto& row : N) row.fill(FT(0));
@@ -260,6 +273,32 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
         // (24): A (x0 - 2 c0 + ck) + c0.
         result.map.from = Point_3(sx, sy, sz);
         result.map.to = c0;
+        return result;
+      }
+    }
+    result.used_normal_constrained_fit = true;
+  }
+  if (method == Layer_fit::centred) {
+    const Point_3 c0 = centroid_of(from), ck = centroid_of(to);
+    typename Traits::template Matrix<3> G;
+    std::array<typename Traits::template Vector<3>, 3> rhs;
+    for (auto& row : G) row.fill(FT(0));
+    for (auto& r : rhs) r.fill(FT(0));
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const std::array<FT, 3> x{from[k].x() - c0.x(), from[k].y() - c0.y(), from[k].z() - c0.z()};
+      const std::array<FT, 3> y{to[k].x() - ck.x(), to[k].y() - ck.y(), to[k].z() - ck.z()};
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) G[i][j] = G[i][j] + x[i] * x[j];
+        for (int r = 0; r < 3; ++r) rhs[r][i] = rhs[r][i] + y[r] * x[i];
+      }
+    }
+    if (internal::well_conditioned<Kernel>(G)) {
+      std::array<decltype(Traits::template solve<3>(G, rhs[0])), 3> rows;
+      for (int r = 0; r < 3; ++r) rows[r] = Traits::template solve<3>(G, rhs[r]);
+      if (rows[0] && rows[1] && rows[2]) {
+        for (int r = 0; r < 3; ++r) result.map.A[r] = {(*rows[r])[0], (*rows[r])[1], (*rows[r])[2]};
+        result.map.from = c0;
+        result.map.to = ck;
         return result;
       }
     }

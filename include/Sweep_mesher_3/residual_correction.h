@@ -230,6 +230,27 @@ double correct_cap_uv(const Residual_correction<Kernel>& correction, const Quad_
   return largest;
 }
 
+// The source cap's (u,v) mapped by psi0, the least-squares affine map of the loops, at every
+// vertex (indexed by vertex index, as smooth_cap_mesh's `reference_uv`): a mesh that folds
+// nowhere when psi0 keeps or reverses every orientation, whose shapes the target cap should have.
+template <class Kernel>
+std::vector<typename Kernel::Point_2> affine_image_uv(const Quad_mesh<Kernel>& source_mesh,
+                                                      const std::vector<std::vector<typename Kernel::Point_2>>& source_loops,
+                                                      const std::vector<std::vector<typename Kernel::Point_2>>& target_loops)
+{
+  check_loop_correspondence<Kernel>(source_loops, target_loops);
+  std::vector<typename Kernel::Point_2> from, to;
+  for (std::size_t l = 0; l < source_loops.size(); ++l) {
+    from.insert(from.end(), source_loops[l].begin(), source_loops[l].end());
+    to.insert(to.end(), target_loops[l].begin(), target_loops[l].end());
+  }
+  const auto psi0 = fit_affine_map_2<Kernel>(from, to);
+  const auto source_uv = uv_map<Kernel>(source_mesh);
+  std::vector<typename Kernel::Point_2> image(source_mesh.number_of_vertices() + source_mesh.number_of_removed_vertices());
+  for (auto v : source_mesh.vertices()) image[std::size_t(v)] = psi0(source_uv[v]);
+  return image;
+}
+
 namespace internal {
 
 // A residual that is rounding, not misfit: zero for exact numbers, below 1e-12 of the loops'

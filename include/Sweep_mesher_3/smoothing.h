@@ -8,6 +8,7 @@
 #include <Sweep_mesher_3/Hex_mesh.h>
 #include <Sweep_mesher_3/Quad_mesh.h>
 #include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/internal/quad_smoothing.h>
 #include <Sweep_mesher_3/internal/smoothing_energy.h>
 #include <Sweep_mesher_3/quality.h>
 #include <CGAL/number_utils.h>
@@ -38,13 +39,23 @@ struct Smoothing_options {
   double region_quality = 0.5;
   int region_rings = 2;
   bool use_surface_metric = true;  // caps: measure in the first fundamental form, not in (u,v)
+  // Caps, once nothing folds and while the worst quad's scaled Jacobian is below target_quality:
+  // smoothing passes against the present sizes, then sweeps of a pattern search that raises the
+  // worst quality around each poor node.
+  int refinement_passes = 0;
+  int max_min_sweeps = 0;
+  double target_quality = 0.3;
 };
 
-// The cap's defaults: smoothing reaches every free node, to convergence (a cap has few).
+// The cap's defaults: untangling and smoothing reach every free node, smoothing to convergence
+// (a cap has few nodes, and a large misfit needs nodes far from the folds to make room).
 struct Cap_smoothing_options : Smoothing_options {
   Cap_smoothing_options() {
     region_quality = 2;
+    region_rings = std::numeric_limits<int>::max();
     iterations = 100;
+    refinement_passes = 3;
+    max_min_sweeps = 20;
   }
 };
 
@@ -135,7 +146,9 @@ void grow_region(const Smoothing_problem<d>& problem, Seed seed, int rings, std:
 
 // Untangling with eps decreasing by Garanzha et al.'s rule, until the smallest determinant is
 // positive, over the nodes near inverted elements (the region grows with them). `update()`
-// refreshes what depends on the positions. Returns the sweeps run.
+// refreshes what depends on the positions. Unless every element ends positive, the positions
+// end as the first iterate with the fewest inverted elements: never worse than the start.
+// Returns the sweeps run.
 template <int d, class Update>
 int untangle(Smoothing_problem<d>& problem, const std::vector<double>& scale,
              const Smoothing_options& options, Update update)
@@ -148,6 +161,8 @@ int untangle(Smoothing_problem<d>& problem, const std::vector<double>& scale,
   const auto inverted = [](const Smoothing_matrix<d>& M) { return !(determinant<d>(M) > barrier_floor); };
   std::vector<char> region(problem.x.size(), 0);
   grow_region<d>(problem, inverted, options.region_rings, region);
+  std::vector<Smoothing_vector<d>> best_x = problem.x;
+  std::size_t best_inverted = problem.inverted_elements();
   // A start where every element is well inside the regularized zone.
   p.eps = std::max(1e-3, 2 * std::sqrt(0.1 * (0.1 - std::min(min_det, 0.0))));
   double E_prev = problem.energy(p);
@@ -156,6 +171,11 @@ int untangle(Smoothing_problem<d>& problem, const std::vector<double>& scale,
     update();
     min_det = problem.min_determinant();
     if (min_det > barrier_floor) return false;
+    const std::size_t now_inverted = problem.inverted_elements();
+    if (now_inverted < best_inverted) {
+      best_x = problem.x;
+      best_inverted = now_inverted;
+    }
     grow_region<d>(problem, inverted, options.region_rings, region);
     const double E = problem.energy(p);
     p.eps = next_eps(p.eps, E_prev, E, min_det);
@@ -164,6 +184,10 @@ int untangle(Smoothing_problem<d>& problem, const std::vector<double>& scale,
   };
   const int sweeps = relax_sweeps<d>(problem, scale, region, p, -1, options.max_untangle_sweeps, 0.0, before, true);
   update();
+  if (!(problem.min_determinant() > barrier_floor) && problem.inverted_elements() >= best_inverted) {
+    problem.x = best_x;
+    update();
+  }
   return sweeps;
 }
 
@@ -192,7 +216,8 @@ int smooth_barrier(Smoothing_problem<d>& problem, const std::vector<double>& sca
 }
 
 inline void check_smoothing_options(const Smoothing_options& o) {
-  if (o.max_untangle_sweeps < 0 || o.iterations < 0 || o.region_rings < 0)
+  if (o.max_untangle_sweeps < 0 || o.iterations < 0 || o.region_rings < 0 || o.refinement_passes < 0 ||
+      o.max_min_sweeps < 0)
     throw Sweep_error(Error_code::invalid_argument, "smoothing: negative number of sweeps");
   if (!(o.size_weight >= 0) || !std::isfinite(o.size_weight))
     throw Sweep_error(Error_code::invalid_argument, "smoothing: size_weight must be finite and >= 0");
@@ -230,12 +255,16 @@ std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
 // Untangles, then smooths, the quad mesh `mesh` of `surface` by moving its free vertices in
 // (u,v) ("v:uv"), each then lifted by `surface`: nodes never leave the surface. `fixed[i]` is
 // true for the vertex of index i that must stay (the boundary, typically). Distortion is
-// measured against each quad's initial size along its two directions, in the surface's first
-// fundamental form at the quad's centre. Only moved vertices are rewritten (as FT(double)).
+// measured in the surface's first fundamental form at each quad's centre, against references:
+// by default each quad's initial size along its two directions; with `reference_uv` (per vertex
+// index, the (u,v) of a valid mesh with the same quads, such as the source cap mapped by the
+// loops' affine map), each corner's shape there, which a folded start cannot spoil. The result
+// never has more folded quads than the start. Only moved vertices are rewritten (as FT(double)).
 template <class Kernel, class Surface>
 Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& surface,
                                      const std::vector<bool>& fixed,
-                                     const Smoothing_options& options = Cap_smoothing_options())
+                                     const Smoothing_options& options = Cap_smoothing_options(),
+                                     const std::vector<typename Kernel::Point_2>& reference_uv = {})
 {
   using FT = typename Kernel::FT;
   using Point_2 = typename Kernel::Point_2;
@@ -284,6 +313,25 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
     throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: the mesh encloses no area in (u,v)");
   if (total_area < 0)
     for (auto& q : quads) std::swap(q[1], q[3]);
+  std::vector<Vec> reference;
+  if (!reference_uv.empty()) {
+    if (reference_uv.size() <= max_index)
+      throw Sweep_error(Error_code::invalid_argument,
+                        "smooth_cap_mesh: `reference_uv` has " + std::to_string(reference_uv.size()) +
+                            " entries, vertex index " + std::to_string(max_index) + " needs more");
+    for (Vertex v : vertex_of) reference.push_back({CGAL::to_double(reference_uv[std::size_t(v)].x()),
+                                                    CGAL::to_double(reference_uv[std::size_t(v)].y())});
+    double reference_area = 0;
+    for (const auto& q : quads)
+      for (int k = 0; k < 4; ++k) {
+        const Vec& a = reference[q[k]];
+        const Vec& b = reference[q[(k + 1) % 4]];
+        reference_area += a[0] * b[1] - a[1] * b[0];
+      }
+    // A mirrored reference has the same shapes.
+    if (reference_area < 0)
+      for (Vec& r : reference) r[1] = -r[1];
+  }
 
   const auto corner_area = [&](const std::array<std::uint32_t, 4>& q, int k) {
     const Vec& c = problem.x[q[k]];
@@ -341,46 +389,137 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
       for (int k = 0; k < 4; ++k) problem.P[4 * f + k] = quad_P[f];
   };
 
-  // References: the quad's two mid-edge directions, at their initial lengths in the metric.
-  if (options.use_surface_metric) problem.P.resize(4 * quads.size());
-  update_metric();
-  std::vector<double> scale(problem.x.size(), std::numeric_limits<double>::infinity());
-  for (std::size_t f = 0; f < quads.size(); ++f) {
-    const auto& q = quads[f];
-    const auto& P = quad_P[f];
-    const auto length = [&](const Vec& w) {
-      const double y0 = P[0][0] * w[0] + P[0][1] * w[1], y1 = P[1][1] * w[1];
-      return std::sqrt(y0 * y0 + y1 * y1);
-    };
-    const auto mid_edge = [&](int a, int b, int c, int e) {
-      const Vec &pa = problem.x[q[a]], &pb = problem.x[q[b]], &pc = problem.x[q[c]], &pe = problem.x[q[e]];
-      return length({(pb[0] - pa[0] + pc[0] - pe[0]) / 2, (pb[1] - pa[1] + pc[1] - pe[1]) / 2});
-    };
-    double ell[2] = {mid_edge(0, 1, 2, 3), mid_edge(0, 3, 2, 1)};
-    const double larger = std::max(ell[0], ell[1]);
-    if (!(larger > 0) || !std::isfinite(larger))
-      throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: a quad has collapsed to a point");
-    for (double& l : ell) l = std::max(l, 1e-3 * larger);
-    for (int k = 0; k < 4; ++k) {
-      // Corner k: J = [x_{k+1} - x_k, x_{k-1} - x_k]; edge k,k+1 runs along direction k % 2.
-      const double la = ell[k % 2], lb = ell[(k + 1) % 2];
-      problem.add_entry(q[k], {-1 / la, -1 / lb});
-      problem.add_entry(q[(k + 1) % 4], {1 / la, 0});
-      problem.add_entry(q[(k + 3) % 4], {0, 1 / lb});
-      problem.close_element();
+  // The elements of the energy: per quad corner, against the corner of `reference` or, without
+  // one, a rectangle of the quad's present mid-edge lengths in the metric.
+  std::vector<double> scale;
+  const auto build = [&](const std::vector<Vec>* reference) {
+    problem.element_begin.assign(1, 0);
+    problem.entry_node.clear();
+    problem.entry_h.clear();
+    if (options.use_surface_metric) problem.P.resize(4 * quads.size());
+    update_metric();
+    scale.assign(problem.x.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t f = 0; f < quads.size(); ++f) {
+      const auto& q = quads[f];
+      const auto& P = quad_P[f];
+      const auto length = [&](const Vec& w) {
+        const double y0 = P[0][0] * w[0] + P[0][1] * w[1], y1 = P[1][1] * w[1];
+        return std::sqrt(y0 * y0 + y1 * y1);
+      };
+      const auto mid_edge = [&](int a, int b, int c, int e) {
+        const Vec &pa = problem.x[q[a]], &pb = problem.x[q[b]], &pc = problem.x[q[c]], &pe = problem.x[q[e]];
+        return length({(pb[0] - pa[0] + pc[0] - pe[0]) / 2, (pb[1] - pa[1] + pc[1] - pe[1]) / 2});
+      };
+      if (reference) {
+        for (int k = 0; k < 4; ++k) {
+          // Corner k: M = P J S^-1, J = [x_{k+1} - x_k, x_{k-1} - x_k], S = P0 R with R the same
+          // corner of the reference and P0 the metric factor at the start: h_j = S^-T e_j.
+          const Vec &c = (*reference)[q[k]], &a = (*reference)[q[(k + 1) % 4]], &b = (*reference)[q[(k + 3) % 4]];
+          const double R[2][2] = {{a[0] - c[0], b[0] - c[0]}, {a[1] - c[1], b[1] - c[1]}};
+          double S[2][2];  // P0 R
+          for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) S[i][j] = P[i][0] * R[0][j] + P[i][1] * R[1][j];
+          const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+          const double size = std::hypot(R[0][0], R[1][0]) * std::hypot(R[0][1], R[1][1]);
+          if (!(det > 1e-12 * size * std::abs(P[0][0] * P[1][1])) || !std::isfinite(det))
+            throw Sweep_error(Error_code::invalid_argument, "smooth_cap_mesh: the reference folds or collapses at quad " +
+                                                                std::to_string(f) + ", corner " + std::to_string(k));
+          // h_{k+1}, h_{k-1}: the rows of S^-1.
+          const Vec h1{S[1][1] / det, -S[0][1] / det}, h2{-S[1][0] / det, S[0][0] / det};
+          problem.add_entry(q[k], {-h1[0] - h2[0], -h1[1] - h2[1]});
+          problem.add_entry(q[(k + 1) % 4], h1);
+          problem.add_entry(q[(k + 3) % 4], h2);
+          problem.close_element();
+        }
+      } else {
+        double ell[2] = {mid_edge(0, 1, 2, 3), mid_edge(0, 3, 2, 1)};
+        const double larger = std::max(ell[0], ell[1]);
+        if (!(larger > 0) || !std::isfinite(larger))
+          throw Sweep_error(Error_code::invalid_mesh, "smooth_cap_mesh: a quad has collapsed to a point");
+        for (double& l : ell) l = std::max(l, 1e-3 * larger);
+        for (int k = 0; k < 4; ++k) {
+          // Corner k: J = [x_{k+1} - x_k, x_{k-1} - x_k]; edge k,k+1 runs along direction k % 2.
+          const double la = ell[k % 2], lb = ell[(k + 1) % 2];
+          problem.add_entry(q[k], {-1 / la, -1 / lb});
+          problem.add_entry(q[(k + 1) % 4], {1 / la, 0});
+          problem.add_entry(q[(k + 3) % 4], {0, 1 / lb});
+          problem.close_element();
+        }
+      }
+      // The tolerance compares (u,v) steps with the quad's (u,v) size.
+      const Vec d1{problem.x[q[1]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[3]][0],
+                   problem.x[q[1]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[3]][1]};
+      const Vec d2{problem.x[q[3]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[1]][0],
+                   problem.x[q[3]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[1]][1]};
+      const double size = std::min(std::hypot(d1[0], d1[1]), std::hypot(d2[0], d2[1])) / 2;
+      for (auto v : q) scale[v] = std::min(scale[v], size);
     }
-    // The tolerance compares (u,v) steps with the quad's (u,v) size.
-    const Vec d1{problem.x[q[1]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[3]][0],
-                 problem.x[q[1]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[3]][1]};
-    const Vec d2{problem.x[q[3]][0] - problem.x[q[0]][0] + problem.x[q[2]][0] - problem.x[q[1]][0],
-                 problem.x[q[3]][1] - problem.x[q[0]][1] + problem.x[q[2]][1] - problem.x[q[1]][1]};
-    const double size = std::min(std::hypot(d1[0], d1[1]), std::hypot(d2[0], d2[1])) / 2;
-    for (auto v : q) scale[v] = std::min(scale[v], size);
-  }
-  problem.index_nodes();
+    problem.index_nodes();
+  };
 
-  if (options.untangle) result.untangle_sweeps = internal::untangle<2>(problem, scale, options, update_metric);
-  if (options.iterations > 0) result.smoothing_sweeps = internal::smooth_barrier<2>(problem, scale, options, update_metric);
+  const auto relax = [&](const std::vector<Vec>* reference, bool untangle) {
+    build(reference);
+    if (untangle && options.untangle)
+      result.untangle_sweeps += internal::untangle<2>(problem, scale, options, update_metric);
+    if (options.iterations > 0)
+      result.smoothing_sweeps += internal::smooth_barrier<2>(problem, scale, options, update_metric);
+  };
+  relax(reference.empty() ? nullptr : &reference, true);
+  if (folded_quads() > result.folded_before) problem.x = initial;
+
+  // Still poor: the energy matches the references on average, so a sliver may stay where the
+  // references cannot all be met. Passes against the present sizes let quads keep the stretch
+  // they were given and straighten their corners; each is kept only if the worst quad improves.
+  // Then the worst quads themselves, by pattern search.
+  const auto worst_quad = [&] {
+    std::vector<Point_3> lifted(problem.x.size());
+    for (std::size_t i = 0; i < lifted.size(); ++i) lifted[i] = surface(FT(problem.x[i][0]), FT(problem.x[i][1]));
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& q : quads)
+      m = std::min(m, quad_quality(std::array<Point_3, 4>{lifted[q[0]], lifted[q[1]], lifted[q[2]], lifted[q[3]]}).scaled_jacobian);
+    return m;
+  };
+  // Edges may shorten to half the shortest one after the untangling, no further: the scaled
+  // Jacobian does not see an edge collapse.
+  const auto shortest_edge = [&] {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& q : quads)
+      for (int k = 0; k < 4; ++k) {
+        const Point_3 a = surface(FT(problem.x[q[k]][0]), FT(problem.x[q[k]][1]));
+        const Point_3 b = surface(FT(problem.x[q[(k + 1) % 4]][0]), FT(problem.x[q[(k + 1) % 4]][1]));
+        m = std::min(m, std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))));
+      }
+    return m;
+  };
+  if (folded_quads() == 0 && (options.refinement_passes > 0 || options.max_min_sweeps > 0)) {
+    double worst = worst_quad();
+    const double min_edge = worst < options.target_quality ? shortest_edge() / 2 : 0;
+    for (int pass = 0; pass < options.refinement_passes && worst < options.target_quality; ++pass) {
+      const std::vector<Vec> kept = problem.x;
+      relax(nullptr, false);
+      const double now = worst_quad();
+      if (!(now > worst) || shortest_edge() < min_edge) {
+        problem.x = kept;
+        break;
+      }
+      worst = now;
+    }
+    if (options.max_min_sweeps > 0 && worst < options.target_quality) {
+      internal::Quad_cap_work_mesh work;
+      const auto lift = [&](double u, double v) {
+        const Point_3 p = surface(FT(u), FT(v));
+        return internal::Xyz_3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      };
+      for (std::size_t i = 0; i < problem.x.size(); ++i) {
+        work.uv.push_back(problem.x[i]);
+        work.xyz.push_back(lift(problem.x[i][0], problem.x[i][1]));
+        work.fixed.push_back(!problem.is_free[i]);
+      }
+      for (const auto& q : quads) work.quads.push_back({int(q[0]), int(q[1]), int(q[2]), int(q[3])});
+      internal::smooth_quad_cap(work, lift, 0, options.max_min_sweeps, options.target_quality, min_edge);
+      for (std::size_t i = 0; i < problem.x.size(); ++i) problem.x[i] = work.uv[i];
+    }
+  }
 
   for (std::size_t i = 0; i < vertex_of.size(); ++i) {
     if (problem.x[i] == initial[i]) continue;

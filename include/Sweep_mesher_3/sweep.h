@@ -26,7 +26,7 @@ namespace Sweep_mesher_3 {
 struct Sweep_statistics {
   std::size_t folded_side_quads = 0;       // linking-side quads not positively oriented in (s,t)
   double min_side_quad_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
-  std::size_t normal_constrained_fits = 0;  // level maps that fell back from Knupp's fit
+  std::size_t normal_constrained_fits = 0;  // level maps that fell back from the chosen fit (planar loops)
   bool reversed_source_faces = false;       // the source faces ran against the sweep
   // Sweep_method::corrected: what the corrections did.
   double cap_residual = 0, level_residual = 0;  // largest misfit of the affine maps at the loops
@@ -50,7 +50,7 @@ struct Sweep_result {
 
 // Sweeps `source_mesh` (a quad mesh of volume.source whose boundary runs through its loops)
 // through `volume`. Named parameters: cap_projection (Cap_projection::least_squares_uv),
-// edge_nodes (Edge_nodes::follow), layer_fit (Layer_fit::knupp), blend_weight
+// edge_nodes (Edge_nodes::follow), layer_fit (Layer_fit::centred; knupp with the paper's method), blend_weight
 // (Blend_weight::level_ratio), threads (0: all cores), compute_quality (true), progress (a
 // std::function<void(const std::string& step, double fraction)> told of each step), method
 // (Sweep_method::corrected), cap_smoothing_threshold (0.3: the target cap is smoothed when a
@@ -99,6 +99,10 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
     }
   const Sweep_method method = internal::get_parameter<internal_np::method_t>(np, Sweep_method::corrected);
   const bool corrected = method == Sweep_method::corrected;
+  // The published method fits in Knupp's co-ordinates; ours by the centred fit, exact for
+  // every affine image of non-planar loops (a revolve's, for one).
+  const Layer_fit layer_fit =
+      internal::get_parameter<internal_np::layer_fit_t>(np, corrected ? Layer_fit::centred : Layer_fit::knupp);
   std::optional<Residual_correction<Kernel>> correction;
   if (corrected) {
     correction.emplace(source_mesh, matched);
@@ -126,9 +130,11 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   }
   if (corrected && (stats.folded_target_quads_before > 0 ||
                     worst_target_quad < internal::get_parameter<internal_np::cap_smoothing_threshold_t>(np, 0.3))) {
-    // Smooth the folded or poor target cap in (u,v), its boundary fixed.
-    const auto smoothing = smooth_cap_mesh<Kernel>(result.target_mesh, volume.target.surface,
-                                                   border_vertices<Kernel>(result.target_mesh));
+    // Smooth the folded or poor target cap in (u,v), its boundary fixed, towards the shapes of
+    // the source quads under the loops' affine map.
+    const auto smoothing = smooth_cap_mesh<Kernel>(
+        result.target_mesh, volume.target.surface, border_vertices<Kernel>(result.target_mesh),
+        Cap_smoothing_options(), affine_image_uv<Kernel>(source_mesh, volume.source.loops, volume.target.loops));
     stats.smoothed_target_cap = true;
     stats.folded_target_quads = smoothing.folded_after;
   }
@@ -151,13 +157,13 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
   auto& mesh = result.mesh;
   const auto layer_statistics = generate_layers<Kernel>(
       result.level_loops, source_nodes, target_nodes, loop_slot,
-      internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp),
+      layer_fit,
       internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio),
       internal::get_parameter<internal_np::threads_t>(np, 0u), mesh.points, progress);
   stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
   if (corrected)
     stats.level_residual = correct_levels<Kernel>(
-        *correction, result.level_loops, internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::knupp),
+        *correction, result.level_loops, layer_fit,
         internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio), mesh.points);
   stats.seconds_layers = seconds_since(start);
 

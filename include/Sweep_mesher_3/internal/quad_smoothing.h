@@ -100,8 +100,11 @@ public:
       for (int k = 0; k < 4; ++k) incident_[m.quads[f][k]].push_back({int(f), k});
   }
 
-  void run(int laplacian_sweeps, int optimization_sweeps, double target_quality)
+  // With min_edge > 0, no move makes an edge at the node shorter than min_edge in 3D (the
+  // scaled Jacobian alone does not see an edge that collapses).
+  void run(int laplacian_sweeps, int optimization_sweeps, double target_quality, double min_edge = 0)
   {
+    min_edge_ = min_edge;
     for (int s = 0; s < laplacian_sweeps; ++s)
       for (std::size_t v = 0; v < m_.uv.size(); ++v)
         if (!m_.fixed[v]) laplacian_step(int(v));
@@ -126,7 +129,11 @@ private:
     const Xyz_3 old_xyz = m_.xyz[v];
     m_.uv[v] = uv;
     m_.xyz[v] = xyz = evaluate_(uv[0], uv[1]);
-    const double q = local_min(v);
+    double q = local_min(v);
+    if (min_edge_ > 0)
+      for (const auto& fc : incident_[v])
+        for (int side : {1, 3})
+          if (norm3(sub3(m_.xyz[m_.quads[fc.first][(fc.second + side) % 4]], xyz)) < min_edge_) q = -3;
     m_.uv[v] = old_uv;
     m_.xyz[v] = old_xyz;
     return q;
@@ -197,13 +204,14 @@ private:
   Quad_cap_work_mesh& m_;
   const Evaluate& evaluate_;
   std::vector<std::vector<std::pair<int, int>>> incident_;  // (quad, corner) per node
+  double min_edge_ = 0;
 };
 
 template <class Evaluate>
 void smooth_quad_cap(Quad_cap_work_mesh& m, const Evaluate& evaluate, int laplacian_sweeps = 5,
-                     int optimization_sweeps = 6, double target_quality = 0.6)
+                     int optimization_sweeps = 6, double target_quality = 0.6, double min_edge = 0)
 {
-  Quad_cap_smoother<Evaluate>(m, evaluate).run(laplacian_sweeps, optimization_sweeps, target_quality);
+  Quad_cap_smoother<Evaluate>(m, evaluate).run(laplacian_sweeps, optimization_sweeps, target_quality, min_edge);
 }
 
 } // namespace internal

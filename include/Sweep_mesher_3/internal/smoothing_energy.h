@@ -155,6 +155,13 @@ struct Smoothing_problem {
     return m;
   }
 
+  // The elements whose determinant is not above barrier_floor.
+  std::size_t inverted_elements() const {
+    std::size_t count = 0;
+    for (std::size_t e = 0; e < elements(); ++e) count += determinant<d>(jacobian(e)) > barrier_floor ? 0 : 1;
+    return count;
+  }
+
   double energy(const Energy_parameters& p) const {
     double E = 0;
     for (std::size_t e = 0; e < elements(); ++e) E += element_energy<d>(jacobian(e), p);
