@@ -464,9 +464,9 @@ TEST(Boundary, conforming_block_has_no_intersection) {
   for (const auto& f : faces) {
     bool on_a_side = false;
     for (std::uint32_t axis = 0, stride = 1; axis < 3; ++axis, stride *= 3) {
-      const std::uint32_t first = mesh.hexes[f.hex][S::hex_face_nodes[f.face][0]] / stride % 3;
+      const std::uint32_t first = mesh.hexes[f.hex][S::outward_hex_faces[f.face][0]] / stride % 3;
       bool same = first != 1;
-      for (int i : S::hex_face_nodes[f.face]) same = same && mesh.hexes[f.hex][i] / stride % 3 == first;
+      for (int i : S::outward_hex_faces[f.face]) same = same && mesh.hexes[f.hex][i] / stride % 3 == first;
       on_a_side = on_a_side || same;
     }
     EXPECT_TRUE(on_a_side) << "hex " << f.hex << " face " << int(f.face);

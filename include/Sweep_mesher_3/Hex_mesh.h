@@ -14,7 +14,7 @@ namespace Sweep_mesher_3 {
 
 // The faces of a hex as node positions in it, each counter-clockwise seen from outside a
 // positively oriented hex: bottom, top, then the sides over bottom edges 0-1, 1-2, 2-3, 3-0.
-inline constexpr int hex_face_nodes[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+inline constexpr int outward_hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                              {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
 template <class Point_3_>

@@ -13,13 +13,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace Sweep_mesher_3 {
 
-// Face `face` (a row of hex_face_nodes) of hex `hex`.
+// Face `face` (a row of outward_hex_faces) of hex `hex`.
 struct Hex_face {
   std::uint32_t hex = 0;
   std::uint8_t face = 0;
@@ -39,10 +40,12 @@ struct Boundary_check {
 template <class Point_3>
 std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
   const std::size_t n = mesh.points.size();
+  if (mesh.hexes.size() > std::numeric_limits<std::uint32_t>::max())
+    throw Sweep_error(Error_code::invalid_argument, "boundary_faces: more than 2^32 hexes");
   const auto sorted_face = [&](std::size_t h, int f) {
     std::array<std::uint32_t, 4> k;
     for (int i = 0; i < 4; ++i) {
-      k[i] = mesh.hexes[h][hex_face_nodes[f][i]];
+      k[i] = mesh.hexes[h][outward_hex_faces[f][i]];
       if (k[i] >= n)
         throw Sweep_error(Error_code::invalid_mesh, "boundary_faces: hex " + std::to_string(h) + " refers to node " +
                                                         std::to_string(k[i]) + " but the mesh has " + std::to_string(n) +
@@ -51,7 +54,7 @@ std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
     std::sort(k.begin(), k.end());
     return k;
   };
-  std::vector<std::uint32_t> start(n + 1, 0);
+  std::vector<std::size_t> start(n + 1, 0);
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
     for (int f = 0; f < 6; ++f) ++start[sorted_face(h, f)[0] + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
@@ -60,7 +63,7 @@ std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
     Hex_face face;
   };
   std::vector<Entry> entries(start[n]);
-  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
     for (std::uint8_t f = 0; f < 6; ++f) {
       const auto k = sorted_face(h, f);
@@ -109,7 +112,7 @@ Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<H
     std::array<std::uint32_t, 4> q;
     std::array<K::Point_3, 4> p;
     for (int i = 0; i < 4; ++i) {
-      q[i] = mesh.hexes[f.hex][hex_face_nodes[f.face][i]];
+      q[i] = mesh.hexes[f.hex][outward_hex_faces[f.face][i]];
       if (q[i] >= mesh.points.size())
         throw Sweep_error(Error_code::invalid_mesh, "check_boundary: hex " + std::to_string(f.hex) + " refers to node " +
                                                         std::to_string(q[i]) + " but the mesh has " +

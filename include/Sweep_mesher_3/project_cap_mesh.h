@@ -111,7 +111,8 @@ void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& s
 }
 
 // The target cap mesh: the connectivity of `source_mesh` (whose boundary runs through
-// `source_loops`, matched node by node), vertices in (u,v) ("v:uv") and on `target_surface`.
+// `source_loops`, matched node by node), vertices in (u,v) ("v:uv") and on `target_surface`,
+// which must not fold over under it (check_surface_does_not_fold).
 // Named parameters: cap_projection (Cap_projection::least_squares_uv, the default, or
 // closest_point), newton_tolerance (1e-12), newton_max_iterations (50).
 template <class Kernel, class Surface, class NamedParameters = No_parameters>
@@ -179,6 +180,7 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
       target.point(v) = target_surface(uv.x(), uv.y());
     }
   }
+  check_surface_does_not_fold<Kernel>(target, target_surface, "target");
   return target;
 }
 

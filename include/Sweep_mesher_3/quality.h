@@ -63,7 +63,7 @@ struct Quality_report {
   std::vector<Worst_hex> worst;             // ascending scaled Jacobian, then index
   std::vector<std::size_t> inverted_hexes;  // the first max_listed_inverted, ascending
   // The boundary (faces in one hex) and the pairs of its faces that intersect although they
-  // share no edge: a volume that overlaps itself (boundary_check.h).
+  // share no node: a volume that overlaps itself (boundary_check.h).
   std::size_t boundary_faces = 0, boundary_intersections = 0;
   std::vector<std::pair<Hex_face, Hex_face>> intersecting_boundary_faces;  // the first Boundary_check::max_listed
 };

@@ -240,7 +240,7 @@ std::vector<bool> boundary_nodes(const Hex_mesh<Point_3>& mesh) {
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h) internal::check_hex_nodes(mesh, h);
   std::vector<bool> on_boundary(mesh.points.size(), false);
   for (const Hex_face& f : boundary_faces(mesh))
-    for (int i : hex_face_nodes[f.face]) on_boundary[mesh.hexes[f.hex][i]] = true;
+    for (int i : outward_hex_faces[f.face]) on_boundary[mesh.hexes[f.hex][i]] = true;
   return on_boundary;
 }
 

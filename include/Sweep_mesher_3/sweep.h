@@ -79,7 +79,6 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       source_mesh, volume.source.loops, volume.target.loops, volume.target.surface,
       parameters::cap_projection(internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv)));
   check_surface_does_not_fold<Kernel>(source_mesh, volume.source.surface, "source");
-  check_surface_does_not_fold<Kernel>(result.target_mesh, volume.target.surface, "target");
   const auto matched = match_boundary_loops<Kernel>(source_mesh, volume.source.loops);
   // Compact node numbers: v's position among the mesh's vertices.
   std::vector<std::size_t> index(source_mesh.number_of_vertices() + source_mesh.number_of_removed_vertices(), 0);
@@ -260,7 +259,7 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       tell("hex smoothing");
       std::vector<bool> fixed(mesh.points.size(), false);
       for (const Hex_face& f : boundary)
-        for (int i : hex_face_nodes[f.face]) fixed[mesh.hexes[f.hex][i]] = true;
+        for (int i : outward_hex_faces[f.face]) fixed[mesh.hexes[f.hex][i]] = true;
       const auto smoothing = smooth_hex_mesh<Kernel>(mesh, fixed);
       stats.smoothed_hexes = true;
       stats.inverted_before_smoothing = smoothing.inverted_before;
