@@ -508,7 +508,7 @@ TEST(Folding, TargetCapSurfaceThatFoldsOver) {
   expect_error([&] { sweep<K>(c.volume, source); }, Error_code::invalid_surface,
                "the target cap's surface folds over between (u,v) = ");
   expect_error([&] { sweep<K>(c.volume, source, parameters::method(Sweep_method::paper)); }, Error_code::invalid_surface,
-               "du x dv turns by more than 90 degrees along one mesh edge");
+               "its normal du x dv reverses there");
 }
 
 TEST(Folding, SourceCapSurfaceThatFoldsOver) {
@@ -517,6 +517,21 @@ TEST(Folding, SourceCapSurfaceThatFoldsOver) {
   const auto source = mesh_source_cap(c);
   expect_error([&] { sweep<K>(c.volume, source); }, Error_code::invalid_surface,
                "the source cap's surface folds over");
+}
+
+// A steep ridge turns the normal by more than 90 degrees between neighbouring nodes of a
+// coarse grid, but the surface is a graph and does not fold: the bisection tells the two apart.
+TEST(Folding, SteepButRegularSurfaceIsNotAFold) {
+  const int n = 8;
+  const double pi = std::acos(-1.0);
+  const Parameter_domain<double> domain{0, double(n), 0, double(n)};
+  const Function_surface_3<K> ridge([=](double u, double v) { return K::Point_3(u, v, 40 * std::sin(3 * pi * u / n)); }, domain);
+  EXPECT_NO_THROW(check_surface_does_not_fold<K>(grid(n), ridge, "target"));
+  const Function_surface_3<K> fold(
+      [=](double u, double v) { return K::Point_3(u + 0.3 * n * std::sin(2 * pi * u / n) * std::sin(pi * v / n), v, 0); },
+      domain);
+  expect_error([&] { check_surface_does_not_fold<K>(grid(n), fold, "target"); }, Error_code::invalid_surface,
+               "the target cap's surface folds over between (u,v) = ");
 }
 
 TEST(Folding, UnfoldedSquareSweepsCleanly) {

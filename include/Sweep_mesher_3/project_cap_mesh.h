@@ -14,6 +14,7 @@
 #include <array>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,39 +74,54 @@ typename Kernel::Point_2 closest_point_uv(const Surface& surface, const typename
 } // namespace internal
 
 // Throws Error_code::invalid_surface when `surface` folds over under `mesh` (phi not one to
-// one): its normal du x dv at the two ends of a mesh edge points in opposite directions.
-// Unlike a test of the quads' orientation, this looks at the surface alone, so a mesh that
-// folds in (u,v) on a good surface (the projection's failure, which smoothing mends) passes.
-// Nodes where du x dv vanishes (a patch's collapsed edge) are skipped. `cap` names it.
+// one). Across a fold du x dv passes through zero and reverses; a steep but regular surface
+// only turns it. So an edge whose end normals point in opposite directions is bisected in
+// (u,v), 6 times, down each half whose ends still disagree: a fold keeps a reversal at every
+// depth, a turn spreads over the halves. Unlike a test of the quads' orientation, this looks at
+// the surface alone, so a mesh that folds in (u,v) on a good surface (the projection's
+// failure, which smoothing mends) passes. Nodes where du x dv vanishes (a patch's collapsed
+// edge) are skipped. `cap` names the cap in the message.
 template <class Kernel, class Surface>
 void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& surface, const std::string& cap) {
+  using Point_2 = typename Kernel::Point_2;
+  using Normal = std::array<double, 3>;
   const auto uv = uv_map<Kernel>(mesh);
-  std::vector<std::array<double, 3>> normal(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
-  double largest = 0;
-  for (auto v : mesh.vertices()) {
-    const auto a = surface.du(uv[v].x(), uv[v].y());
-    const auto b = surface.dv(uv[v].x(), uv[v].y());
+  const auto normal_at = [&](const Point_2& p) -> Normal {
+    const auto a = surface.du(p.x(), p.y());
+    const auto b = surface.dv(p.x(), p.y());
     const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y()), az = CGAL::to_double(a.z());
     const double bx = CGAL::to_double(b.x()), by = CGAL::to_double(b.y()), bz = CGAL::to_double(b.z());
-    auto& n = normal[std::size_t(v)];
-    n = {ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx};
-    largest = std::max(largest, std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
+    return {ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx};
+  };
+  const auto length = [](const Normal& n) { return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]); };
+  const auto opposite = [](const Normal& m, const Normal& n) { return m[0] * n[0] + m[1] * n[1] + m[2] * n[2] < 0; };
+  std::vector<Normal> normal(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  double largest = 0;
+  for (auto v : mesh.vertices()) {
+    normal[std::size_t(v)] = normal_at(uv[v]);
+    largest = std::max(largest, length(normal[std::size_t(v)]));
   }
   const double negligible = 1e-9 * largest;
-  const auto length = [](const std::array<double, 3>& n) { return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]); };
+  const std::function<bool(const Point_2&, const Normal&, const Point_2&, const Normal&, int)> folds =
+      [&](const Point_2& p, const Normal& np, const Point_2& q, const Normal& nq, int depth) {
+        if (!opposite(np, nq)) return false;
+        if (depth == 0) return true;
+        const Point_2 m = CGAL::midpoint(p, q);
+        const Normal nm = normal_at(m);
+        return folds(p, np, m, nm, depth - 1) || folds(m, nm, q, nq, depth - 1);
+      };
   for (auto e : mesh.edges()) {
     const auto a = mesh.vertex(e, 0), b = mesh.vertex(e, 1);
     const auto& na = normal[std::size_t(a)];
     const auto& nb = normal[std::size_t(b)];
     if (length(na) <= negligible || length(nb) <= negligible) continue;
-    if (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < 0) {
+    if (folds(uv[a], na, uv[b], nb, 6)) {
       std::ostringstream where;
       where << "(" << CGAL::to_double(uv[a].x()) << ", " << CGAL::to_double(uv[a].y()) << ") and ("
             << CGAL::to_double(uv[b].x()) << ", " << CGAL::to_double(uv[b].y()) << ")";
       throw Sweep_error(Error_code::invalid_surface,
                         "the " + cap + " cap's surface folds over between (u,v) = " + where.str() +
-                            ": its normal du x dv turns by more than 90 degrees along one mesh edge, so the map "
-                            "from (u,v) to space is not one to one there");
+                            ": its normal du x dv reverses there, so the map from (u,v) to space is not one to one");
     }
   }
 }
