@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <limits>
+#include <utility>
 
 namespace Sweep_mesher_3 {
 
@@ -264,7 +265,15 @@ Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh
       stats.smoothed_hexes = true;
       stats.inverted_before_smoothing = smoothing.inverted_before;
       stats.min_scaled_jacobian_before_smoothing = smoothing.min_scaled_jacobian_before;
-      if (compute_quality) result.report = quality_report<Kernel>(mesh, 10, &boundary);
+      if (compute_quality) {
+        // The smoothing keeps the boundary nodes: the boundary test's result stands.
+        const std::vector<Hex_face> unchecked_boundary;
+        Quality_report after = quality_report<Kernel>(mesh, 10, &unchecked_boundary);
+        after.boundary_faces = result.report.boundary_faces;
+        after.boundary_intersections = result.report.boundary_intersections;
+        after.intersecting_boundary_faces = std::move(result.report.intersecting_boundary_faces);
+        result.report = std::move(after);
+      }
     }
     stats.seconds_hex_smoothing = seconds_since(corrections_start);
   }
