@@ -11,6 +11,8 @@ endif()
 option(SWEEP_MESHER_3_BUILD_TESTS "Build the test suite" ON)
 option(SWEEP_MESHER_3_BUILD_EXAMPLES "Build the sweep_mesh tool and the examples" ON)
 option(SWEEP_MESHER_3_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(SWEEP_MESHER_3_INSTALL_PRECOMPILED
+       "Build and install Sweep_mesher_3::precompiled, the pipeline compiled for Epick and Epeck" OFF)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,6 +43,30 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3Confi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3Config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3ConfigVersion.cmake
   DESTINATION ${SWEEP_MESHER_3_CMAKE_DIR})
+
+# The pipeline compiled once for Epick and Epeck (src/, include/Sweep_mesher_3/precompiled.h):
+# the project's own programs link it and include its declarations through a precompiled
+# header, so that none of their translation units parses CGAL or instantiates the pipeline
+# again. Users may link it too, or stay header-only.
+if(SWEEP_MESHER_3_BUILD_TESTS OR SWEEP_MESHER_3_BUILD_EXAMPLES OR SWEEP_MESHER_3_BUILD_BENCHMARKS
+   OR SWEEP_MESHER_3_INSTALL_PRECOMPILED)
+  add_library(Sweep_mesher_3_precompiled STATIC src/precompiled_epick.cpp src/precompiled_epeck.cpp)
+  add_library(Sweep_mesher_3::precompiled ALIAS Sweep_mesher_3_precompiled)
+  set_target_properties(Sweep_mesher_3_precompiled PROPERTIES EXPORT_NAME precompiled)
+  target_link_libraries(Sweep_mesher_3_precompiled PUBLIC Sweep_mesher_3)
+  target_precompile_headers(Sweep_mesher_3_precompiled PRIVATE <Sweep_mesher_3/precompiled.h>)
+endif()
+# A program of the project's own: linked with the compiled pipeline, its declarations and the
+# package's headers from the shared precompiled header.
+function(sweep_mesher_3_program target)
+  target_link_libraries(${target} PRIVATE Sweep_mesher_3_precompiled)
+  target_precompile_headers(${target} REUSE_FROM Sweep_mesher_3_precompiled)
+endfunction()
+if(SWEEP_MESHER_3_INSTALL_PRECOMPILED)
+  install(TARGETS Sweep_mesher_3_precompiled EXPORT Sweep_mesher_3PrecompiledTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT Sweep_mesher_3PrecompiledTargets NAMESPACE Sweep_mesher_3:: DESTINATION ${SWEEP_MESHER_3_CMAKE_DIR})
+endif()
 
 if(SWEEP_MESHER_3_BUILD_TESTS)
   enable_testing()

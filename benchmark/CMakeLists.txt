@@ -6,6 +6,7 @@ file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_
 foreach(source ${benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
+  sweep_mesher_3_program(${name})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
   if(benchmark_FOUND)
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
@@ -15,4 +16,5 @@ endforeach()
 # The non-affine study (doc/non_affine.md, scripts/non-affine-table): a program that prints
 # tables, not a timing benchmark.
 add_executable(study_non_affine ${CMAKE_CURRENT_SOURCE_DIR}/study_non_affine.cpp)
+sweep_mesher_3_program(study_non_affine)
 target_link_libraries(study_non_affine PRIVATE Sweep_mesher_3::Sweep_mesher_3)

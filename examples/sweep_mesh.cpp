@@ -140,14 +140,14 @@ std::pair<Sweep_case<K>, Quad_mesh<K>> load_case(const Options& o) {
   if (caps) {
     if (o.source_cap.empty() || o.target_cap.empty() || o.layers == 0)
       usage_error("a volume between two caps needs --source-cap, --target-cap and --layers");
-    Cap_to_cap_options options;
-    if (!o.path.empty()) options.path = read_path(o.path);
+    const std::vector<Path_kernel::Point_3> path = o.path.empty() ? std::vector<Path_kernel::Point_3>() : read_path(o.path);
     const Triangle_mesh_surface_3<K> source_surface(read_triangle_mesh<K>(o.source_cap));
     const Triangle_mesh_surface_3<K> target_surface(read_triangle_mesh<K>(o.target_cap));
     // Without a size, the source cap's own mean boundary edge.
-    options.element_size = o.element_size > 0 ? o.element_size
-                                              : source_surface.loop_length(0) / double(source_surface.loop_vertices(0).size());
-    auto v = make_cap_to_cap_volume<K>(source_surface, target_surface, o.layers, options);
+    const double element_size =
+        o.element_size > 0 ? o.element_size : source_surface.loop_length(0) / double(source_surface.loop_vertices(0).size());
+    auto v = make_cap_to_cap_volume<K>(source_surface, target_surface, o.layers,
+                                       parameters::element_size(element_size).path(path));
     Sweep_case<K> c{"cap_to_cap", v.note, v.volume};
     c.element_size = v.element_size;
     auto mesh = o.source_mesh.empty() ? mesh_source_cap(v) : read_source_mesh<K>(o.source_mesh, c.volume);
@@ -253,6 +253,7 @@ int run(int argc, char** argv) {
     std::size_t paper_hexes = 0;
     Hex_mesh<K::Point_3> mesh;
     Quality_report report;
+    Boundary_check boundary;
     Sweep_statistics statistics;
     double seconds_cap = 0;
   } result;
@@ -291,11 +292,30 @@ int run(int argc, char** argv) {
     }
     result.mesh = std::move(assembly.mesh);
     result.report = std::move(assembly.report);
+    result.boundary = std::move(assembly.boundary);
     result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto& total = result.statistics;
     for (const auto& v : assembly.volumes) {
-      result.statistics.folded_side_quads += v.folded_side_quads;
-      result.statistics.normal_constrained_fits += v.normal_constrained_fits;
+      const Sweep_statistics& s = v.statistics;
+      total.folded_side_quads += s.folded_side_quads;
+      total.normal_constrained_fits += s.normal_constrained_fits;
+      total.folded_target_quads_before += s.folded_target_quads_before;
+      total.folded_target_quads += s.folded_target_quads;
+      total.smoothed_target_cap = total.smoothed_target_cap || s.smoothed_target_cap;
+      total.cap_residual = std::max(total.cap_residual, s.cap_residual);
+      total.level_residual = std::max(total.level_residual, s.level_residual);
+      if (std::isfinite(s.min_side_quad_scaled_jacobian))
+        total.min_side_quad_scaled_jacobian = std::isfinite(total.min_side_quad_scaled_jacobian)
+                                                  ? std::min(total.min_side_quad_scaled_jacobian, s.min_side_quad_scaled_jacobian)
+                                                  : s.min_side_quad_scaled_jacobian;
+      total.seconds_target += s.seconds_target;
+      total.seconds_sides += s.seconds_sides;
+      total.seconds_layers += s.seconds_layers;
+      total.seconds_hexes += s.seconds_hexes;
     }
+    total.smoothed_hexes = assembly.smoothed_hexes;
+    total.inverted_before_smoothing = assembly.inverted_before_smoothing;
+    total.min_scaled_jacobian_before_smoothing = assembly.min_scaled_jacobian_before_smoothing;
   } else {
     progress("source cap", 0);
     auto [c, source] = load_case(o);
@@ -306,6 +326,7 @@ int run(int argc, char** argv) {
     result.paper_hexes = c.paper_hexes;
     result.mesh = std::move(swept.mesh);
     result.report = std::move(swept.report);
+    result.boundary = std::move(swept.boundary);
     result.report.seconds += seconds_cap;
     result.statistics = swept.statistics;
     result.seconds_cap = seconds_cap;
@@ -325,12 +346,17 @@ int run(int argc, char** argv) {
       if (fails[h]) failing.push_back(h);
   }
   // A volume that overlaps itself may consist of valid hexes only: its boundary shows it.
-  const bool passes = failing.empty() && result.report.inverted == 0 && result.report.boundary_intersections == 0;
+  const bool passes = failing.empty() && result.report.inverted == 0 && result.boundary.intersecting_pairs == 0;
 
   if (!o.report.empty()) {
     // The library's report plus what the tool knows: the case and the linking sides.
     auto json = nlohmann::json::parse(to_json(result.report));
     json["case"] = result.name;
+    json["boundary_faces"] = result.boundary.faces;
+    json["boundary_intersections"] = result.boundary.intersecting_pairs;
+    json["intersecting_boundary_faces"] = nlohmann::json::array();
+    for (const auto& [a, b] : result.boundary.intersections)
+      json["intersecting_boundary_faces"].push_back({{{"hex", a.hex}, {"face", int(a.face)}}, {{"hex", b.hex}, {"face", int(b.face)}}});
     json["paper_hexes"] = result.paper_hexes;
     json["folded_side_quads"] = result.statistics.folded_side_quads;
     json["min_side_quad_scaled_jacobian"] = result.statistics.min_side_quad_scaled_jacobian;
@@ -347,7 +373,7 @@ int run(int argc, char** argv) {
   if (!o.quiet) {
     const auto& s = result.statistics;
     std::cout << "case " << result.name << ": " << result.about << "\n"
-              << to_text(result.report)
+              << to_text(result.report) << to_text(result.boundary)
               << "linking sides: " << s.folded_side_quads << " folded quads";
     if (std::isfinite(s.min_side_quad_scaled_jacobian)) std::cout << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
     std::cout << "\n";
@@ -376,14 +402,14 @@ int run(int argc, char** argv) {
         std::cerr << " #" << failing[i] << " (layer " << mesh.hex_layer[failing[i]] << ", " << scaled_jacobian[failing[i]] << ")";
       std::cerr << (failing.size() > 10 ? " ..." : "") << "\n";
     }
-    if (result.report.boundary_intersections > 0) {
-      std::cerr << "sweep_mesh: the mesh's boundary intersects itself (" << result.report.boundary_intersections
+    if (result.boundary.intersecting_pairs > 0) {
+      std::cerr << "sweep_mesh: the mesh's boundary intersects itself (" << result.boundary.intersecting_pairs
                 << " pairs of boundary faces cross), so the volume overlaps itself: a path that comes back on itself, "
                    "or a cap or side surface that folds. Pairs (hex, hex):";
-      const auto& pairs = result.report.intersecting_boundary_faces;
+      const auto& pairs = result.boundary.intersections;
       for (std::size_t i = 0; i < std::min<std::size_t>(pairs.size(), 5); ++i)
         std::cerr << " (#" << pairs[i].first.hex << ", #" << pairs[i].second.hex << ")";
-      std::cerr << (result.report.boundary_intersections > 5 ? " ..." : "") << "\n";
+      std::cerr << (result.boundary.intersecting_pairs > 5 ? " ..." : "") << "\n";
     }
     if (!o.keep_invalid) {
       if (!o.output.empty()) std::cerr << "sweep_mesh: " << o.output << " not written (--keep-invalid writes it anyway)\n";

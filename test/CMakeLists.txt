@@ -11,6 +11,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
+  sweep_mesher_3_program(${name})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3 GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SWEEP_MESHER_3_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -29,3 +30,22 @@ add_test(NAME consumer_project_finds_installed_package
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+
+# Named parameters and traits that must not compile, each with one error that names the
+# problem (test/compile_errors/check_compile_error.cmake).
+foreach(case IN ITEMS
+        "wrong_enum_value|parameters::method() takes a Sweep_mesher_3::Sweep_method value"
+        "string_for_enum|parameters::edge_nodes() takes a Sweep_mesher_3::Edge_nodes value"
+        "traits_without_orientation_3|SweepTraits_3: the traits class has no functor type Orientation_3")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 message)
+  add_executable(compile_error_${name} EXCLUDE_FROM_ALL compile_errors/${name}.cpp)
+  sweep_mesher_3_program(compile_error_${name})
+  target_link_libraries(compile_error_${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+  add_test(NAME compile_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DTARGET=compile_error_${name}
+      "-DMESSAGE=${message}" -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_errors/check_compile_error.cmake)
+  # One build at a time in the build tree.
+  set_tests_properties(compile_error_${name} PROPERTIES RESOURCE_LOCK build_tree)
+endforeach()

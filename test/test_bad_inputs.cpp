@@ -538,29 +538,29 @@ TEST(Folding, UnfoldedSquareSweepsCleanly) {
   const Sweep_case<K> c = square_case();
   const auto result = sweep<K>(c.volume, mesh_source_cap(c));
   EXPECT_EQ(result.report.inverted, 0u);
-  EXPECT_EQ(result.report.boundary_intersections, 0u);
+  EXPECT_EQ(result.boundary.intersecting_pairs, 0u);
   // 8 x 8 quads on each cap, 32 border edges x 2 layers.
-  EXPECT_EQ(result.report.boundary_faces, 2u * 64 + 2u * 32);
+  EXPECT_EQ(result.boundary.faces, 2u * 64 + 2u * 32);
 }
 
 TEST(Folding, HelixWhoseTurnsOverlap) {
   const auto overlapping = parse_case<K>(helix_case(0.6), "helix.json");
   const auto result = sweep<K>(overlapping.volume, mesh_source_cap(overlapping));
   EXPECT_EQ(result.report.inverted, 0u) << "the overlap is made of valid hexes: only the boundary shows it";
-  EXPECT_GT(result.report.boundary_intersections, 0u);
-  ASSERT_FALSE(result.report.intersecting_boundary_faces.empty());
+  EXPECT_GT(result.boundary.intersecting_pairs, 0u);
+  ASSERT_FALSE(result.boundary.intersections.empty());
   // The pairs found lie a turn apart (20 of the 60 layers), never in neighbouring layers.
-  for (const auto& [a, b] : result.report.intersecting_boundary_faces)
+  for (const auto& [a, b] : result.boundary.intersections)
     EXPECT_GE(std::abs(result.mesh.hex_layer[a.hex] - result.mesh.hex_layer[b.hex]), 10);
   // The boundary the sweep knows from its structure is the one found by sorting all faces.
   const Boundary_check generic = check_boundary(result.mesh);
-  EXPECT_EQ(generic.faces, result.report.boundary_faces);
-  EXPECT_EQ(generic.intersecting_pairs, result.report.boundary_intersections);
+  EXPECT_EQ(generic.faces, result.boundary.faces);
+  EXPECT_EQ(generic.intersecting_pairs, result.boundary.intersecting_pairs);
 
   const auto apart = parse_case<K>(helix_case(1.5), "helix.json");
   const auto fine = sweep<K>(apart.volume, mesh_source_cap(apart));
   EXPECT_EQ(fine.report.inverted, 0u);
-  EXPECT_EQ(fine.report.boundary_intersections, 0u);
+  EXPECT_EQ(fine.boundary.intersecting_pairs, 0u);
 }
 
 TEST(BadTool, SweepThatOverlapsItselfFailsTheGate) {

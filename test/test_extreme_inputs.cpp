@@ -28,10 +28,10 @@ Sweep_case<K> square_sweep(int segments, const std::string& length, const std::s
                unit_square + std::to_string(segments) + R"(}}}, "mesher": {"structured": {}}, )" + rest + "}");
 }
 
-void expect_valid(const Quality_report& r) {
-  EXPECT_EQ(r.inverted, 0u);
-  EXPECT_GT(r.min_scaled_jacobian, 0);
-  EXPECT_EQ(r.boundary_intersections, 0u);
+void expect_valid(const Sweep_result<K>& r) {
+  EXPECT_EQ(r.report.inverted, 0u);
+  EXPECT_GT(r.report.min_scaled_jacobian, 0);
+  EXPECT_EQ(r.boundary.intersecting_pairs, 0u);
 }
 
 } // namespace
@@ -41,8 +41,8 @@ TEST(Extreme, ThousandLayers) {
   const auto result = sweep<K>(c.volume, mesh_source_cap(c));
   const auto& mesh = result.mesh;
   ASSERT_EQ(mesh.hexes.size(), 4000u);
-  expect_valid(result.report);
-  EXPECT_EQ(result.report.boundary_faces, 2u * 4 + 1000u * 8);
+  expect_valid(result);
+  EXPECT_EQ(result.boundary.faces, 2u * 4 + 1000u * 8);
   // Every node sits on its level's plane z = k / 1000.
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     ASSERT_NEAR(mesh.points[i].z(), mesh.node_level[i] / 1000.0, 1e-12) << "node " << i;
@@ -60,16 +60,16 @@ TEST(Extreme, TwoThousandNodeLoop) {
   ASSERT_EQ(c.volume.source.loops[0].size(), 2000u);
   const auto source = mesh_source_cap(c);
   const auto result = sweep<K>(c.volume, source);
-  expect_valid(result.report);
+  expect_valid(result);
   EXPECT_GT(result.report.min_scaled_jacobian, 0.3);
   // The loop is kept: 2000 side faces per layer.
-  EXPECT_EQ(result.report.boundary_faces, 2 * source.number_of_faces() + 5u * 2000);
+  EXPECT_EQ(result.boundary.faces, 2 * source.number_of_faces() + 5u * 2000);
 }
 
 TEST(Extreme, MillionthThick) {
   const auto c = square_sweep(10, "1e-6", R"("layers": 1)");
   const auto result = sweep<K>(c.volume, mesh_source_cap(c));
-  expect_valid(result.report);
+  expect_valid(result);
   // Boxes 0.1 x 0.1 x 1e-6: the scaled Jacobian does not see the aspect ratio.
   EXPECT_NEAR(result.report.min_scaled_jacobian, 1, 1e-9);
 }
@@ -83,7 +83,7 @@ TEST(Extreme, GapThinnerThanTheElementSize) {
     "layers": 4, "mesher": {"unstructured": {"element_size": 0.1}}})");
   try {
     const auto result = sweep<K>(c.volume, mesh_source_cap(c));
-    expect_valid(result.report);
+    expect_valid(result);
   } catch (const Sweep_error& e) {
     EXPECT_NE(std::string(e.what()).find("mesh_cap_unstructured"), std::string::npos) << e.what();
   }
@@ -95,11 +95,11 @@ TEST(Extreme, SevenHundredTwentyDegreeTwist) {
   // inverted). A hundred layers give a valid mesh.
   const auto coarse = square_sweep(6, "1", R"("twist": {"degrees": 720}, "layers": 4)");
   const auto folded = sweep<K>(coarse.volume, mesh_source_cap(coarse));
-  EXPECT_GT(folded.report.boundary_intersections, 0u);
+  EXPECT_GT(folded.boundary.intersecting_pairs, 0u);
   EXPECT_LT(folded.report.min_scaled_jacobian, 1e-6);
 
   const auto fine = square_sweep(6, "1", R"("twist": {"degrees": 720}, "layers": 100)");
   const auto result = sweep<K>(fine.volume, mesh_source_cap(fine));
-  expect_valid(result.report);
+  expect_valid(result);
   EXPECT_EQ(result.mesh.hexes.size(), 3600u);
 }

@@ -38,7 +38,7 @@ protected:
   using Point_2 = typename K::Point_2;
   using Point_3 = typename K::Point_3;
   using Vector_3 = typename K::Vector_3;
-  static constexpr bool exact = Sweep_traits_3<K>::is_exact;
+  static constexpr bool exact = internal::is_exact<K>;
 
   // Equal exactly for exact kernels, to `rel` relative for inexact ones.
   static void expect_near(const Point_2& a, const Point_2& b, double rel = 1e-12) {
@@ -89,18 +89,17 @@ TYPED_TEST_SUITE(Foundation, Kernels);
 
 TYPED_TEST(Foundation, DenseSolverIsExactAndDetectsSingularity) {
   using FT = typename TypeParam::FT;
-  using Traits = Sweep_traits_3<TypeParam>;
-  typename Traits::template Matrix<3> A{{{FT(0), FT(2), FT(1)}, {FT(1), FT(1), FT(1)}, {FT(3), FT(0), FT(7)}}};
-  typename Traits::template Vector<3> b{FT(1), FT(2), FT(3)};
-  const auto x = Traits::template solve<3>(A, b);
+  internal::Dense_matrix<FT, 3> A{{{FT(0), FT(2), FT(1)}, {FT(1), FT(1), FT(1)}, {FT(3), FT(0), FT(7)}}};
+  internal::Dense_vector<FT, 3> b{FT(1), FT(2), FT(3)};
+  const auto x = internal::solve_dense<FT, 3>(A, b);
   ASSERT_TRUE(x.has_value());
   for (int i = 0; i < 3; ++i) {
     const FT r = A[i][0] * (*x)[0] + A[i][1] * (*x)[1] + A[i][2] * (*x)[2];
-    if constexpr (Traits::is_exact) EXPECT_EQ(r, b[i]);
+    if constexpr (internal::is_exact<TypeParam>) EXPECT_EQ(r, b[i]);
     else EXPECT_NEAR(CGAL::to_double(r), CGAL::to_double(b[i]), 1e-14);
   }
   A[2] = {FT(1), FT(3), FT(2)};  // row 0 + row 1
-  EXPECT_FALSE(Traits::template solve<3>(A, b).has_value());
+  EXPECT_FALSE((internal::solve_dense<FT, 3>(A, b).has_value()));
 }
 
 TYPED_TEST(Foundation, AffineLoopsAreReproducedByTheLeastSquaresMap) {
@@ -211,7 +210,7 @@ TYPED_TEST(Foundation, LoopMismatchesAreNamed) {
   auto flat = loops;
   flat[1] = {Point_2(0.4, 0.4), Point_2(0.5, 0.5), Point_2(0.6, 0.6)};
   EXPECT_NE(message(flat, flat).find("encloses no area"), std::string::npos);
-  if constexpr (!Sweep_traits_3<TypeParam>::is_exact) {
+  if constexpr (!internal::is_exact<TypeParam>) {
     auto nan = loops;
     nan[0][2] = Point_2(std::nan(""), 0.0);
     EXPECT_NE(message(loops, nan).find("NaN or infinite"), std::string::npos);

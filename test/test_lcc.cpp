@@ -52,7 +52,7 @@ Hex_mesh<typename K::Point_3> block(int nx, int ny, int nz, double twist = 0) {
 
 // Faces of the hex array met once, counted without the builder's tables.
 template <class Mesh>
-std::size_t boundary_faces(const Mesh& mesh) {
+std::size_t count_boundary_faces(const Mesh& mesh) {
   static const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                   {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   std::map<std::vector<std::uint32_t>, int> count;
@@ -133,7 +133,7 @@ std::vector<typename K::FT> check_complex(const Hex_mesh<typename K::Point_3>& m
     ++faces;
     free_faces += lcc.template is_free<3>(d);
   }
-  const std::size_t boundary = boundary_faces(mesh);
+  const std::size_t boundary = count_boundary_faces(mesh);
   EXPECT_EQ(free_faces, boundary);
   EXPECT_EQ(faces, (6 * mesh.hexes.size() + boundary) / 2);
 
@@ -187,7 +187,7 @@ TEST(Linear_cell_complex_builder, block_3x3x3) {
   const auto mesh = block<Epick>(3, 3, 3);
   Sweep_mesher_3::Hex_linear_cell_complex<Epick> lcc;
   Sweep_mesher_3::build_linear_cell_complex(mesh, lcc);
-  EXPECT_EQ(boundary_faces(mesh), 54u);
+  EXPECT_EQ(count_boundary_faces(mesh), 54u);
   const auto volumes = check_complex<Epick>(mesh, lcc);
   for (std::size_t h = 0; h < volumes.size(); ++h) EXPECT_DOUBLE_EQ(volumes[h], 1.0) << h;
   // Interior vertices are shared by the 8 hexes around them: 24 darts, one 0-cell.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of quality.h: the Verdict reference values of quality_metrics.md, the sweep identity
 // SJ_hex = SJ_quad cos(alpha), the exact inversion test, and the mesh report and its JSON.
+#include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/quality.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -211,7 +212,7 @@ TYPED_TEST(Quality_kernel, report_of_small_mesh) {
   for (std::size_t h : {1, 2, 3, 4, 6}) EXPECT_NEAR(S::hex_scaled_jacobian(hex_points(mesh, h)), 1, 1e-15);
   EXPECT_EQ(S::hex_scaled_jacobian(hex_points(mesh, 5)), -1);
 
-  const S::Quality_report r = S::quality_report<K>(mesh, 3);
+  const S::Quality_report r = S::quality_report<K>(mesh, S::parameters::worst_count(3));
   EXPECT_EQ(r.hexes, 8u);
   EXPECT_EQ(r.nodes, 27u);
   EXPECT_EQ(r.inverted, 1u);
@@ -266,12 +267,12 @@ TYPED_TEST(Quality_kernel, report_of_small_mesh) {
   EXPECT_EQ(p.worst[0].layer, -1);
   EXPECT_EQ(p.worst[0].volume, 0);
   EXPECT_EQ(p.worst.back().scaled_jacobian, 1);
-  EXPECT_TRUE(S::quality_report<K>(plain, 0).worst.empty());
+  EXPECT_TRUE(S::quality_report<K>(plain, S::parameters::worst_count(0)).worst.empty());
 }
 
 TEST(Quality, json_and_text) {
   const auto mesh = two_by_two_by_two<Epick>();
-  S::Quality_report r = S::quality_report<Epick>(mesh, 2);
+  S::Quality_report r = S::quality_report<Epick>(mesh, S::parameters::worst_count(2));
   r.seconds = 0.25;
   const nlohmann::json j = nlohmann::json::parse(S::to_json(r));
   EXPECT_EQ(j["hexes"], 8);
@@ -471,10 +472,10 @@ TEST(Boundary, conforming_block_has_no_intersection) {
     }
     EXPECT_TRUE(on_a_side) << "hex " << f.hex << " face " << int(f.face);
   }
-  const auto report = S::quality_report<Epick>(mesh);
-  EXPECT_EQ(report.boundary_faces, 24u);
-  EXPECT_EQ(report.boundary_intersections, 0u);
-  EXPECT_TRUE(report.intersecting_boundary_faces.empty());
+  const auto check = S::check_boundary(mesh);
+  EXPECT_EQ(check.faces, 24u);
+  EXPECT_EQ(check.intersecting_pairs, 0u);
+  EXPECT_TRUE(check.intersections.empty());
 }
 
 TEST(Boundary, overlapping_and_coincident_cubes_are_found) {

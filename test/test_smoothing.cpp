@@ -145,24 +145,25 @@ TEST(Cap_smoothing, RejectsBadInput) {
     EXPECT_EQ(e.code(), Error_code::invalid_argument);
     EXPECT_NE(std::string(e.what()).find("`fixed` has 3 entries"), std::string::npos) << e.what();
   }
-  Smoothing_options bad;
-  bad.size_weight = -1;
-  EXPECT_THROW(smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), bad), Sweep_error);
-  bad = Cap_smoothing_options();
-  bad.max_min_sweeps = -1;
-  EXPECT_THROW(smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), bad), Sweep_error);
+  EXPECT_THROW(smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), parameters::size_weight(-1)), Sweep_error);
+  try {
+    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), parameters::max_min_sweeps(-1));
+    FAIL() << "a negative sweep count was accepted";
+  } catch (const Sweep_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_min_sweeps(-1)"), std::string::npos) << e.what();
+  }
   // References: one per vertex index, and a valid mesh.
   auto reference = uv_vector<K>(mesh);
   try {
-    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(),
-                       std::vector<K::Point_2>(reference.begin(), reference.begin() + 2));
+    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh),
+                       parameters::reference_uv(std::vector<K::Point_2>(reference.begin(), reference.begin() + 2)));
     FAIL() << "a short `reference_uv` was accepted";
   } catch (const Sweep_error& e) {
     EXPECT_NE(std::string(e.what()).find("`reference_uv` has 2 entries"), std::string::npos) << e.what();
   }
   std::swap(reference[0], reference[1]);  // folds the corner quad
   try {
-    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(), reference);
+    smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), parameters::reference_uv(reference));
     FAIL() << "a folded reference was accepted";
   } catch (const Sweep_error& e) {
     EXPECT_EQ(e.code(), Error_code::invalid_argument);
@@ -189,7 +190,7 @@ TEST(Cap_smoothing, TakesItsReferencesFromAValidMeshWithTheSameQuads) {
     }
   }
   const Cap_smoothing_result r =
-      smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), Cap_smoothing_options(), reference);
+      smooth_cap_mesh<K>(mesh, surface, border_vertices<K>(mesh), parameters::reference_uv(reference));
   EXPECT_GT(r.folded_before, 2u);
   EXPECT_EQ(r.folded_after, 0u);
   EXPECT_GT(r.min_scaled_jacobian_after, 0.5);
@@ -226,7 +227,7 @@ TEST(Residual_correction, ExtendsAffineDataExactlyAndKeepsTheLoopValues) {
   using K = Epick;
   Affine_caps<K> caps;
   const auto loops = match_boundary_loops<K>(caps.source, caps.c.volume.source.loops);
-  const Residual_correction<K> correction(caps.source, loops);
+  Residual_correction<K> correction(caps.source, loops);
   ASSERT_EQ(correction.number_of_nodes(), caps.source.number_of_vertices());
   ASSERT_EQ(correction.number_of_loop_nodes(), loops[0].size() + loops[1].size());
   // Loop values of an affine field f(u,v): the extension is f at every node (linear precision).
@@ -264,19 +265,24 @@ TYPED_TEST_SUITE(Residual_correction_kernels, Kernels);
 TYPED_TEST(Residual_correction_kernels, LeavesAnAffineCapUnchanged) {
   using K = TypeParam;
   Affine_caps<K> caps;
-  const auto& surface = caps.c.volume.target.surface;
-  const auto& source_loops = caps.c.volume.source.loops;
-  auto target = project_cap_mesh<K>(caps.source, source_loops, caps.target_loops, surface);
-  const auto projected = target;
-  const Residual_correction<K> correction(caps.source, match_boundary_loops<K>(caps.source, source_loops));
-  const double residual = correct_cap_uv<K>(correction, caps.source, source_loops, caps.target_loops, surface, target);
-  const auto uv = uv_map<K>(static_cast<const Quad_mesh<K>&>(target));
+  auto volume = caps.c.volume;
+  volume.target.loops = caps.target_loops;
+  internal::Sweep_settings paper, corrected;
+  paper.method = Sweep_method::paper;
+  corrected.cap_smoothing_threshold = -1;  // the correction alone: no smoothing of a cap that does not fold
+  internal::Volume_sweep<K> plain(volume, caps.source, paper), with_correction(volume, caps.source, corrected);
+  plain.project_target_cap();
+  with_correction.project_target_cap();
+  const double residual = with_correction.statistics().cap_residual;
+  ASSERT_FALSE(with_correction.statistics().smoothed_target_cap);
+  const auto& projected = plain.target_mesh();
+  const auto& target = with_correction.target_mesh();
+  const auto uv = uv_map<K>(target);
   const auto uv0 = uv_map<K>(projected);
-  if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(residual, 0.0);
+  if constexpr (internal::is_exact<K>) EXPECT_EQ(residual, 0.0);
   else EXPECT_LT(residual, 1e-13);
-  std::size_t i = 0;
   for (auto v : target.vertices()) {
-    if (correction.loop_slot()[i++] != not_on_a_loop || Sweep_traits_3<K>::is_exact) {
+    if (with_correction.loop_slot()[with_correction.node(v)] != not_on_a_loop || internal::is_exact<K>) {
       EXPECT_EQ(uv[v], uv0[v]);
       EXPECT_EQ(target.point(v), projected.point(v));
     } else {
@@ -322,13 +328,12 @@ TYPED_TEST(Hex_smoothing_kernels, UntanglesADraggedNodeWithTheBoundaryFixed) {
   mesh.points[dragged] = typename K::Point_3(0.6, 0.55, 0.62);
 
   // By default only the elements below 0.5 and their rings are smoothed: here, every node.
-  Smoothing_options options;
-  options.region_quality = 2;
-  const Hex_smoothing_result r = smooth_hex_mesh<K>(mesh, fixed, options);
-  EXPECT_GE(r.inverted_before, 4u);
-  EXPECT_EQ(r.inverted_after, 0u);
-  EXPECT_LT(r.min_scaled_jacobian_before, 0);
-  EXPECT_GT(r.min_scaled_jacobian_after, 0.85);
+  const Quality_report start = quality_report<K>(mesh);
+  const Hex_smoothing_result r = smooth_hex_mesh<K>(mesh, fixed, start, parameters::region_quality(2));
+  EXPECT_GE(start.inverted, 4u);
+  EXPECT_EQ(r.after.inverted, 0u);
+  EXPECT_LT(start.min_scaled_jacobian, 0);
+  EXPECT_GT(r.after.min_scaled_jacobian, 0.85);
   EXPECT_GT(r.untangle_sweeps, 0);
   for (const auto& hex : mesh.hexes) {
     std::array<typename K::Point_3, 8> p;
@@ -362,16 +367,14 @@ TEST(Hex_smoothing, NeverLowersTheWorstScaledJacobianOfAValidMesh) {
   }
   const Quality_report before = quality_report<K>(mesh);
   ASSERT_EQ(before.inverted, 0u);
-  Smoothing_options options;
-  options.region_quality = 2;  // everywhere
-  const Hex_smoothing_result r = smooth_hex_mesh<K>(mesh, fixed, options);
+  const Hex_smoothing_result r = smooth_hex_mesh<K>(mesh, fixed, before, parameters::region_quality(2));  // everywhere
   const Quality_report after = quality_report<K>(mesh);
   std::printf("shaken graded grid: min scaled Jacobian %.4f -> %.4f, mean %.4f -> %.4f, %d sweeps\n",
               before.min_scaled_jacobian, after.min_scaled_jacobian, before.mean_scaled_jacobian,
               after.mean_scaled_jacobian, r.smoothing_sweeps);
   EXPECT_EQ(r.untangle_sweeps, 0);
-  EXPECT_EQ(r.inverted_after, 0u);
-  EXPECT_EQ(r.min_scaled_jacobian_before, before.min_scaled_jacobian);
+  EXPECT_EQ(r.after.inverted, 0u);
+  EXPECT_EQ(r.after.min_scaled_jacobian, after.min_scaled_jacobian);
   EXPECT_GE(after.min_scaled_jacobian, before.min_scaled_jacobian);
   EXPECT_GT(after.mean_scaled_jacobian, before.mean_scaled_jacobian + 0.01);
   // The grading stays: the smallest interior cell is still the one at the origin, much smaller.
@@ -383,83 +386,78 @@ TEST(Hex_smoothing, NeverLowersTheWorstScaledJacobianOfAValidMesh) {
   };
   EXPECT_LT(volume_of(0) * 20, volume_of(mesh.hexes.size() - 1));
 
-  Smoothing_options bad;
-  EXPECT_THROW(smooth_hex_mesh<K>(mesh, std::vector<bool>(3, false), bad), Sweep_error);
+  EXPECT_THROW(smooth_hex_mesh<K>(mesh, std::vector<bool>(3, false), after), Sweep_error);
+  EXPECT_THROW(smooth_hex_mesh<K>(mesh, fixed, Quality_report()), Sweep_error);  // another mesh's report
 }
 
 namespace {
 
-// How the case is mended after sweep(): `smooth`: the target cap smoothed, the levels rebuilt
-// from it, the hexes smoothed; `correct`: the same with the residual corrections of the cap
-// and of the levels; `untangle_hexes`: the target cap smoothed and put in place, the inner
-// levels left as the folded cap made them, for the hex untangler to mend.
+// How the case is mended after steps 2-5 of the published method: `smooth`: the target cap
+// smoothed, the levels rebuilt from it, the hexes smoothed; `correct`: the same after the
+// pipeline's residual corrections of the cap and of the levels; `untangle_hexes`: the target
+// cap smoothed and put in place, the inner levels left as the folded cap made them, for the
+// hex untangler to mend.
 enum class Mend { smooth, correct, untangle_hexes };
 
 struct Case_numbers {
   std::size_t inverted_swept = 0, inverted_final = 0;
   double min_sj_swept = 0, min_sj_final = 0;
   Cap_smoothing_result cap;
-  Hex_smoothing_result hex;
+  Quality_report hex_before, hex_after;
 };
 
 template <class K>
 Case_numbers mend_case(const std::string& name, Mend mend) {
-  using Point_3 = typename K::Point_3;
   const char* mode = mend == Mend::smooth ? "smooth" : mend == Mend::correct ? "correct" : "untangle hexes";
   const auto c = builtin_case<K>(name);
   const auto source = mesh_source_cap(c);
+  internal::Sweep_settings settings;
+  settings.method = mend == Mend::correct ? Sweep_method::corrected : Sweep_method::paper;
+  settings.layer_fit = Layer_fit::knupp;
   // concave_target: not the edge mesher that follows the path, which puts the loop node at
   // angle 0 of levels 20 to 22 at one point (flat boundary hexes that no inner move mends).
-  const Edge_nodes edge_nodes = name == "concave_target" ? Edge_nodes::equidistant : c.edge_nodes;
-  // The published method alone: the mending below is what this test measures.
-  auto result = sweep<K>(c.volume, source, parameters::edge_nodes(edge_nodes).method(Sweep_method::paper));
+  settings.edge_nodes = name == "concave_target" ? Edge_nodes::equidistant : c.edge_nodes;
+  internal::Volume_sweep<K> pipeline(c.volume, source, settings);
+  pipeline.project_target_cap();
+  pipeline.mesh_linking_sides();
+  Hex_mesh<typename K::Point_3> mesh;
+  pipeline.generate_levels(mesh.points);
+  pipeline.orient_quads(mesh.points);
+  pipeline.make_hexes(mesh);
+  const Quality_report swept = quality_report<K>(mesh);
   Case_numbers numbers;
-  numbers.inverted_swept = result.report.inverted;
-  numbers.min_sj_swept = result.report.min_scaled_jacobian;
+  numbers.inverted_swept = swept.inverted;
+  numbers.min_sj_swept = swept.min_scaled_jacobian;
   std::printf("%s (%s): swept %zu hexes, %zu inverted, min scaled Jacobian %.4f\n", name.c_str(), mode,
-              result.mesh.hexes.size(), numbers.inverted_swept, numbers.min_sj_swept);
+              mesh.hexes.size(), numbers.inverted_swept, numbers.min_sj_swept);
 
   auto start = Clock::now();
-  const Residual_correction<K> correction(source, match_boundary_loops<K>(source, c.volume.source.loops));
-  auto& target = result.target_mesh;
-  const auto fixed = border_vertices<K>(target);
-  if (mend == Mend::correct) {
-    const double residual = correct_cap_uv<K>(correction, source, c.volume.source.loops, c.volume.target.loops,
-                                              c.volume.target.surface, target);
-    std::printf("  cap correction: residual %.3g, %.4f s with the factorization\n", residual, seconds_since(start));
-  }
-  start = Clock::now();
-  numbers.cap = smooth_cap_mesh<K>(target, c.volume.target.surface, fixed);
+  auto target = pipeline.target_mesh();
+  numbers.cap = smooth_cap_mesh<K>(target, c.volume.target.surface, border_vertices<K>(target));
   std::printf("  cap smoothing: folded quads %zu -> %zu, min quad scaled Jacobian %.4f -> %.4f, %d + %d sweeps, "
               "%.4f s\n", numbers.cap.folded_before, numbers.cap.folded_after, numbers.cap.min_scaled_jacobian_before,
               numbers.cap.min_scaled_jacobian_after, numbers.cap.untangle_sweeps, numbers.cap.smoothing_sweeps,
               seconds_since(start));
 
   start = Clock::now();
-  std::vector<Point_3> source_nodes, target_nodes;
-  for (auto v : source.vertices()) {
-    source_nodes.push_back(source.point(v));
-    target_nodes.push_back(target.point(v));
-  }
-  const int r = int(result.level_loops.points.size()) - 1;
-  if (mend == Mend::untangle_hexes) {
-    std::copy(target_nodes.begin(), target_nodes.end(), result.mesh.points.begin() + std::size_t(r) * target_nodes.size());
-  } else {
-    generate_layers<K>(result.level_loops, source_nodes, target_nodes, correction.loop_slot(), Layer_fit::knupp,
-                       Blend_weight::level_ratio, 1, result.mesh.points);
-    if (mend == Mend::correct)
-      correct_levels<K>(correction, result.level_loops, Layer_fit::knupp, Blend_weight::level_ratio, result.mesh.points);
-  }
+  const std::size_t n = pipeline.number_of_nodes();
+  for (std::size_t node = 0; node < n; ++node) pipeline.target_nodes()[node] = target.point(pipeline.vertex(node));
+  if (mend == Mend::untangle_hexes)
+    std::copy(pipeline.target_nodes().begin(), pipeline.target_nodes().end(),
+              mesh.points.begin() + std::size_t(pipeline.layers()) * n);
+  else
+    pipeline.generate_levels(mesh.points);
   std::printf("  levels%s: %.4f s\n", mend == Mend::smooth ? " rebuilt" : mend == Mend::correct ? " rebuilt and corrected" : " kept",
               seconds_since(start));
 
   start = Clock::now();
-  numbers.hex = smooth_hex_mesh<K>(result.mesh, boundary_nodes(result.mesh));
+  numbers.hex_before = quality_report<K>(mesh);
+  const auto hex = smooth_hex_mesh<K>(mesh, boundary_nodes(mesh), numbers.hex_before);
+  numbers.hex_after = hex.after;
   std::printf("  hex smoothing: inverted %zu -> %zu, min scaled Jacobian %.4f -> %.4f, %d + %d sweeps, %zu nodes "
-              "moved, %.4f s\n", numbers.hex.inverted_before, numbers.hex.inverted_after,
-              numbers.hex.min_scaled_jacobian_before, numbers.hex.min_scaled_jacobian_after, numbers.hex.untangle_sweeps,
-              numbers.hex.smoothing_sweeps, numbers.hex.moved_nodes, seconds_since(start));
-  const Quality_report final_report = quality_report<K>(result.mesh);
+              "moved, %.4f s\n", numbers.hex_before.inverted, hex.after.inverted, numbers.hex_before.min_scaled_jacobian,
+              hex.after.min_scaled_jacobian, hex.untangle_sweeps, hex.smoothing_sweeps, hex.moved_nodes, seconds_since(start));
+  const Quality_report final_report = quality_report<K>(mesh);
   numbers.inverted_final = final_report.inverted;
   numbers.min_sj_final = final_report.min_scaled_jacobian;
   return numbers;
@@ -473,15 +471,17 @@ TEST_P(Mended_case, HasNoInvertedHexAndMinScaledJacobianAbove0_2) {
   const auto [name, mend] = GetParam();
   const Case_numbers n = mend_case<Epick>(name, mend);
   if (name == "concave_target") {
-    EXPECT_GT(n.inverted_swept, 100u);
+    // The corrected pipeline alone leaves nothing to mend; the published method folds.
+    if (mend == Mend::correct) EXPECT_EQ(n.inverted_swept, 0u);
+    else EXPECT_GT(n.inverted_swept, 100u);
     if (mend != Mend::correct) EXPECT_GT(n.cap.folded_before, 10u);
   }
-  if (mend == Mend::untangle_hexes && name == "concave_target") EXPECT_GT(n.hex.inverted_before, 100u);
+  if (mend == Mend::untangle_hexes && name == "concave_target") EXPECT_GT(n.hex_before.inverted, 100u);
   EXPECT_EQ(n.cap.folded_after, 0u);
-  EXPECT_EQ(n.hex.inverted_after, 0u);
+  EXPECT_EQ(n.hex_after.inverted, 0u);
   EXPECT_EQ(n.inverted_final, 0u);
   EXPECT_GE(n.min_sj_final, 0.2);
-  if (n.hex.inverted_before == 0) EXPECT_GE(n.hex.min_scaled_jacobian_after, n.hex.min_scaled_jacobian_before);
+  if (n.hex_before.inverted == 0) EXPECT_GE(n.hex_after.min_scaled_jacobian, n.hex_before.min_scaled_jacobian);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Mended_case,

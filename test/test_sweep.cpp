@@ -136,7 +136,7 @@ TYPED_TEST(Affine_sweep, InnerNodesAreAtTheirAnalyticPositions) {
       for (int k = 0; k <= r; ++k) {
         const auto expected = box.X(uv[v].x(), uv[v].y(), FT(k) / FT(r));
         const auto& actual = mesh.points[std::size_t(k) * nodes + v_index];
-        if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(actual, expected) << "node " << v_index << " level " << k;
+        if constexpr (internal::is_exact<K>) EXPECT_EQ(actual, expected) << "node " << v_index << " level " << k;
         else EXPECT_LT(std::sqrt(CGAL::squared_distance(actual, expected)), 1e-12) << "node " << v_index << " level " << k;
       }
       ++v_index;
@@ -184,7 +184,7 @@ TYPED_TEST(Affine_sweep, SingularKnuppSystemFallsBackToTheNormalConstrainedFit) 
   const auto fit = fit_affine_map_3<K>(from, to, {4}, Layer_fit::knupp);
   EXPECT_TRUE(fit.used_normal_constrained_fit);
   for (const auto& p : {Point_3(FT(1) / FT(3), FT(1) / FT(2), 0), Point_3(5, -2, 0)}) {
-    if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(fit.map(p), turn(p));
+    if constexpr (internal::is_exact<K>) EXPECT_EQ(fit.map(p), turn(p));
     else EXPECT_LT(std::sqrt(CGAL::squared_distance(fit.map(p), turn(p))), 1e-12);
   }
   // The unit normal goes to the unit normal (both loops have the same size here).
@@ -218,7 +218,7 @@ TYPED_TEST(Affine_sweep, CentredFitIsExactForAffineImagesOfNonPlanarLoops) {
     for (const auto& p : from) to.push_back(image(p));
     const auto centred = fit_affine_map_3<K>(from, to, {8}, Layer_fit::centred);
     EXPECT_FALSE(centred.used_normal_constrained_fit);
-    if constexpr (Sweep_traits_3<K>::is_exact) EXPECT_EQ(centred.map(probe), image(probe));
+    if constexpr (internal::is_exact<K>) EXPECT_EQ(centred.map(probe), image(probe));
     else EXPECT_LT(error(centred, image(probe)), 1e-12);
   }
   std::vector<Point_3> turned, mapped;

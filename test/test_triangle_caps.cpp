@@ -145,7 +145,8 @@ struct Swept {
   double cap_min_sj;
 };
 
-Swept sweep_caps(const Surface& a, const Surface& b, int layers, const Cap_to_cap_options& options,
+template <class NamedParameters>
+Swept sweep_caps(const Surface& a, const Surface& b, int layers, const NamedParameters& options,
                  const std::string& name) {
   auto v = make_cap_to_cap_volume<K>(a, b, layers, options);
   const auto cap = mesh_source_cap(v);
@@ -335,9 +336,7 @@ TEST(Cap_to_cap, UnstructuredMesherOnACurvedTriangleCap) {
 TEST(Cap_to_cap, PlanarDiskToSphericalCap) {
   const Surface disk(read_triangle_mesh<K>(write_off(ring_disk(1.0, 0, 8, 36, 0.0, plane(0)), "disk8.off")));
   const Surface dome(read_triangle_mesh<K>(write_off(ring_disk(1.0, 0, 8, 36, 0.0, sphere(1.5, 1.0, 1.5)), "dome8.off")));
-  Cap_to_cap_options options;
-  options.element_size = 0.15;
-  const auto s = sweep_caps(disk, dome, 10, options, "disk to spherical cap");
+  const auto s = sweep_caps(disk, dome, 10, parameters::element_size(0.15), "disk to spherical cap");
   EXPECT_FALSE(s.volume.target_mirrored);
   EXPECT_EQ(s.result.report.inverted, 0u);
   EXPECT_GT(s.result.report.min_scaled_jacobian, 0.4);
@@ -367,9 +366,7 @@ TEST(Cap_to_cap, CapsWithHolesAndDifferentVertexCountsMatchByArcLength) {
   const Surface target(to_mesh(ring_disk(1.0, 0.4, 6, 61, 0.3, sphere(2.0, 1.0, 1.2))));
   ASSERT_NE(source.loop_vertices(0).size(), target.loop_vertices(0).size());
   ASSERT_NE(source.loop_vertices(1).size(), target.loop_vertices(1).size());
-  Cap_to_cap_options options;
-  options.element_size = 0.12;
-  const auto s = sweep_caps(source, target, 8, options, "annulus to spherical annulus");
+  const auto s = sweep_caps(source, target, 8, parameters::element_size(0.12), "annulus to spherical annulus");
   EXPECT_EQ(s.result.report.inverted, 0u);
   EXPECT_GT(s.result.report.min_scaled_jacobian, 0.3);
   EXPECT_EQ(s.volume.target_loop[1], 1u);
@@ -393,9 +390,8 @@ TEST(Cap_to_cap, GivenNodeCountsAndAFlippedTargetMesh) {
   for (auto& f : flipped.faces) std::swap(f[1], f[2]);
   const Surface source(to_mesh(ring_disk(1.0, 0, 6, 30, 0.0, plane(0))));
   const Surface target(to_mesh(flipped));
-  Cap_to_cap_options options;
-  options.loop_nodes = {32};
-  const auto s = sweep_caps(source, target, 6, options, "disk to a downward-facing dome mesh");
+  const auto s = sweep_caps(source, target, 6, parameters::loop_nodes(std::vector<std::size_t>{32}),
+                            "disk to a downward-facing dome mesh");
   EXPECT_TRUE(s.volume.target_mirrored);
   EXPECT_EQ(s.volume.volume.source.loops[0].size(), 32u);
   // Walked the same way round about the sweep: node k of both loops at the same angle.
@@ -406,14 +402,12 @@ TEST(Cap_to_cap, GivenNodeCountsAndAFlippedTargetMesh) {
   }
   EXPECT_EQ(s.result.report.inverted, 0u);
   EXPECT_GT(s.result.report.min_scaled_jacobian, 0.3);
-  options.loop_nodes = {31};
-  EXPECT_THROW(make_cap_to_cap_volume<K>(source, target, 6, options), Sweep_error);
-  options.loop_nodes = {};
-  EXPECT_THROW(make_cap_to_cap_volume<K>(source, target, 6, options), Sweep_error);  // no size, no counts
+  EXPECT_THROW(make_cap_to_cap_volume<K>(source, target, 6, parameters::loop_nodes(std::vector<std::size_t>{31})),
+               Sweep_error);
+  EXPECT_THROW(make_cap_to_cap_volume<K>(source, target, 6), Sweep_error);  // no size, no counts
   const Surface holed(to_mesh(ring_disk(1.0, 0.4, 4, 30, 0.0, plane(2))));
-  options.element_size = 0.2;
   try {
-    make_cap_to_cap_volume<K>(source, holed, 6, options);
+    make_cap_to_cap_volume<K>(source, holed, 6, parameters::element_size(0.2));
     ADD_FAILURE() << "loops of different counts accepted";
   } catch (const Sweep_error& e) {
     EXPECT_EQ(e.code(), Error_code::loop_mismatch);
@@ -428,13 +422,12 @@ TEST(Cap_to_cap, AlongACurvedPath) {
   Soup turned = ring_disk(0.8, 0, 5, 34, 0.2, [](double x, double y) { return Point_3(3, y, 3 - x); });
   // In the plane x = 3, counter-clockwise seen from +x (its normal along the path's end tangent).
   const Surface end_cap(to_mesh(turned));
-  Cap_to_cap_options options;
-  options.element_size = 0.12;
+  std::vector<Path_kernel::Point_3> path;
   for (int k = 0; k <= 8; ++k) {
     const double a = 0.5 * pi * k / 8;
-    options.path.emplace_back(3 - 3 * std::cos(a), 0, 3 * std::sin(a));
+    path.emplace_back(3 - 3 * std::cos(a), 0, 3 * std::sin(a));
   }
-  const auto s = sweep_caps(source, end_cap, 20, options, "disk along a quarter arc");
+  const auto s = sweep_caps(source, end_cap, 20, parameters::element_size(0.12).path(path), "disk along a quarter arc");
   EXPECT_EQ(s.result.report.inverted, 0u);
   EXPECT_GT(s.result.report.min_scaled_jacobian, 0.3);
   EXPECT_EQ(s.result.statistics.folded_side_quads, 0u);

@@ -8,10 +8,10 @@
 #include <Sweep_mesher_3/Hex_mesh.h>
 #include <Sweep_mesher_3/Named_parameters.h>
 #include <Sweep_mesher_3/Sweep_volume_3.h>
-#include <Sweep_mesher_3/generate_layers.h>
-#include <Sweep_mesher_3/mesh_linking_sides.h>
-#include <Sweep_mesher_3/project_cap_mesh.h>
+#include <Sweep_mesher_3/boundary_check.h>
+#include <Sweep_mesher_3/internal/Volume_sweep.h>
 #include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/smoothing.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -171,14 +171,13 @@ private:
   std::vector<std::vector<Link>> links_;
 };
 
+/// What the pipeline did to one volume of an assembly.
 struct Assembly_volume_statistics {
   std::string name;
   std::size_t hexes = 0, cap_quads = 0;
   int layers = 0;
-  std::size_t shared_sides = 0;             // linking sides taken from a volume meshed before
-  std::size_t folded_side_quads = 0;
-  std::size_t normal_constrained_fits = 0;
-  bool reversed_source_faces = false;
+  std::size_t shared_sides = 0;  // linking sides taken from a volume meshed before
+  Sweep_statistics statistics;   // the volume's steps, as sweep() reports them
 };
 
 template <class Kernel>
@@ -190,8 +189,12 @@ struct Assembly_result {
   std::vector<Assembly_volume_statistics> volumes;
   // Interval counts chosen per named edge (filled by callers that run an Interval_matching).
   std::vector<std::pair<std::string, std::size_t>> intervals;
-  double seconds_meshing = 0;      // Assembly_3::mesh: projections, sides, layers, hexes
-  double seconds_cap_meshing = 0;  // the caps a caller meshed before (mesh_power_chain fills it)
+  Boundary_check boundary;  // not computed with compute_quality(false)
+  bool smoothed_hexes = false;  // corrected method: the hexes were smoothed, every volume's boundary fixed
+  std::size_t inverted_before_smoothing = 0;
+  double min_scaled_jacobian_before_smoothing = std::numeric_limits<double>::quiet_NaN();
+  double seconds_meshing = 0;      // Assembly_3::mesh: projections, sides, layers, hexes, smoothing
+  double seconds_cap_meshing = 0;  // the caps a caller meshed before
 };
 
 // Sweep volumes with shared faces. Loops are closed chains of nodes that caps share (a hole of
@@ -251,10 +254,23 @@ public:
   const std::string& cap_name(std::size_t c) const { return caps_.at(c).name; }
   std::size_t number_of_volumes() const { return volumes_.size(); }
 
-  // One Hex_mesh with global node numbers. Named parameters as for sweep(): cap_projection,
-  // edge_nodes, layer_fit, blend_weight, threads, compute_quality.
+  /// One Hex_mesh with global node numbers: each volume through the pipeline of sweep(), its
+  /// caps and the sides it shares with a volume meshed before held as they are; with the
+  /// corrected method, the hexes smoothed where needed with every volume's boundary fixed, so
+  /// that shared interfaces stay conforming. Named parameters: those of sweep().
   template <class NamedParameters = No_parameters>
-  Assembly_result<Kernel> mesh(const NamedParameters& np = {}) const;
+  Assembly_result<Kernel> mesh(const NamedParameters& np = {}) const {
+    check_sweep_traits_3<Kernel>();
+    using Solver = typename internal::Parameter_type<internal_np::sparse_linear_solver_t, NamedParameters,
+                                                     Default_sparse_solver>::type;
+    return mesh_with<Solver>(internal::sweep_settings(np), internal::get_parameter<internal_np::geom_traits_t>(np, Kernel()),
+                             internal::get_parameter<internal_np::sparse_linear_solver_t>(np, Solver()));
+  }
+
+  /// mesh() with its options read: what a compiled library instantiates once per kernel.
+  template <class SolverTraits>
+  Assembly_result<Kernel> mesh_with(const internal::Sweep_settings& settings, const Kernel& traits,
+                                    const SolverTraits& solver) const;
 
 private:
   struct Loop { std::string name; };
@@ -283,8 +299,9 @@ private:
 };
 
 template <class Kernel>
-template <class NamedParameters>
-Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) const {
+template <class SolverTraits>
+Assembly_result<Kernel> Assembly_3<Kernel>::mesh_with(const internal::Sweep_settings& settings, const Kernel& traits,
+                                                      const SolverTraits& solver) const {
   using Vertex = typename Mesh::Vertex_index;
   constexpr Index none = std::numeric_limits<Index>::max();
   const auto start = std::chrono::steady_clock::now();
@@ -326,7 +343,7 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
     if (out.matched.size() != cap.uses.size())
       fail(Error_code::loop_mismatch, "cap '" + cap.name + "' has " + std::to_string(out.matched.size()) +
                                           " loops but " + std::to_string(cap.uses.size()) + " loop bindings");
-    out.node.assign(m.number_of_vertices() + m.number_of_removed_vertices(), none);
+    out.node.assign(vertex_index_bound<Kernel>(m), none);
     for (std::size_t l = 0; l < out.matched.size(); ++l) {
       const auto& seq = out.matched[l];
       const Loop_use& use = cap.uses[l];
@@ -378,12 +395,7 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
     std::vector<Index> ids;  // (k - 1) n + j
   };
   std::map<std::pair<std::size_t, std::size_t>, Side> sides;
-
-  const auto edge_nodes = internal::get_parameter<internal_np::edge_nodes_t>(np, Edge_nodes::follow);
-  const auto fit = internal::get_parameter<internal_np::layer_fit_t>(np, Layer_fit::centred);
-  const auto weight = internal::get_parameter<internal_np::blend_weight_t>(np, Blend_weight::level_ratio);
-  const unsigned threads = internal::get_parameter<internal_np::threads_t>(np, 0u);
-  const auto projection = internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);
+  std::vector<bool> on_a_volume_boundary;  // per global node: kept by the hex smoothing
 
   for (std::size_t vi = 0; vi < volumes_.size(); ++vi) {
     const Volume& vol = volumes_[vi];
@@ -395,29 +407,19 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
       fail(Error_code::invalid_argument, name + ": its source cap '" + caps_[vol.source].name +
                                              "' has no mesh yet; add the volume that projects onto it first");
     const Mesh& source = *S.mesh;
+    internal::Volume_sweep<Kernel, SolverTraits> pipeline(volume, source, settings, traits, solver);
     if (!T.mesh) {
-      T.mesh = std::make_shared<const Mesh>(project_cap_mesh<Kernel>(
-          source, volume.source.loops, volume.target.loops, volume.target.surface,
-          parameters::cap_projection(projection)));
+      pipeline.project_target_cap();
+      T.mesh = std::make_shared<const Mesh>(pipeline.target_mesh());
       T.uv_loops = volume.target.loops;
       bind_cap(vol.target);
+    } else {
+      pipeline.use_target_cap(*T.mesh, "assembly: " + name + ": its target cap '" + caps_[vol.target].name +
+                                           "' does not have the connectivity of its source cap '" +
+                                           caps_[vol.source].name + "'");
     }
     const Mesh& target = *T.mesh;
-    // The target must be the source's connectivity: vertex v of one is the image of v.
-    bool same = source.number_of_vertices() == target.number_of_vertices() &&
-                source.number_of_faces() == target.number_of_faces() &&
-                source.number_of_removed_vertices() == target.number_of_removed_vertices();
-    for (auto f = source.faces().begin(); same && f != source.faces().end(); ++f) {
-      if (!target.has_valid_index(*f) || target.is_removed(*f)) { same = false; break; }
-      auto a = source.halfedge(*f), b = target.halfedge(*f);
-      for (int i = 0; i < 4 && same; ++i, a = source.next(a), b = target.next(b))
-        same = source.target(a) == target.target(b);
-    }
-    if (!same)
-      fail(Error_code::invalid_mesh, name + ": its target cap '" + caps_[vol.target].name +
-                                         "' does not have the connectivity of its source cap '" +
-                                         caps_[vol.source].name + "'");
-    const auto source_seq = match_boundary_loops<Kernel>(source, volume.source.loops);
+    const auto& source_seq = pipeline.matched_loops();
     const auto target_seq = match_boundary_loops<Kernel>(target, volume.target.loops);
     for (std::size_t l = 0; l < source_seq.size(); ++l) {
       if (l >= S.matched.size() || source_seq[l] != S.matched[l] || l >= T.matched.size() ||
@@ -433,37 +435,26 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
       fail(Error_code::loop_mismatch, name + " has " + std::to_string(source_seq.size()) +
                                           " loops, its caps a different number");
 
-    // Compact node numbers as in sweep(): v's position among the vertices.
-    std::vector<std::size_t> index(source.number_of_vertices() + source.number_of_removed_vertices(), 0);
-    std::vector<Vertex> vertex_at;
-    std::vector<Point_3> source_nodes, target_nodes;
-    for (Vertex v : source.vertices()) {
-      index[std::size_t(v)] = vertex_at.size();
-      vertex_at.push_back(v);
-      source_nodes.push_back(points[S.node[std::size_t(v)]]);
-      target_nodes.push_back(points[T.node[std::size_t(v)]]);
+    // The caps' nodes are the assembly's: loops bound to a loop placed before keep its points.
+    const std::size_t n = pipeline.number_of_nodes();
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t v = std::size_t(pipeline.vertex(c));
+      pipeline.source_nodes()[c] = points[S.node[v]];
+      pipeline.target_nodes()[c] = points[T.node[v]];
     }
-    const std::size_t n = source_nodes.size();
-    std::vector<std::size_t> loop_slot(n, not_on_a_loop);
-    std::vector<Point_3> source_loop_points, target_loop_points;
-    for (const auto& seq : source_seq)
-      for (Vertex v : seq) {
-        loop_slot[index[std::size_t(v)]] = source_loop_points.size();
-        source_loop_points.push_back(points[S.node[std::size_t(v)]]);
-        target_loop_points.push_back(points[T.node[std::size_t(v)]]);
-      }
 
     Assembly_volume_statistics stats;
     stats.name = vol.name;
     stats.cap_quads = source.number_of_faces();
-    auto level_loops = mesh_linking_sides<Kernel>(volume, source_loop_points, target_loop_points, edge_nodes);
-    stats.folded_side_quads = level_loops.folded_side_quads;
+    pipeline.mesh_linking_sides();
+    auto& level_loops = pipeline.level_loops();
     const int r = volume.levels.layers();
     stats.layers = r;
 
     // Shared sides replace this volume's rows; new sides take them.
-    std::vector<const Side*> slot_side(source_loop_points.size(), nullptr);
-    std::vector<std::size_t> slot_column(source_loop_points.size(), 0), slot_loop_size(source_loop_points.size(), 0);
+    const std::size_t slots = level_loops.points[0].size();
+    std::vector<const Side*> slot_side(slots, nullptr);
+    std::vector<std::size_t> slot_column(slots, 0), slot_loop_size(slots, 0);
     std::size_t offset = 0;
     for (std::size_t l = 0; l < source_seq.size(); ++l) {
       const Loop_use& su = caps_[vol.source].uses[l];
@@ -506,14 +497,13 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
     }
 
     Bulk_vector<Point_3> local;
-    const auto layer_statistics = generate_layers<Kernel>(level_loops, source_nodes, target_nodes, loop_slot, fit,
-                                                          weight, threads, local);
-    stats.normal_constrained_fits = layer_statistics.normal_constrained_fits;
+    pipeline.generate_levels(local);
 
     // Global id of local node (k, c).
+    const auto& loop_slot = pipeline.loop_slot();
     std::vector<Index> global(std::size_t(r + 1) * n);
     for (std::size_t c = 0; c < n; ++c) {
-      const std::size_t v = std::size_t(vertex_at[c]);
+      const std::size_t v = std::size_t(pipeline.vertex(c));
       global[c] = S.node[v];
       global[std::size_t(r) * n + c] = T.node[v];
       if (level[S.node[v]] < 0) level[S.node[v]] = 0;
@@ -528,44 +518,64 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh(const NamedParameters& np) cons
                 : new_node(local[std::size_t(k) * n + c], k);
       }
 
-    // Hexes, oriented as in sweep(): the majority of exact tests on the first layer.
-    std::vector<std::array<std::size_t, 4>> quads;
-    for (auto f : source.faces()) {
-      std::array<std::size_t, 4> q;
-      int i = 0;
-      for (Vertex v : CGAL::vertices_around_face(source.halfedge(f), source)) q[i++] = index[std::size_t(v)];
-      quads.push_back(q);
-    }
-    long balance = 0;
-    for (const auto& q : quads) {
-      const auto o = CGAL::orientation(local[q[0]], local[q[1]], local[q[3]], local[n + q[0]]);
-      balance += o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
-    }
-    stats.reversed_source_faces = balance < 0;
-    if (stats.reversed_source_faces)
-      for (auto& q : quads) std::swap(q[1], q[3]);
+    // Hexes as sweep() makes them, renumbered.
+    const auto hexes_start = std::chrono::steady_clock::now();
+    pipeline.orient_quads(local);
     auto& mesh = result.mesh;
+    const std::size_t first_hex = mesh.hexes.size();
     for (int k = 0; k < r; ++k) {
       const Index* below = global.data() + std::size_t(k) * n;
       const Index* above = below + n;
-      for (const auto& q : quads) {
+      for (const auto& q : pipeline.quads()) {
         mesh.hexes.push_back({below[q[0]], below[q[1]], below[q[2]], below[q[3]],
                               above[q[0]], above[q[1]], above[q[2]], above[q[3]]});
         mesh.hex_layer.push_back(k);
         mesh.hex_volume.push_back(std::int32_t(vi));
       }
     }
-    stats.hexes = std::size_t(r) * quads.size();
+    on_a_volume_boundary.resize(points.size(), false);
+    for (const Hex_face& f : pipeline.boundary_faces())
+      for (int i : outward_hex_faces[f.face]) on_a_volume_boundary[mesh.hexes[first_hex + f.hex][std::size_t(i)]] = true;
+    pipeline.statistics().seconds_hexes = internal::seconds_since(hexes_start);
+    if (settings.compute_quality) pipeline.measure_linking_sides();
+    stats.hexes = std::size_t(r) * pipeline.quads().size();
+    stats.statistics = pipeline.statistics();
     result.volumes.push_back(stats);
   }
 
   result.mesh.node_level.resize(level.size());
   for (std::size_t v = 0; v < level.size(); ++v) result.mesh.node_level[v] = std::max(level[v], 0);
-  result.seconds_meshing = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
-    result.report = quality_report<Kernel>(result.mesh);
-    result.report.seconds = result.seconds_meshing;
+  result.seconds_meshing = internal::seconds_since(start);
+  if (settings.compute_quality) {
+    settings.tell("quality");
+    result.report = quality_report<Kernel>(result.mesh, parameters::geom_traits(traits));
+    result.boundary = check_boundary(result.mesh);
   }
+  if (settings.corrected()) {
+    bool needed = false;
+    if (settings.compute_quality) {
+      needed = result.report.inverted > 0 || result.report.min_scaled_jacobian < settings.hex_smoothing_threshold;
+    } else {
+      for (const auto& h : result.mesh.hexes) {
+        std::array<Point_3, 8> p;
+        for (int i = 0; i < 8; ++i) p[std::size_t(i)] = points[h[std::size_t(i)]];
+        if (Sweep_mesher_3::hex_scaled_jacobian(p) < settings.hex_smoothing_threshold) { needed = true; break; }
+      }
+    }
+    if (needed) {
+      settings.tell("hex smoothing");
+      const auto smoothing_start = std::chrono::steady_clock::now();
+      const Quality_report before =
+          settings.compute_quality ? result.report : quality_report<Kernel>(result.mesh, parameters::geom_traits(traits));
+      auto smoothing = smooth_hex_mesh<Kernel>(result.mesh, on_a_volume_boundary, before, parameters::geom_traits(traits));
+      result.smoothed_hexes = true;
+      result.inverted_before_smoothing = before.inverted;
+      result.min_scaled_jacobian_before_smoothing = before.min_scaled_jacobian;
+      if (settings.compute_quality) result.report = std::move(smoothing.after);
+      result.seconds_meshing += internal::seconds_since(smoothing_start);
+    }
+  }
+  if (settings.compute_quality) result.report.seconds = result.seconds_meshing;
   return result;
 }
 

@@ -5,6 +5,8 @@
 #ifndef SWEEP_MESHER_3_CAP_TO_CAP_VOLUME_3_H
 #define SWEEP_MESHER_3_CAP_TO_CAP_VOLUME_3_H
 
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <Sweep_mesher_3/Sweep_volume_3.h>
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/paths/Rotation_minimizing_frame.h>
@@ -19,16 +21,6 @@
 #include <vector>
 
 namespace Sweep_mesher_3 {
-
-struct Cap_to_cap_options {
-  // Boundary node spacing on the caps, used when loop_nodes is empty.
-  double element_size = 0;
-  // Nodes per loop, in the source's loop order (outer first): even, at least 4.
-  std::vector<std::size_t> loop_nodes;
-  // Optional polyline from the source cap to the target cap (best from the source's outer
-  // boundary centroid to the target's); the sides follow the natural spline through it.
-  std::vector<Path_kernel::Point_3> path;
-};
 
 template <class Kernel>
 struct Cap_to_cap_volume_3 {
@@ -122,11 +114,19 @@ inline std::array<double, 3> frame_coordinates(const Rotation_minimizing_frame::
 //   (1-t) C_t(X_S(s)) + t C_t(X_T(s)), C_t placing a point's frame co-ordinates (taken at its
 //   end) at c(t) in the frame at t;
 // - spine: the path, or the segment between the outer loops' centroids.
-template <class Kernel>
+template <class Kernel, class NamedParameters = No_parameters>
 Cap_to_cap_volume_3<Kernel> make_cap_to_cap_volume(const Triangle_mesh_surface_3<Kernel>& source,
                                                    const Triangle_mesh_surface_3<Kernel>& target_in, int layers,
-                                                   const Cap_to_cap_options& options = {})
+                                                   const NamedParameters& np = {})
 {
+  check_sweep_traits_3<Kernel>();
+  struct {
+    double element_size;
+    std::vector<std::size_t> loop_nodes;
+    std::vector<Path_kernel::Point_3> path;
+  } const options{internal::get_parameter<internal_np::element_size_t>(np, 0.0),
+                  internal::get_parameter<internal_np::loop_nodes_t>(np, std::vector<std::size_t>()),
+                  internal::get_parameter<internal_np::path_t>(np, std::vector<Path_kernel::Point_3>())};
   using FT = typename Kernel::FT;
   using Point_2 = typename Kernel::Point_2;
   using Point_3 = typename Kernel::Point_3;

@@ -6,6 +6,7 @@
 #define SWEEP_MESHER_3_LEAST_SQUARES_AFFINE_MAP_H
 
 #include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/Sweep_options.h>
 #include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/squared_distance_3.h>
@@ -69,7 +70,6 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
                                       const std::vector<typename Kernel::Point_2>& target)
 {
   using FT = typename Kernel::FT;
-  using Traits = Sweep_traits_3<Kernel>;
   if (source.size() != target.size())
     throw Sweep_error(Error_code::loop_mismatch,
                       "least-squares map: " + std::to_string(source.size()) + " source points but " +
@@ -83,8 +83,8 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
 
   // h_1..h_4 of (11) evaluated at a centred source point (x, y): rows of the 2x4 matrix H(x,y)
   // with H lambda = A u. Then N = sum H^T H and d = sum H^T u_T-bar.
-  typename Traits::template Matrix<4> N;
-  typename Traits::template Vector<4> d;
+  internal::Dense_matrix<FT, 4> N;
+  internal::Dense_vector<FT, 4> d;
   for (auto& row : N) row.fill(FT(0));
   d.fill(FT(0));
   for (std::size_t k = 0; k < source.size(); ++k) {
@@ -97,7 +97,7 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
   }
   N[1][0] = N[0][1];
   N[3][2] = N[2][3];
-  const auto lambda = Traits::template solve<4>(N, d);
+  const auto lambda = internal::solve_dense<FT, 4>(N, d);
   if (!lambda)
     throw Sweep_error(Error_code::degenerate_loops,
                       "least-squares map: the normal equations (13) are singular because all " +
@@ -107,16 +107,6 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
   return map;
 }
 
-// How a level's map is fitted:
-// - knupp: the paper's fit in Knupp's co-ordinates (18), a linear map between shifted points;
-//   exact for translations, not for rotations about an axis away from the loops (a revolve);
-// - centred: the least-squares affine map between the centred loops, exact for every affine
-//   image of loops that do not lie in one plane;
-// - normal_constrained: centred, with the loops' area vectors mapped onto each other as an
-//   extra condition, which fixes the direction planar loops leave free; exact for rigid images.
-// knupp and centred fall back to normal_constrained where their system is singular or nearly
-// so (planar loops).
-enum class Layer_fit { knupp, centred, normal_constrained };
 
 template <class Kernel>
 struct Affine_fit_3_result {
@@ -158,7 +148,6 @@ Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::P
                                             const std::vector<std::size_t>& loop_sizes)
 {
   using FT = typename Kernel::FT;
-  using Traits = Sweep_traits_3<Kernel>;
   Affine_map_3<Kernel> map;
   map.from = centroid_of(from);
   map.to = centroid_of(to);
@@ -180,8 +169,8 @@ Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::P
   const FT weight(static_cast<int>(from.size()));
 
   // Row r of B solves G b_r = e_r with G = sum x x^T + w nu0 nu0^T (3x3, the block of N).
-  typename Traits::template Matrix<3> G;
-  std::array<typename Traits::template Vector<3>, 3> rhs;
+  internal::Dense_matrix<FT, 3> G;
+  std::array<internal::Dense_vector<FT, 3>, 3> rhs;
   for (auto& row : G) row.fill(FT(0));
   for (auto& r : rhs) r.fill(FT(0));
   for (std::size_t k = 0; k < from.size(); ++k) {
@@ -198,7 +187,7 @@ Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::P
     for (int r = 0; r < 3; ++r) rhs[r][i] = rhs[r][i] + weight * nuk[r] * nu0[i];
   }
   for (int r = 0; r < 3; ++r) {
-    const auto row = Traits::template solve<3>(G, rhs[r]);
+    const auto row = internal::solve_dense<FT, 3>(G, rhs[r]);
     if (!row)
       throw Sweep_error(Error_code::degenerate_loops,
                         "3D least-squares map: the level's boundary points lie on one line");
@@ -211,7 +200,7 @@ Affine_map_3<Kernel> normal_constrained_fit(const std::vector<typename Kernel::P
 // at most 1e10 (inexact FT); with exact FT the exact solve decides.
 template <class Kernel, class Matrix>
 bool well_conditioned(const Matrix& G) {
-  if constexpr (Sweep_traits_3<Kernel>::is_exact) {
+  if constexpr (internal::is_exact<Kernel>) {
     return true;
   } else {
     Eigen::Matrix3d g;
@@ -237,7 +226,6 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
 {
   using FT = typename Kernel::FT;
   using Point_3 = typename Kernel::Point_3;
-  using Traits = Sweep_traits_3<Kernel>;
   if (from.size() != to.size() || from.size() < 3)
     throw Sweep_error(Error_code::loop_mismatch,
                       "3D least-squares map: " + std::to_string(from.size()) + " source points and " +
@@ -247,9 +235,9 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
     const Point_3 c0 = centroid_of(from), ck = centroid_of(to);
     // (18): x0-bar = x0 - (2 c0 - ck), xk-bar = xk - c0.
     const FT sx = FT(2) * c0.x() - ck.x(), sy = FT(2) * c0.y() - ck.y(), sz = FT(2) * c0.z() - ck.z();
-    typename Traits::template Matrix<3> G;
+    internal::Dense_matrix<FT, 3> G;
     for (auto& row : G) row.fill(FT(0));
-    typename Traits::template Vector<9> d;
+    internal::Dense_vector<FT, 9> d;
     d.fill(FT(0));
     for (std::size_t k = 0; k < from.size(); ++k) {
       const std::array<FT, 3> x{from[k].x() - sx, from[k].y() - sy, from[k].z() - sz};
@@ -262,12 +250,12 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
     }
     if (internal::well_conditioned<Kernel>(G)) {
       // N_{ij} = <h_i, h_j>: block diagonal with three copies of G in the ordering of (22).
-      typename Traits::template Matrix<9> N;
+      internal::Dense_matrix<FT, 9> N;
       for (auto& row : N) row.fill(FT(0));
       for (int r = 0; r < 3; ++r)
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) N[3 * r + i][3 * r + j] = G[i][j];
-      if (const auto lambda = Traits::template solve<9>(N, d)) {
+      if (const auto lambda = internal::solve_dense<FT, 9>(N, d)) {
         for (int r = 0; r < 3; ++r)
           for (int j = 0; j < 3; ++j) result.map.A[r][j] = (*lambda)[3 * r + j];
         // (24): A (x0 - 2 c0 + ck) + c0.
@@ -280,8 +268,8 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
   }
   if (method == Layer_fit::centred) {
     const Point_3 c0 = centroid_of(from), ck = centroid_of(to);
-    typename Traits::template Matrix<3> G;
-    std::array<typename Traits::template Vector<3>, 3> rhs;
+    internal::Dense_matrix<FT, 3> G;
+    std::array<internal::Dense_vector<FT, 3>, 3> rhs;
     for (auto& row : G) row.fill(FT(0));
     for (auto& r : rhs) r.fill(FT(0));
     for (std::size_t k = 0; k < from.size(); ++k) {
@@ -293,8 +281,8 @@ Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::
       }
     }
     if (internal::well_conditioned<Kernel>(G)) {
-      std::array<decltype(Traits::template solve<3>(G, rhs[0])), 3> rows;
-      for (int r = 0; r < 3; ++r) rows[r] = Traits::template solve<3>(G, rhs[r]);
+      std::array<decltype(internal::solve_dense<FT, 3>(G, rhs[0])), 3> rows;
+      for (int r = 0; r < 3; ++r) rows[r] = internal::solve_dense<FT, 3>(G, rhs[r]);
       if (rows[0] && rows[1] && rows[2]) {
         for (int r = 0; r < 3; ++r) result.map.A[r] = {(*rows[r])[0], (*rows[r])[1], (*rows[r])[2]};
         result.map.from = c0;

@@ -1,52 +1,189 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// CGAL-style named parameters for the package's functions: a free function per option in
-// Sweep_mesher_3::parameters that starts a pack, and the same names as members that extend
-// it, e.g. parameters::layers(20).edge_nodes(Edge_nodes::equidistant). CGAL's own list
-// cannot be extended, hence this small one.
+// CGAL-style named parameters: `parameters::edge_nodes(Edge_nodes::equidistant).threads(2)`
+// builds a pack that keeps each value with the caller's type; a function reads it with its
+// default. A value of the wrong type stops the compilation with one static assertion that
+// names the parameter and the type it takes. CGAL's own list cannot be extended, hence this one.
 #ifndef SWEEP_MESHER_3_NAMED_PARAMETERS_H
 #define SWEEP_MESHER_3_NAMED_PARAMETERS_H
 
+#include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/Sweep_options.h>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <utility>
 
-// Every option of the package: add a name here and it exists in both forms.
-#define SWEEP_MESHER_3_PARAMETER_LIST(X) \
-  X(cap_projection)                      \
-  X(edge_nodes)                          \
-  X(layer_fit)                           \
-  X(blend_weight)                        \
-  X(compute_quality)                     \
-  X(newton_tolerance)                    \
-  X(newton_max_iterations)               \
-  X(threads)                             \
-  X(progress)                            \
-  X(method)                              \
-  X(cap_smoothing_threshold)             \
-  X(hex_smoothing_threshold)
-
 namespace Sweep_mesher_3 {
+
+/// The progress callback of `parameters::progress()`: told the step's name and the fraction
+/// of it done, from 0 to 1.
+using Progress_callback = std::function<void(const std::string& step, double fraction)>;
+
 namespace internal_np {
-#define SWEEP_MESHER_3_TAG(name) struct name##_t {};
-SWEEP_MESHER_3_PARAMETER_LIST(SWEEP_MESHER_3_TAG)
+
+// What a parameter accepts. `accepts<T, D>()`: whether a value of type T can be given where the
+// function's default has type D; `convert` turns an accepted value into a D, checking its range.
+template <class E>
+struct Enumeration {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_same<T, E>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char*) { return value; }
+};
+
+struct Flag {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_same<T, bool>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char*) { return value; }
+};
+
+// A count: any integer type; negative values and values the function's type cannot hold are
+// refused at run time with the parameter's name.
+struct Count {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_integral<T>::value && !std::is_same<T, bool>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char* name) {
+    using Wide = long double;
+    if (Wide(value) < 0 || Wide(value) > Wide(std::numeric_limits<D>::max())) {
+      std::ostringstream m;
+      m << "named parameter " << name << "(" << +value << "): expected a count from 0 to "
+        << +std::numeric_limits<D>::max();
+      throw Sweep_error(Error_code::invalid_argument, m.str());
+    }
+    return D(value);
+  }
+};
+
+// A real number: any arithmetic type but bool; NaN and infinities are refused.
+struct Real {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_arithmetic<T>::value && !std::is_same<T, bool>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char* name) {
+    if (!std::isfinite(double(value)))
+      throw Sweep_error(Error_code::invalid_argument,
+                        std::string("named parameter ") + name + ": expected a finite number");
+    return D(value);
+  }
+};
+
+struct Callback {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_constructible<Progress_callback, T>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char*) { return D(value); }
+};
+
+// A value of the function's own type (a traits object, a solver, a vector of points).
+struct Object {
+  template <class T, class D>
+  static constexpr bool accepts() { return std::is_convertible<T, D>::value; }
+  template <class T, class D>
+  static D convert(const T& value, const char*) { return value; }
+};
+
+// One tag per parameter. `check` holds the message: a static assertion's text must be a literal.
+#define SWEEP_MESHER_3_TAG(tag, Kind, takes)                                                   \
+  struct tag##_t : Kind {                                                                      \
+    static constexpr const char* name = #tag;                                                  \
+    template <class T, class D>                                                                \
+    static constexpr void check() {                                                            \
+      static_assert(Kind::template accepts<T, D>(),                                            \
+                    "Sweep_mesher_3: parameters::" #tag "() takes " takes);                    \
+    }                                                                                          \
+  };
+
+SWEEP_MESHER_3_TAG(geom_traits, Object, "the traits object of the function's kernel type (a model of SweepTraits_3)")
+SWEEP_MESHER_3_TAG(cap_projection, Enumeration<Cap_projection>, "a Sweep_mesher_3::Cap_projection value")
+SWEEP_MESHER_3_TAG(edge_nodes, Enumeration<Edge_nodes>, "a Sweep_mesher_3::Edge_nodes value")
+SWEEP_MESHER_3_TAG(layer_fit, Enumeration<Layer_fit>, "a Sweep_mesher_3::Layer_fit value")
+SWEEP_MESHER_3_TAG(blend_weight, Enumeration<Blend_weight>, "a Sweep_mesher_3::Blend_weight value")
+SWEEP_MESHER_3_TAG(method, Enumeration<Sweep_method>, "a Sweep_mesher_3::Sweep_method value")
+SWEEP_MESHER_3_TAG(compute_quality, Flag, "a bool")
+SWEEP_MESHER_3_TAG(threads, Count, "an integer count (0: every core)")
+SWEEP_MESHER_3_TAG(progress, Callback, "a callable as void(const std::string& step, double fraction)")
+SWEEP_MESHER_3_TAG(cap_smoothing_threshold, Real, "a number")
+SWEEP_MESHER_3_TAG(hex_smoothing_threshold, Real, "a number")
+SWEEP_MESHER_3_TAG(newton_tolerance, Real, "a number")
+SWEEP_MESHER_3_TAG(newton_max_iterations, Count, "an integer count")
+SWEEP_MESHER_3_TAG(sparse_linear_solver, Object,
+                   "a model of CGAL's SparseLinearAlgebraWithFactorTraits_d, such as CGAL::Eigen_solver_traits")
+SWEEP_MESHER_3_TAG(worst_count, Count, "an integer count")
+SWEEP_MESHER_3_TAG(untangle, Flag, "a bool")
+SWEEP_MESHER_3_TAG(max_untangle_sweeps, Count, "an integer count")
+SWEEP_MESHER_3_TAG(number_of_iterations, Count, "an integer count")
+SWEEP_MESHER_3_TAG(size_weight, Real, "a number")
+SWEEP_MESHER_3_TAG(quality_guard, Real, "a number")
+SWEEP_MESHER_3_TAG(tolerance, Real, "a number")
+SWEEP_MESHER_3_TAG(region_quality, Real, "a number")
+SWEEP_MESHER_3_TAG(region_rings, Count, "an integer count")
+SWEEP_MESHER_3_TAG(use_surface_metric, Flag, "a bool")
+SWEEP_MESHER_3_TAG(refinement_passes, Count, "an integer count")
+SWEEP_MESHER_3_TAG(max_min_sweeps, Count, "an integer count")
+SWEEP_MESHER_3_TAG(target_quality, Real, "a number")
+SWEEP_MESHER_3_TAG(reference_uv, Object, "a std::vector of the kernel's Point_2, one per vertex index")
+SWEEP_MESHER_3_TAG(element_size, Real, "a number")
+SWEEP_MESHER_3_TAG(loop_nodes, Object, "a std::vector<std::size_t>, one node count per loop")
+SWEEP_MESHER_3_TAG(path, Object, "a std::vector<Sweep_mesher_3::Path_kernel::Point_3>")
 #undef SWEEP_MESHER_3_TAG
+
 } // namespace internal_np
 
 template <class Tag, class T, class Base>
 struct Named_parameters;
 
+// The members that extend a pack: the same names as the free functions of `parameters`. A
+// value is kept with its own type, decayed (a string literal as a pointer).
 template <class Self>
 struct Parameter_setters {
-#define SWEEP_MESHER_3_SETTER(name)                                                   \
-  template <class V>                                                                  \
-  Named_parameters<internal_np::name##_t, V, Self> name(const V& value) const {       \
-    return Named_parameters<internal_np::name##_t, V, Self>(value, static_cast<const Self&>(*this)); \
+#define SWEEP_MESHER_3_SETTER(tag)                                                                  \
+  template <class V>                                                                                \
+  Named_parameters<internal_np::tag##_t, std::decay_t<V>, Self> tag(const V& value) const {         \
+    return {value, static_cast<const Self&>(*this)};                                                \
   }
-  SWEEP_MESHER_3_PARAMETER_LIST(SWEEP_MESHER_3_SETTER)
+  SWEEP_MESHER_3_SETTER(geom_traits)
+  SWEEP_MESHER_3_SETTER(cap_projection)
+  SWEEP_MESHER_3_SETTER(edge_nodes)
+  SWEEP_MESHER_3_SETTER(layer_fit)
+  SWEEP_MESHER_3_SETTER(blend_weight)
+  SWEEP_MESHER_3_SETTER(method)
+  SWEEP_MESHER_3_SETTER(compute_quality)
+  SWEEP_MESHER_3_SETTER(threads)
+  SWEEP_MESHER_3_SETTER(progress)
+  SWEEP_MESHER_3_SETTER(cap_smoothing_threshold)
+  SWEEP_MESHER_3_SETTER(hex_smoothing_threshold)
+  SWEEP_MESHER_3_SETTER(newton_tolerance)
+  SWEEP_MESHER_3_SETTER(newton_max_iterations)
+  SWEEP_MESHER_3_SETTER(sparse_linear_solver)
+  SWEEP_MESHER_3_SETTER(worst_count)
+  SWEEP_MESHER_3_SETTER(untangle)
+  SWEEP_MESHER_3_SETTER(max_untangle_sweeps)
+  SWEEP_MESHER_3_SETTER(number_of_iterations)
+  SWEEP_MESHER_3_SETTER(size_weight)
+  SWEEP_MESHER_3_SETTER(quality_guard)
+  SWEEP_MESHER_3_SETTER(tolerance)
+  SWEEP_MESHER_3_SETTER(region_quality)
+  SWEEP_MESHER_3_SETTER(region_rings)
+  SWEEP_MESHER_3_SETTER(use_surface_metric)
+  SWEEP_MESHER_3_SETTER(refinement_passes)
+  SWEEP_MESHER_3_SETTER(max_min_sweeps)
+  SWEEP_MESHER_3_SETTER(target_quality)
+  SWEEP_MESHER_3_SETTER(reference_uv)
+  SWEEP_MESHER_3_SETTER(element_size)
+  SWEEP_MESHER_3_SETTER(loop_nodes)
+  SWEEP_MESHER_3_SETTER(path)
 #undef SWEEP_MESHER_3_SETTER
 };
 
+/// The empty pack: every parameter takes its default.
 struct No_parameters : Parameter_setters<No_parameters> {};
 
+/// A pack of named parameters: the value for `Tag`, of the caller's type `T`, before `Base`.
 template <class Tag, class T, class Base>
 struct Named_parameters : Parameter_setters<Named_parameters<Tag, T, Base>> {
   Named_parameters(const T& v, const Base& b) : value(v), base(b) {}
@@ -54,26 +191,111 @@ struct Named_parameters : Parameter_setters<Named_parameters<Tag, T, Base>> {
   Base base;
 };
 
+/// The free functions that start a pack of named parameters. Each function's reference lists
+/// the parameters it reads, with their types and defaults; a parameter it does not read is
+/// ignored, as in CGAL.
 namespace parameters {
+/// The empty pack.
 inline No_parameters default_values() { return {}; }
-#define SWEEP_MESHER_3_FREE(name) \
-  template <class V>              \
-  auto name(const V& value) { return No_parameters().name(value); }
-SWEEP_MESHER_3_PARAMETER_LIST(SWEEP_MESHER_3_FREE)
-#undef SWEEP_MESHER_3_FREE
+/// The geometric traits object (a model of `SweepTraits_3`, any CGAL kernel); default: `GeomTraits()`.
+template <class V> auto geom_traits(const V& v) { return No_parameters().geom_traits(v); }
+/// Step 2: the target cap's projection, a `Cap_projection`.
+template <class V> auto cap_projection(const V& v) { return No_parameters().cap_projection(v); }
+/// Step 3: the nodes of the linking sides' edges along the sweep, an `Edge_nodes`.
+template <class V> auto edge_nodes(const V& v) { return No_parameters().edge_nodes(v); }
+/// Step 4: the inner levels' least-squares fit, a `Layer_fit`.
+template <class V> auto layer_fit(const V& v) { return No_parameters().layer_fit(v); }
+/// Step 4: the weight of eq. (26), a `Blend_weight`.
+template <class V> auto blend_weight(const V& v) { return No_parameters().blend_weight(v); }
+/// The published method or ours, a `Sweep_method`.
+template <class V> auto method(const V& v) { return No_parameters().method(v); }
+/// Whether to compute the quality report, a `bool`.
+template <class V> auto compute_quality(const V& v) { return No_parameters().compute_quality(v); }
+/// Threads for the layers, an integer; 0: every core.
+template <class V> auto threads(const V& v) { return No_parameters().threads(v); }
+/// A callable `void(const std::string& step, double fraction)` told of each step.
+template <class V> auto progress(const V& v) { return No_parameters().progress(v); }
+/// The target cap is smoothed when a quad folds in (u,v) or its scaled Jacobian is below this.
+template <class V> auto cap_smoothing_threshold(const V& v) { return No_parameters().cap_smoothing_threshold(v); }
+/// The hexes are smoothed when one is inverted or its scaled Jacobian is below this.
+template <class V> auto hex_smoothing_threshold(const V& v) { return No_parameters().hex_smoothing_threshold(v); }
+/// The closest-point projection's relative step tolerance, a number.
+template <class V> auto newton_tolerance(const V& v) { return No_parameters().newton_tolerance(v); }
+/// The closest-point projection's iteration limit, an integer.
+template <class V> auto newton_max_iterations(const V& v) { return No_parameters().newton_max_iterations(v); }
+/// The sparse solver of the residual correction, a model of CGAL's
+/// `SparseLinearAlgebraWithFactorTraits_d` such as `CGAL::Eigen_solver_traits<...>`.
+template <class V> auto sparse_linear_solver(const V& v) { return No_parameters().sparse_linear_solver(v); }
+/// How many of the worst hexes a quality report lists, an integer.
+template <class V> auto worst_count(const V& v) { return No_parameters().worst_count(v); }
+/// Smoothing: remove folds first with the regularized energy, a `bool`.
+template <class V> auto untangle(const V& v) { return No_parameters().untangle(v); }
+/// Smoothing: the most sweeps of untangling, an integer.
+template <class V> auto max_untangle_sweeps(const V& v) { return No_parameters().max_untangle_sweeps(v); }
+/// Smoothing: Gauss-Seidel sweeps of the barrier energy (0: untangle only), an integer.
+template <class V> auto number_of_iterations(const V& v) { return No_parameters().number_of_iterations(v); }
+/// Smoothing: the weight of the volume term against the shape term, a number >= 0.
+template <class V> auto size_weight(const V& v) { return No_parameters().size_weight(v); }
+/// Smoothing: how far a step may lower the worst quality around a node, a number <= 1.
+template <class V> auto quality_guard(const V& v) { return No_parameters().quality_guard(v); }
+/// Smoothing: a node rests once it moves less than this times its edges, a number >= 0.
+template <class V> auto tolerance(const V& v) { return No_parameters().tolerance(v); }
+/// Smoothing: the quality below which an element's rings of nodes move, a number.
+template <class V> auto region_quality(const V& v) { return No_parameters().region_quality(v); }
+/// Smoothing: how many element rings around poor elements move, an integer.
+template <class V> auto region_rings(const V& v) { return No_parameters().region_rings(v); }
+/// Cap smoothing: measure in the surface's first fundamental form, not in (u,v), a `bool`.
+template <class V> auto use_surface_metric(const V& v) { return No_parameters().use_surface_metric(v); }
+/// Cap smoothing: smoothing passes against the present sizes once nothing folds, an integer.
+template <class V> auto refinement_passes(const V& v) { return No_parameters().refinement_passes(v); }
+/// Cap smoothing: sweeps of the pattern search that raises the worst quad, an integer.
+template <class V> auto max_min_sweeps(const V& v) { return No_parameters().max_min_sweeps(v); }
+/// Cap smoothing: the worst quad's scaled Jacobian the refinement aims at, a number.
+template <class V> auto target_quality(const V& v) { return No_parameters().target_quality(v); }
+/// Cap smoothing: per vertex index, the (u,v) of a valid mesh whose shapes are the references.
+template <class V> auto reference_uv(const V& v) { return No_parameters().reference_uv(v); }
+/// Cap-to-cap volumes: the boundary node spacing, a number > 0.
+template <class V> auto element_size(const V& v) { return No_parameters().element_size(v); }
+/// Cap-to-cap volumes: nodes per loop, a `std::vector<std::size_t>`.
+template <class V> auto loop_nodes(const V& v) { return No_parameters().loop_nodes(v); }
+/// Cap-to-cap volumes: a polyline from cap to cap, a `std::vector<Path_kernel::Point_3>`.
+template <class V> auto path(const V& v) { return No_parameters().path(v); }
 } // namespace parameters
 
 namespace internal {
 
-// The value given for Tag in the pack, converted to the default's type, or the default.
+/// The value given for `Tag` in `np`, checked and converted to the type of `default_value`,
+/// or `default_value` when `np` has none.
 template <class Tag, class D>
 D get_parameter(const No_parameters&, const D& default_value) { return default_value; }
 
 template <class Tag, class D, class T, class Tag2, class Base>
 D get_parameter(const Named_parameters<Tag2, T, Base>& np, const D& default_value) {
-  if constexpr (std::is_same<Tag, Tag2>::value) return static_cast<D>(np.value);
-  else return get_parameter<Tag>(np.base, default_value);
+  if constexpr (std::is_same<Tag, Tag2>::value) {
+    Tag::template check<T, D>();
+    if constexpr (Tag::template accepts<T, D>()) return Tag::template convert<T, D>(np.value, Tag::name);
+    else return default_value;  // the static assertion has said why
+  } else {
+    return get_parameter<Tag>(np.base, default_value);
+  }
 }
+
+/// Whether `np` gives a value for `Tag`.
+template <class Tag, class NP>
+struct Has_parameter : std::false_type {};
+template <class Tag, class T, class Tag2, class Base>
+struct Has_parameter<Tag, Named_parameters<Tag2, T, Base>>
+  : std::integral_constant<bool, std::is_same<Tag, Tag2>::value || Has_parameter<Tag, Base>::value> {};
+
+/// The caller's type for `Tag` in `NP`, or `Default`: for parameters whose type is a choice
+/// (the sparse solver).
+template <class Tag, class NP, class Default>
+struct Parameter_type { using type = Default; };
+template <class Tag, class T, class Tag2, class Base, class Default>
+struct Parameter_type<Tag, Named_parameters<Tag2, T, Base>, Default> {
+  using type = std::conditional_t<std::is_same<Tag, Tag2>::value, T,
+                                  typename Parameter_type<Tag, Base, Default>::type>;
+};
 
 } // namespace internal
 } // namespace Sweep_mesher_3

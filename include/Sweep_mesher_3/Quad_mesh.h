@@ -5,7 +5,9 @@
 #define SWEEP_MESHER_3_QUAD_MESH_H
 
 #include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/internal/folded_quads.h>
 #include <CGAL/Surface_mesh.h>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -73,6 +75,53 @@ boundary_loops(const Quad_mesh<Kernel>& mesh) {
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+/// One past the largest vertex index of `mesh`: the size of a vector indexed by vertex index
+/// (a Surface_mesh with removed vertices has indices beyond number_of_vertices()).
+template <class Kernel>
+std::size_t vertex_index_bound(const Quad_mesh<Kernel>& mesh) {
+  return mesh.number_of_vertices() + mesh.number_of_removed_vertices();
+}
+
+/// The four (u,v) corners of face `f`, from its halfedge.
+template <class Kernel>
+std::array<typename Kernel::Point_2, 4> face_uv(const Quad_mesh<Kernel>& mesh, const Uv_map<Kernel>& uv,
+                                                typename Quad_mesh<Kernel>::Face_index f) {
+  std::array<typename Kernel::Point_2, 4> q;
+  int i = 0;
+  for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) q[std::size_t(i++ & 3)] = uv[v];
+  return q;
+}
+
+/// How the faces of `mesh` turn in (u,v): CGAL::LEFT_TURN when their total signed area is
+/// positive (counter-clockwise), CGAL::RIGHT_TURN when negative. The total is the area enclosed
+/// by the boundary loops, so folds inside do not change it. Throws when it is zero.
+template <class Kernel>
+CGAL::Orientation uv_orientation(const Quad_mesh<Kernel>& mesh) {
+  const auto uv = uv_map<Kernel>(mesh);
+  typename Kernel::FT area(0);
+  for (auto f : mesh.faces())
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const auto& a = uv[mesh.source(h)];
+      const auto& b = uv[mesh.target(h)];
+      area = area + (a.x() * b.y() - a.y() * b.x());
+    }
+  const auto sign = CGAL::sign(area);
+  if (sign == CGAL::ZERO) throw Sweep_error(Error_code::invalid_mesh, "the quad mesh encloses no area in (u,v)");
+  return sign == CGAL::POSITIVE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+}
+
+/// The faces of `mesh` folded in (u,v): a corner that does not turn as `expected` (the way a
+/// valid mesh of the same loops turns; see uv_orientation), decided by the kernel's predicate.
+template <class Kernel>
+std::size_t count_folded_quads_uv(const Quad_mesh<Kernel>& mesh, CGAL::Orientation expected,
+                                  const Kernel& traits = Kernel()) {
+  const auto uv = uv_map<Kernel>(mesh);
+  const auto orientation = traits.orientation_2_object();
+  std::size_t folded = 0;
+  for (auto f : mesh.faces()) folded += internal::is_folded_quad(face_uv<Kernel>(mesh, uv, f), expected, orientation) ? 1 : 0;
+  return folded;
 }
 
 // For each loop of (u,v) nodes, the mesh vertices at those nodes in the same order (found by

@@ -3,31 +3,65 @@
 #ifndef SWEEP_MESHER_3_SWEEP_OPTIONS_H
 #define SWEEP_MESHER_3_SWEEP_OPTIONS_H
 
-#include <Sweep_mesher_3/Least_squares_affine_map.h>
-
 namespace Sweep_mesher_3 {
 
-// Step 2: the paper's least-squares map in (u,v) lifted by phi_T, eq. (15), or the classic
-// procedure it argues against: a 3D least-squares map, then closest-point projection (Newton).
-enum class Cap_projection { least_squares_uv, closest_point };
+/// Step 4: how a level's least-squares affine map is fitted. `knupp` and `centred` fall back
+/// to `normal_constrained` where their system is singular or nearly so (planar loops).
+enum class Layer_fit {
+  /// The paper's fit in Knupp's co-ordinates, eq. (18)-(24): a linear map between shifted
+  /// points; exact for translations, not for rotations about an axis away from the loops.
+  knupp,
+  /// The least-squares affine map between the centred loops: exact for every affine image of
+  /// loops that do not lie in one plane (a revolve's, for one).
+  centred,
+  /// `centred`, with the loops' area vectors mapped onto each other as an extra condition,
+  /// which fixes the direction planar loops leave free: exact for rigid images.
+  normal_constrained
+};
 
-// Step 3: how the nodes of the linking sides' edges along the sweep are placed. `follow`: the
-// edge mesher of Section 3, each node the point nearest to its partner on the edge it follows;
-// `equidistant`: the level distribution over each edge's own arc length; `parameter`: at the
-// linking sides' own parameter t = t_k (exact for exact kernels).
-enum class Edge_nodes { follow, equidistant, parameter };
+/// Step 2: how the target cap's interior nodes are placed.
+enum class Cap_projection {
+  /// The paper's least-squares affine map in (u,v), eq. (14), lifted by the target's
+  /// parameterization, eq. (15): no root finding.
+  least_squares_uv,
+  /// The classic procedure the paper argues against: a 3D least-squares map of the loops, then
+  /// the closest point on the target surface by Gauss-Newton steps.
+  closest_point
+};
 
-// Step 4: the weight of the map from the target in eq. (26): the paper's k/r, or the mean
-// arc length from level 0 to level k along the linking sides' edges over their whole length.
-enum class Blend_weight { level_ratio, arc_length };
+/// Step 3: how the nodes of the linking sides' edges along the sweep are placed.
+enum class Edge_nodes {
+  /// The edge mesher of Section 3: node k of an edge is where it crosses the plane through
+  /// node k of the followed edge (the volume's spine, or its first edge), normal to that edge,
+  /// found by bisection between samples; an edge that crosses no such plane ahead takes
+  /// equidistant nodes.
+  follow,
+  /// The level distribution over each edge's own arc length.
+  equidistant,
+  /// At the linking sides' own parameter t = t_k (exact for exact kernels).
+  parameter
+};
 
-// What runs around the paper's steps. `paper`: exactly as published, eq. (14)-(15) for the
-// target cap, eq. (24)-(26) for the levels, nothing else. `corrected` (the default): the misfit
-// of those affine maps at the loop nodes carried into the interior (a harmonic extension,
-// exact for affine data, so affine volumes are untouched), the target cap smoothed and
-// untangled in (u,v) where it is folded or poor, the hexes untangled and smoothed, boundary
-// fixed, where any is inverted or poor.
-enum class Sweep_method { paper, corrected };
+/// Step 4: the weight w_k of the map from the target in eq. (26).
+enum class Blend_weight {
+  /// The paper's k / r.
+  level_ratio,
+  /// The mean arc length from level 0 to level k along the edges along the sweep, over their
+  /// whole length.
+  arc_length
+};
+
+/// What runs around the paper's steps.
+enum class Sweep_method {
+  /// Exactly as published: eq. (14)-(15) for the target cap, eq. (24)-(26) for the levels,
+  /// Knupp's fit, nothing else.
+  paper,
+  /// The default: the misfit of those affine maps at the loop nodes carried into the interior
+  /// (a harmonic extension, exact for affine data, so affine volumes are untouched), the
+  /// target cap smoothed and untangled in (u,v) where it is folded or poor, the hexes
+  /// untangled and smoothed, boundary fixed, where any is inverted or poor; the centred fit.
+  corrected
+};
 
 } // namespace Sweep_mesher_3
 

@@ -9,7 +9,7 @@
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
-#include <CGAL/intersections.h>
+#include <CGAL/Intersections_3/Triangle_3_Triangle_3.h>
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -146,6 +146,31 @@ Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<H
 template <class Point_3>
 Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh) {
   return check_boundary(mesh, boundary_faces(mesh));
+}
+
+/// The boundary test's fields of the tool's JSON report, without the enclosing braces.
+inline std::string to_json_fields(const Boundary_check& b) {
+  std::string o = "\"boundary_faces\": " + std::to_string(b.faces) +
+                  ",\n  \"boundary_intersections\": " + std::to_string(b.intersecting_pairs) +
+                  ",\n  \"intersecting_boundary_faces\": [";
+  for (std::size_t i = 0; i < b.intersections.size(); ++i) {
+    const auto& [x, y] = b.intersections[i];
+    o += std::string(i ? ", " : "") + "[{\"hex\": " + std::to_string(x.hex) + ", \"face\": " + std::to_string(int(x.face)) +
+         "}, {\"hex\": " + std::to_string(y.hex) + ", \"face\": " + std::to_string(int(y.face)) + "}]";
+  }
+  return o + "]";
+}
+
+/// One line: the boundary's faces and its intersecting pairs.
+inline std::string to_text(const Boundary_check& b) {
+  std::string o = "boundary: " + std::to_string(b.faces) + " faces, " + std::to_string(b.intersecting_pairs) +
+                  " pairs intersecting";
+  if (!b.intersections.empty()) {
+    const auto& [x, y] = b.intersections.front();
+    o += " (hex #" + std::to_string(x.hex) + " with hex #" + std::to_string(y.hex) +
+         (b.intersecting_pairs > 1 ? ", ...)" : ")");
+  }
+  return o + "\n";
 }
 
 } // namespace Sweep_mesher_3

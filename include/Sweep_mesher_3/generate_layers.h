@@ -3,104 +3,85 @@
 // affine maps from level 0 and from level r onto the loops X_k, eq. (24) and (25), blended by
 // eq. (26); boundary nodes are the loop nodes X_k themselves. Levels are independent, so they
 // are computed in parallel when the kernel allows it, with results identical to a serial run.
+// The pipeline (internal/Volume_sweep.h) runs this step; these are its parts.
 #ifndef SWEEP_MESHER_3_GENERATE_LAYERS_H
 #define SWEEP_MESHER_3_GENERATE_LAYERS_H
 
 #include <Sweep_mesher_3/Least_squares_affine_map.h>
 #include <Sweep_mesher_3/Sweep_options.h>
 #include <Sweep_mesher_3/mesh_linking_sides.h>
-#include <Sweep_mesher_3/internal/Bulk_allocator.h>
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <functional>
-#include <string>
-#include <limits>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace Sweep_mesher_3 {
+namespace internal {
 
-struct Layer_statistics {
-  std::size_t normal_constrained_fits = 0;  // maps where Knupp's N of (23) was (nearly) singular
+/// The two maps of level k, eq. (24) and (25), and the weight w of eq. (26).
+template <class Kernel>
+struct Level_maps {
+  Affine_map_3<Kernel> from_source, from_target;
+  typename Kernel::FT w;
+  std::size_t normal_constrained_fits = 0;  // of the two maps, those that fell back
+
+  /// Eq. (26): (1 - w) phi_k^0(p) + w phi_k^r(psi~0(p)), `source_node` p on level 0 and
+  /// `target_node` psi~0(p) on level r.
+  typename Kernel::Point_3 blend(const typename Kernel::Point_3& source_node,
+                                 const typename Kernel::Point_3& target_node) const {
+    using FT = typename Kernel::FT;
+    const auto a = from_source(source_node);
+    const auto b = from_target(target_node);
+    const FT w0 = FT(1) - w;
+    return typename Kernel::Point_3(w0 * a.x() + w * b.x(), w0 * a.y() + w * b.y(), w0 * a.z() + w * b.z());
+  }
 };
 
-inline constexpr std::size_t not_on_a_loop = std::numeric_limits<std::size_t>::max();
-
-// Fills `points` with the r+1 levels of the n cap nodes, level-major (node v of level k at
-// k n + v). `source_nodes[v]` and `target_nodes[v]` are node v on the two caps (the target node
-// is psi~0 of the source node, eq. (15)); `loop_slot[v]` is its index in the concatenated loops
-// of `loops`, or not_on_a_loop for an interior node. `threads` = 0 uses every core.
+/// The maps of level k of `loops` (0 < k < r), fitted once.
 template <class Kernel>
-Layer_statistics generate_layers(const Level_loops<Kernel>& loops,
-                                 const std::vector<typename Kernel::Point_3>& source_nodes,
-                                 const std::vector<typename Kernel::Point_3>& target_nodes,
-                                 const std::vector<std::size_t>& loop_slot, Layer_fit fit,
-                                 Blend_weight weight, unsigned threads,
-                                 Bulk_vector<typename Kernel::Point_3>& points,
-                                 const std::function<void(const std::string&, double)>& progress = {})
-{
+Level_maps<Kernel> fit_level_maps(const Level_loops<Kernel>& loops, int k, Layer_fit fit, Blend_weight weight) {
   using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  const std::size_t n = source_nodes.size();
   const int r = int(loops.points.size()) - 1;
-  points.resize(std::size_t(r + 1) * n);
-  std::copy(source_nodes.begin(), source_nodes.end(), points.begin());
-  std::copy(target_nodes.begin(), target_nodes.end(), points.begin() + std::size_t(r) * n);
+  auto from_source = fit_affine_map_3<Kernel>(loops.points[0], loops.points[k], loops.loop_sizes, fit);
+  auto from_target = fit_affine_map_3<Kernel>(loops.points[r], loops.points[k], loops.loop_sizes, fit);
+  const FT w = weight == Blend_weight::level_ratio ? FT(k) / FT(r) : FT(loops.arc_length_fraction[k]);
+  return {from_source.map, from_target.map, w,
+          std::size_t(from_source.used_normal_constrained_fit) + std::size_t(from_target.used_normal_constrained_fit)};
+}
 
-  std::atomic<std::size_t> fallbacks{0};
-  std::mutex progress_mutex;
-  int levels_done = 0;
-  const auto level = [&](int k) {
-    const auto& Xk = loops.points[k];
-    const auto from_source = fit_affine_map_3<Kernel>(loops.points[0], Xk, loops.loop_sizes, fit);
-    const auto from_target = fit_affine_map_3<Kernel>(loops.points[r], Xk, loops.loop_sizes, fit);
-    fallbacks += std::size_t(from_source.used_normal_constrained_fit) + std::size_t(from_target.used_normal_constrained_fit);
-    // (26): (1 - w) phi_k^0(p) + w phi_k^r(psi~0(p)).
-    const FT w = weight == Blend_weight::level_ratio ? FT(k) / FT(r) : FT(loops.arc_length_fraction[k]);
-    const FT w0 = FT(1) - w;
-    Point_3* out = points.data() + std::size_t(k) * n;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (loop_slot[v] != not_on_a_loop) {
-        out[v] = Xk[loop_slot[v]];
-        continue;
-      }
-      const Point_3 a = from_source.map(source_nodes[v]);
-      const Point_3 b = from_target.map(target_nodes[v]);
-      out[v] = Point_3(w0 * a.x() + w * b.x(), w0 * a.y() + w * b.y(), w0 * a.z() + w * b.z());
-    }
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress("layers", double(++levels_done) / double(r - 1));
-    }
-  };
-
-  // Lazy exact numbers share reference-counted DAGs: compute them on one thread.
-  unsigned workers = Sweep_traits_3<Kernel>::is_exact ? 1u : (threads == 0 ? std::thread::hardware_concurrency() : threads);
+/// Runs `level(k)` for k = 1..r-1 on `threads` threads (0: every core), or on one thread for
+/// exact numbers (lazy exact numbers share reference-counted DAGs) and small meshes of n nodes
+/// a level. The first exception a level throws is rethrown.
+template <class F>
+void for_each_inner_level(int r, std::size_t n, unsigned threads, bool exact, const F& level) {
+  unsigned workers = exact ? 1u : (threads == 0 ? std::thread::hardware_concurrency() : threads);
   workers = std::max(1u, std::min<unsigned>(workers, unsigned(std::max(r - 1, 1))));
   if (workers == 1 || std::size_t(r) * n < 20000) {
     for (int k = 1; k < r; ++k) level(k);
-  } else {
-    std::atomic<int> next{1};
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < workers; ++t)
-      pool.emplace_back([&] {
-        for (int k = next++; k < r; k = next++) {
-          try { level(k); }
-          catch (...) { std::lock_guard<std::mutex> lock(error_mutex); if (!error) error = std::current_exception(); }
-        }
-      });
-    for (auto& thread : pool) thread.join();
-    if (error) std::rethrow_exception(error);
+    return;
   }
-  Layer_statistics statistics;
-  statistics.normal_constrained_fits = fallbacks;
-  return statistics;
+  std::atomic<int> next{1};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < workers; ++t)
+    pool.emplace_back([&] {
+      for (int k = next++; k < r; k = next++) {
+        try {
+          level(k);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    });
+  for (auto& thread : pool) thread.join();
+  if (error) std::rethrow_exception(error);
 }
 
+} // namespace internal
 } // namespace Sweep_mesher_3
 
 #endif

@@ -6,8 +6,11 @@
 #ifndef SWEEP_MESHER_3_MESH_LINKING_SIDES_H
 #define SWEEP_MESHER_3_MESH_LINKING_SIDES_H
 
+#include <Sweep_mesher_3/Named_parameters.h>
 #include <Sweep_mesher_3/Sweep_options.h>
+#include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <Sweep_mesher_3/Sweep_volume_3.h>
+#include <Sweep_mesher_3/internal/folded_quads.h>
 #include <Sweep_mesher_3/internal/transfinite.h>
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>
@@ -120,14 +123,13 @@ std::vector<double> follow_nodes(const F& point_at, const Sampled_curve& curve,
 
 } // namespace internal
 
-// The level loops of `volume`. `source_points` and `target_points` are the 3D nodes of the cap
-// meshes' boundaries, loops concatenated in the order of the caps' loops: levels 0 and r are
-// these exactly, so that the hexes conform to the caps.
+namespace internal {
+
 template <class Kernel>
-Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
+Level_loops<Kernel> mesh_linking_sides_impl(const Sweep_volume_3<Kernel>& volume,
                                        const std::vector<typename Kernel::Point_3>& source_points,
                                        const std::vector<typename Kernel::Point_3>& target_points,
-                                       Edge_nodes mode = Edge_nodes::follow)
+                                       Edge_nodes mode, const Kernel& traits)
 {
   using FT = typename Kernel::FT;
   using Point_2 = typename Kernel::Point_2;
@@ -142,6 +144,7 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
     fail("the volume has " + std::to_string(loops.size()) + " loops but chains for " +
          std::to_string(volume.chain_starts.size()) + " and sides for " + std::to_string(volume.sides.size()));
 
+  const auto orientation = traits.orientation_2_object();
   Level_loops<Kernel> result;
   std::size_t total = 0;
   for (const auto& loop : loops) { result.loop_sizes.push_back(loop.size()); total += loop.size(); }
@@ -267,11 +270,9 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
         }
         if (k > 0) {
           for (std::size_t i = 0; i + 1 < nodes; ++i) {
-            const Point_2 q[4] = {previous_row[i], previous_row[i + 1], row[i + 1], row[i]};
-            bool positive = true;
-            for (int a = 0; a < 4; ++a)
-              positive = positive && CGAL::orientation(q[(a + 3) % 4], q[a], q[(a + 1) % 4]) == CGAL::LEFT_TURN;
-            if (!positive) ++result.folded_side_quads;
+            // s grows along a row and t from row to row: a valid grid turns left in (s,t).
+            const std::array<Point_2, 4> q{previous_row[i], previous_row[i + 1], row[i + 1], row[i]};
+            if (internal::is_folded_quad(q, CGAL::LEFT_TURN, orientation)) ++result.folded_side_quads;
             const std::size_t g0 = offset + (starts[c] + i) % m, g1 = offset + (starts[c] + i + 1) % m;
             result.side_quads.push_back({{{k - 1, g0}, {k - 1, g1}, {k, g1}, {k, g0}}});
           }
@@ -283,6 +284,40 @@ Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
     edge_index += starts.size();
   }
   return result;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Steps
+/// Step 3: the level loops X_0..X_r of `volume`, rows of the structured meshes of its linking
+/// sides (transfinite interpolation in each side's (s,t)). `source_points` and `target_points`
+/// are the 3D nodes of the cap meshes' boundaries, loops concatenated in the order of the caps'
+/// loops: levels 0 and r are these exactly, so that the hexes conform to the caps.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{edge_nodes}
+///     \cgalParamDescription{how the nodes of the edges along the sweep are placed}
+///     \cgalParamType{`Edge_nodes`}
+///     \cgalParamDefault{`Edge_nodes::follow`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the traits object}
+///     \cgalParamType{`Kernel`, a model of `SweepTraits_3`}
+///     \cgalParamDefault{`Kernel()`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error when the volume's chains, sides and loops disagree, or the nodes on an
+/// edge along the sweep do not advance.
+template <class Kernel, class NamedParameters = No_parameters>
+Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
+                                       const std::vector<typename Kernel::Point_3>& source_points,
+                                       const std::vector<typename Kernel::Point_3>& target_points,
+                                       const NamedParameters& np = {})
+{
+  check_sweep_traits_3<Kernel>();
+  return internal::mesh_linking_sides_impl<Kernel>(
+      volume, source_points, target_points, internal::get_parameter<internal_np::edge_nodes_t>(np, Edge_nodes::follow),
+      internal::get_parameter<internal_np::geom_traits_t>(np, Kernel()));
 }
 
 } // namespace Sweep_mesher_3

@@ -11,6 +11,7 @@
 #include <Sweep_mesher_3/Named_parameters.h>
 #include <Sweep_mesher_3/Quad_mesh.h>
 #include <Sweep_mesher_3/Sweep_options.h>
+#include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <array>
 #include <algorithm>
 #include <cmath>
@@ -95,7 +96,7 @@ void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& s
   };
   const auto length = [](const Normal& n) { return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]); };
   const auto opposite = [](const Normal& m, const Normal& n) { return m[0] * n[0] + m[1] * n[1] + m[2] * n[2] < 0; };
-  std::vector<Normal> normal(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  std::vector<Normal> normal(vertex_index_bound<Kernel>(mesh));
   double largest = 0;
   for (auto v : mesh.vertices()) {
     normal[std::size_t(v)] = normal_at(uv[v]);
@@ -126,31 +127,33 @@ void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& s
   }
 }
 
-// The target cap mesh: the connectivity of `source_mesh` (whose boundary runs through
-// `source_loops`, matched node by node), vertices in (u,v) ("v:uv") and on `target_surface`,
-// which must not fold over under it (check_surface_does_not_fold).
-// Named parameters: cap_projection (Cap_projection::least_squares_uv, the default, or
-// closest_point), newton_tolerance (1e-12), newton_max_iterations (50).
-template <class Kernel, class Surface, class NamedParameters = No_parameters>
+namespace internal {
+
+/// The loops' (u,v) nodes concatenated, outer loop first: the points the 2D fit runs over.
+template <class Kernel>
+std::vector<typename Kernel::Point_2> concatenated(const std::vector<std::vector<typename Kernel::Point_2>>& loops) {
+  std::vector<typename Kernel::Point_2> all;
+  for (const auto& loop : loops) all.insert(all.end(), loop.begin(), loop.end());
+  return all;
+}
+
+/// Step 2 with what the caller has computed once: `matched`, the source mesh's boundary
+/// vertices loop by loop, and `psi0`, the least-squares affine map of the (u,v) loops, eq. (14).
+template <class Kernel, class Surface>
 Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
-                                   const std::vector<std::vector<typename Kernel::Point_2>>& source_loops,
+                                   const std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>>& matched,
+                                   const Affine_map_2<Kernel>& psi0,
                                    const std::vector<std::vector<typename Kernel::Point_2>>& target_loops,
-                                   const Surface& target_surface, const NamedParameters& np = {})
+                                   const Surface& target_surface, Cap_projection method, double newton_tolerance,
+                                   int newton_max_iterations)
 {
   using Point_2 = typename Kernel::Point_2;
   using Point_3 = typename Kernel::Point_3;
   using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
-  const auto method =
-      internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);
-
-  check_loop_correspondence<Kernel>(source_loops, target_loops);
-  check_all_quads<Kernel>(source_mesh, "the source cap mesh");
-  const auto matched = match_boundary_loops<Kernel>(source_mesh, source_loops);
   const auto source_uv = uv_map<Kernel>(source_mesh);
-
   Quad_mesh<Kernel> target = source_mesh;  // same connectivity and vertex indices
   auto target_uv = uv_map<Kernel>(target);
-  std::vector<bool> on_boundary(source_mesh.number_of_vertices(), false);
+  std::vector<bool> on_boundary(vertex_index_bound<Kernel>(source_mesh), false);
   for (std::size_t l = 0; l < matched.size(); ++l)
     for (std::size_t i = 0; i < matched[l].size(); ++i) {
       const Vertex v = matched[l][i];
@@ -160,12 +163,6 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
     }
 
   if (method == Cap_projection::least_squares_uv) {
-    std::vector<Point_2> from, to;
-    for (std::size_t l = 0; l < source_loops.size(); ++l) {
-      from.insert(from.end(), source_loops[l].begin(), source_loops[l].end());
-      to.insert(to.end(), target_loops[l].begin(), target_loops[l].end());
-    }
-    const auto psi0 = fit_affine_map_2<Kernel>(from, to);
     for (Vertex v : source_mesh.vertices()) {
       if (on_boundary[std::size_t(v)]) continue;
       const Point_2 uv = psi0(source_uv[v]);
@@ -173,8 +170,6 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
       target.point(v) = target_surface(uv.x(), uv.y());
     }
   } else {
-    const double tolerance = internal::get_parameter<internal_np::newton_tolerance_t>(np, 1e-12);
-    const int iterations = internal::get_parameter<internal_np::newton_max_iterations_t>(np, 50);
     std::vector<Point_3> from, to;
     std::vector<std::size_t> sizes;
     std::vector<Point_2> target_nodes;
@@ -191,13 +186,64 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
     for (Vertex v : source_mesh.vertices()) {
       if (on_boundary[std::size_t(v)]) continue;
       const Point_3 guess = map(source_mesh.point(v));
-      const Point_2 uv = internal::closest_point_uv<Kernel>(target_surface, guess, start, tolerance, iterations);
+      const Point_2 uv = closest_point_uv<Kernel>(target_surface, guess, start, newton_tolerance, newton_max_iterations);
       target_uv[v] = uv;
       target.point(v) = target_surface(uv.x(), uv.y());
     }
   }
   check_surface_does_not_fold<Kernel>(target, target_surface, "target");
   return target;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Steps
+/// Step 2: the target cap mesh with the connectivity of `source_mesh` (whose boundary runs
+/// through `source_loops`, matched node by node), its vertices in (u,v) (`"v:uv"`) and on
+/// `target_surface`, which must not fold over under it (check_surface_does_not_fold). Interior
+/// nodes are phi_T(psi0(u_S)), eq. (15); boundary nodes are the target loop nodes.
+///
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{cap_projection}
+///     \cgalParamDescription{how the interior nodes are placed}
+///     \cgalParamType{`Cap_projection`}
+///     \cgalParamDefault{`Cap_projection::least_squares_uv`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{newton_tolerance}
+///     \cgalParamDescription{relative step at which the closest-point search stops}
+///     \cgalParamType{a number}
+///     \cgalParamDefault{`1e-12`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{newton_max_iterations}
+///     \cgalParamDescription{the closest-point search's iteration limit}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{`50`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error on loops that do not correspond, a mesh that is not all quads or does
+/// not run through the loops, or a folding target surface.
+template <class Kernel, class Surface, class NamedParameters = No_parameters>
+Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
+                                   const std::vector<std::vector<typename Kernel::Point_2>>& source_loops,
+                                   const std::vector<std::vector<typename Kernel::Point_2>>& target_loops,
+                                   const Surface& target_surface, const NamedParameters& np = {})
+{
+  check_sweep_traits_3<Kernel>();
+  const auto method = internal::get_parameter<internal_np::cap_projection_t>(np, Cap_projection::least_squares_uv);
+  const double tolerance = internal::get_parameter<internal_np::newton_tolerance_t>(np, 1e-12);
+  const int iterations = internal::get_parameter<internal_np::newton_max_iterations_t>(np, 50);
+  if (!(tolerance > 0) || iterations < 1)
+    throw Sweep_error(Error_code::invalid_argument,
+                      "project_cap_mesh: newton_tolerance must be > 0 and newton_max_iterations >= 1");
+  check_loop_correspondence<Kernel>(source_loops, target_loops);
+  check_all_quads<Kernel>(source_mesh, "the source cap mesh");
+  const auto matched = match_boundary_loops<Kernel>(source_mesh, source_loops);
+  const auto psi0 = fit_affine_map_2<Kernel>(internal::concatenated<Kernel>(source_loops),
+                                             internal::concatenated<Kernel>(target_loops));
+  return internal::project_cap_mesh<Kernel>(source_mesh, matched, psi0, target_loops, target_surface, method,
+                                            tolerance, iterations);
 }
 
 } // namespace Sweep_mesher_3

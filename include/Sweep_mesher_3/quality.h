@@ -6,7 +6,8 @@
 #define SWEEP_MESHER_3_QUALITY_H
 
 #include <Sweep_mesher_3/Hex_mesh.h>
-#include <Sweep_mesher_3/boundary_check.h>
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/Sweep_traits_3.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/enum.h>
 #include <CGAL/number_utils.h>
@@ -62,10 +63,6 @@ struct Quality_report {
   std::vector<Layer_quality> layers;        // ascending layer; empty without mesh.hex_layer
   std::vector<Worst_hex> worst;             // ascending scaled Jacobian, then index
   std::vector<std::size_t> inverted_hexes;  // the first max_listed_inverted, ascending
-  // The boundary (faces in one hex) and the pairs of its faces that intersect although they
-  // share no node: a volume that overlaps itself (boundary_check.h).
-  std::size_t boundary_faces = 0, boundary_intersections = 0;
-  std::vector<std::pair<Hex_face, Hex_face>> intersecting_boundary_faces;  // the first Boundary_check::max_listed
 };
 
 namespace internal {
@@ -381,17 +378,35 @@ std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
   return sj;
 }
 
-// One pass over the hexes. `inverted` follows is_inverted<Kernel>: a double filter settles
-// most corners and the kernel's orientation predicate decides the rest.
-// `boundary`: the mesh's boundary faces when the caller knows them (a sweep does); null to
-// find them by sorting all faces.
-template <class Kernel>
-Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh,
-                              std::size_t worst_count = 10, const std::vector<Hex_face>* boundary = nullptr) {
+/// \ingroup PkgSweepMesher3Quality
+/// The quality of the hexes of `mesh` in one pass (the Verdict measures of doc/quality.md):
+/// counts, inverted hexes, scaled Jacobian statistics, the worst condition, per layer and the
+/// worst hexes. A hex is inverted when a corner's orientation is not positive: a double filter
+/// settles most corners and the kernel's exact orientation predicate decides the rest. The
+/// boundary test is its own call, check_boundary (boundary_check.h).
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{worst_count}
+///     \cgalParamDescription{how many of the worst hexes the report lists}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{`10`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the traits object, whose `Orientation_3` decides inversion}
+///     \cgalParamType{`Kernel`, a model of `SweepTraits_3`}
+///     \cgalParamDefault{`Kernel()`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error on a hex that refers to a missing node or a non-finite point.
+template <class Kernel, class NamedParameters = No_parameters>
+Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh, const NamedParameters& np = {}) {
+  if constexpr (!check_sweep_traits_3<Kernel>()) return {};
+  else {
+  const std::size_t worst_count = internal::get_parameter<internal_np::worst_count_t>(np, std::size_t(10));
   using internal::Vec3;
   internal::check_hex_arrays(mesh);
   const internal::Point_coordinates<typename Kernel::Point_3> xyz(mesh.points);
-  const auto orientation = Kernel().orientation_3_object();
+  const auto orientation = internal::get_parameter<internal_np::geom_traits_t>(np, Kernel()).orientation_3_object();
 
   Quality_report report;
   report.hexes = mesh.hexes.size();
@@ -481,11 +496,8 @@ Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh,
     }
     report.worst.push_back(w);
   }
-  const Boundary_check check = boundary ? check_boundary(mesh, *boundary) : check_boundary(mesh);
-  report.boundary_faces = check.faces;
-  report.boundary_intersections = check.intersecting_pairs;
-  report.intersecting_boundary_faces = check.intersections;
   return report;
+  }
 }
 
 inline std::string to_json(const Quality_report& r) {
@@ -515,14 +527,6 @@ inline std::string to_json(const Quality_report& r) {
   o << (r.worst.empty() ? "" : "\n  ") << "],\n  \"inverted_hexes\": [";
   for (std::size_t i = 0; i < r.inverted_hexes.size(); ++i)
     o << (i ? ", " : "") << r.inverted_hexes[i];
-  o << "],\n  \"boundary_faces\": " << r.boundary_faces
-    << ",\n  \"boundary_intersections\": " << r.boundary_intersections
-    << ",\n  \"intersecting_boundary_faces\": [";
-  for (std::size_t i = 0; i < r.intersecting_boundary_faces.size(); ++i) {
-    const auto& [a, b] = r.intersecting_boundary_faces[i];
-    o << (i ? ", " : "") << "[{\"hex\": " << a.hex << ", \"face\": " << int(a.face) << "}, {\"hex\": " << b.hex
-      << ", \"face\": " << int(b.face) << "}]";
-  }
   o << "]\n}\n";
   return o.str();
 }
@@ -547,12 +551,7 @@ inline std::string to_text(const Quality_report& r) {
       << text_number(w.centroid[0]) << ", " << text_number(w.centroid[1]) << ", "
       << text_number(w.centroid[2]) << ")\n";
   }
-  o << "boundary: " << r.boundary_faces << " faces, " << r.boundary_intersections << " pairs intersecting";
-  if (!r.intersecting_boundary_faces.empty()) {
-    const auto& [a, b] = r.intersecting_boundary_faces.front();
-    o << " (hex #" << a.hex << " with hex #" << b.hex << (r.boundary_intersections > 1 ? ", ...)" : ")");
-  }
-  o << "\ncomputed in " << text_number(r.seconds) << " s\n";
+  o << "computed in " << text_number(r.seconds) << " s\n";
   return o.str();
 }
 

@@ -11,6 +11,9 @@
 #include <Sweep_mesher_3/internal/quad_smoothing.h>
 #include <Sweep_mesher_3/internal/smoothing_energy.h>
 #include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/Named_parameters.h>
+#include <Sweep_mesher_3/boundary_check.h>
+#include <Sweep_mesher_3/internal/folded_quads.h>
 #include <CGAL/number_utils.h>
 #include <algorithm>
 #include <array>
@@ -20,6 +23,25 @@
 #include <vector>
 
 namespace Sweep_mesher_3 {
+
+/// What smooth_cap_mesh did.
+struct Cap_smoothing_result {
+  std::size_t folded_before = 0, folded_after = 0;  // quads folded in (u,v), count_folded_quads_uv's rule
+  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();  // quads, 3D
+  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  int untangle_sweeps = 0, smoothing_sweeps = 0;
+  std::size_t moved_nodes = 0;
+};
+
+/// What smooth_hex_mesh did: `after` is the quality report of the smoothed mesh (the caller
+/// gave the one before).
+struct Hex_smoothing_result {
+  Quality_report after;
+  int untangle_sweeps = 0, smoothing_sweeps = 0;
+  std::size_t moved_nodes = 0;
+};
+
+namespace internal {
 
 struct Smoothing_options {
   bool untangle = true;          // first remove folds with the regularized energy
@@ -49,33 +71,34 @@ struct Smoothing_options {
 
 // The cap's defaults: untangling and smoothing reach every free node, smoothing to convergence
 // (a cap has few nodes, and a large misfit needs nodes far from the folds to make room).
-struct Cap_smoothing_options : Smoothing_options {
-  Cap_smoothing_options() {
-    region_quality = 2;
-    region_rings = std::numeric_limits<int>::max();
-    iterations = 100;
-    refinement_passes = 3;
-    max_min_sweeps = 20;
-  }
-};
+inline Smoothing_options cap_smoothing_defaults() {
+  Smoothing_options o;
+  o.region_quality = 2;
+  o.region_rings = std::numeric_limits<int>::max();
+  o.iterations = 100;
+  o.refinement_passes = 3;
+  o.max_min_sweeps = 20;
+  return o;
+}
 
-struct Cap_smoothing_result {
-  std::size_t folded_before = 0, folded_after = 0;  // quads with a (u,v) corner area <= 0
-  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();  // quads, 3D
-  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
-  int untangle_sweeps = 0, smoothing_sweeps = 0;
-  std::size_t moved_nodes = 0;
-};
+// The options `np` gives, over `defaults`.
+template <class NamedParameters>
+Smoothing_options smoothing_options(const NamedParameters& np, Smoothing_options o) {
+  o.untangle = get_parameter<internal_np::untangle_t>(np, o.untangle);
+  o.max_untangle_sweeps = get_parameter<internal_np::max_untangle_sweeps_t>(np, o.max_untangle_sweeps);
+  o.iterations = get_parameter<internal_np::number_of_iterations_t>(np, o.iterations);
+  o.size_weight = get_parameter<internal_np::size_weight_t>(np, o.size_weight);
+  o.quality_guard = get_parameter<internal_np::quality_guard_t>(np, o.quality_guard);
+  o.tolerance = get_parameter<internal_np::tolerance_t>(np, o.tolerance);
+  o.region_quality = get_parameter<internal_np::region_quality_t>(np, o.region_quality);
+  o.region_rings = get_parameter<internal_np::region_rings_t>(np, o.region_rings);
+  o.use_surface_metric = get_parameter<internal_np::use_surface_metric_t>(np, o.use_surface_metric);
+  o.refinement_passes = get_parameter<internal_np::refinement_passes_t>(np, o.refinement_passes);
+  o.max_min_sweeps = get_parameter<internal_np::max_min_sweeps_t>(np, o.max_min_sweeps);
+  o.target_quality = get_parameter<internal_np::target_quality_t>(np, o.target_quality);
+  return o;
+}
 
-struct Hex_smoothing_result {
-  std::size_t inverted_before = 0, inverted_after = 0;  // as quality_report counts them
-  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();
-  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
-  int untangle_sweeps = 0, smoothing_sweeps = 0;
-  std::size_t moved_nodes = 0;
-};
-
-namespace internal {
 
 // Sweeps of relax_node over the nodes with movable[v]: a node is visited while it or a node
 // it shares an element with moved by more than tolerance times its length scale in the
@@ -260,12 +283,14 @@ std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
 // index, the (u,v) of a valid mesh with the same quads, such as the source cap mapped by the
 // loops' affine map), each corner's shape there, which a folded start cannot spoil. The result
 // never has more folded quads than the start. Only moved vertices are rewritten (as FT(double)).
-template <class Kernel, class Surface>
+template <class Kernel, class Surface, class NamedParameters = No_parameters>
 Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& surface,
-                                     const std::vector<bool>& fixed,
-                                     const Smoothing_options& options = Cap_smoothing_options(),
-                                     const std::vector<typename Kernel::Point_2>& reference_uv = {})
+                                     const std::vector<bool>& fixed, const NamedParameters& np = {})
 {
+  check_sweep_traits_3<Kernel>();
+  const internal::Smoothing_options options = internal::smoothing_options(np, internal::cap_smoothing_defaults());
+  const std::vector<typename Kernel::Point_2> reference_uv =
+      internal::get_parameter<internal_np::reference_uv_t>(np, std::vector<typename Kernel::Point_2>());
   using FT = typename Kernel::FT;
   using Point_2 = typename Kernel::Point_2;
   using Point_3 = typename Kernel::Point_3;
@@ -333,17 +358,12 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
       for (Vec& r : reference) r[1] = -r[1];
   }
 
-  const auto corner_area = [&](const std::array<std::uint32_t, 4>& q, int k) {
-    const Vec& c = problem.x[q[k]];
-    const Vec& a = problem.x[q[(k + 1) % 4]];
-    const Vec& b = problem.x[q[(k + 3) % 4]];
-    return (a[0] - c[0]) * (b[1] - c[1]) - (a[1] - c[1]) * (b[0] - c[0]);
-  };
+  // The quads turn left once reoriented above.
   const auto folded_quads = [&] {
     std::size_t folded = 0;
     for (const auto& q : quads)
-      for (int k = 0; k < 4; ++k)
-        if (!(corner_area(q, k) > 0)) { ++folded; break; }
+      folded += internal::is_folded_quad(std::array<Vec, 4>{problem.x[q[0]], problem.x[q[1]], problem.x[q[2]], problem.x[q[3]]},
+                                         CGAL::LEFT_TURN, internal::Double_orientation_2()) ? 1 : 0;
     return folded;
   };
   const auto min_quad_sj = [&] {
@@ -538,10 +558,12 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
 // elements are the 8 corner tetrahedra and the centre of each hex, measured against a box with
 // the hex's initial edge lengths. Once no hex is inverted, the smallest scaled Jacobian never
 // decreases. Only moved nodes are rewritten (as FT(double)).
-template <class Kernel>
+template <class Kernel, class NamedParameters = No_parameters>
 Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, const std::vector<bool>& fixed,
-                                     const Smoothing_options& options = {})
+                                     const Quality_report& before, const NamedParameters& np = {})
 {
+  check_sweep_traits_3<Kernel>();
+  const internal::Smoothing_options options = internal::smoothing_options(np, internal::Smoothing_options());
   using FT = typename Kernel::FT;
   using Point_3 = typename Kernel::Point_3;
   using Vec = internal::Smoothing_vector<3>;
@@ -550,13 +572,9 @@ Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, c
     throw Sweep_error(Error_code::invalid_argument,
                       "smooth_hex_mesh: `fixed` has " + std::to_string(fixed.size()) + " entries for " +
                           std::to_string(mesh.points.size()) + " points");
+  if (before.hexes != mesh.hexes.size() || before.nodes != mesh.points.size())
+    throw Sweep_error(Error_code::invalid_argument, "smooth_hex_mesh: the report given is not this mesh's");
   Hex_smoothing_result result;
-  {
-    const std::vector<Hex_face> unchecked_boundary;  // only the hexes' quality counts here
-    const Quality_report before = quality_report<Kernel>(mesh, 0, &unchecked_boundary);
-    result.inverted_before = before.inverted;
-    result.min_scaled_jacobian_before = before.min_scaled_jacobian;
-  }
 
   internal::Smoothing_problem<3> problem;
   const internal::Point_coordinates<Point_3> xyz(mesh.points);
@@ -611,10 +629,7 @@ Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, c
     mesh.points[i] = Point_3(FT(problem.x[i][0]), FT(problem.x[i][1]), FT(problem.x[i][2]));
     ++result.moved_nodes;
   }
-  const std::vector<Hex_face> unchecked_boundary;
-  const Quality_report after = quality_report<Kernel>(mesh, 0, &unchecked_boundary);
-  result.inverted_after = after.inverted;
-  result.min_scaled_jacobian_after = after.min_scaled_jacobian;
+  result.after = quality_report<Kernel>(mesh, np);
   return result;
 }
 

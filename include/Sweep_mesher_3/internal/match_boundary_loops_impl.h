@@ -12,7 +12,7 @@ namespace internal {
 
 template <class Kernel>
 bool same_uv(const typename Kernel::Point_2& a, const typename Kernel::Point_2& b, double tol) {
-  if (Sweep_traits_3<Kernel>::is_exact) return a == b;
+  if (internal::is_exact<Kernel>) return a == b;
   return std::abs(CGAL::to_double(a.x()) - CGAL::to_double(b.x())) <= tol &&
          std::abs(CGAL::to_double(a.y()) - CGAL::to_double(b.y())) <= tol;
 }
