@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The hexahedral mesh a sweep produces: flat arrays of points and of 8 node indices per hex in
 // VTK order (P0..P3 the bottom face counter-clockwise seen from above, P4..P7 above them),
-// with the per-node level and per-hex layer and volume that the writers carry as data.
+// with the per-node level and per-hex layer and volume that the writers carry as data, the
+// volumes' names and the named boundary groups (caps, sides, interfaces) solvers apply conditions on.
 #ifndef SWEEP_MESHER_3_HEX_MESH_H
 #define SWEEP_MESHER_3_HEX_MESH_H
 
 #include <Sweep_mesher_3/internal/Bulk_allocator.h>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace Sweep_mesher_3 {
@@ -16,6 +18,22 @@ namespace Sweep_mesher_3 {
 // positively oriented hex: bottom, top, then the sides over bottom edges 0-1, 1-2, 2-3, 3-0.
 inline constexpr int outward_hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                              {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+// Face `face` (a row of outward_hex_faces) of hex `hex`.
+struct Hex_face {
+  std::uint32_t hex = 0;
+  std::uint8_t face = 0;
+  friend bool operator==(const Hex_face& a, const Hex_face& b) { return a.hex == b.hex && a.face == b.face; }
+};
+
+// A named set of boundary (or interface) faces: a cap, a linking side, a B-rep face, an
+// interface between two volumes. Each face is given by a hex and one of its outward faces.
+struct Boundary_group {
+  enum class Kind { source_cap, target_cap, linking_side, interface, brep_face, other };
+  std::string name;
+  Kind kind = Kind::other;
+  std::vector<Hex_face> faces;
+};
 
 template <class Point_3_>
 struct Hex_mesh {
@@ -29,6 +47,9 @@ struct Hex_mesh {
   Bulk_vector<std::int32_t> node_level;  // per point: 0 on the source cap, r on the target cap
   Bulk_vector<std::int32_t> hex_layer;   // per hex: k for the hexes between levels k and k+1
   Bulk_vector<std::int32_t> hex_volume;  // per hex: the sweep volume of an assembly (0 alone)
+  // Names unique in the mesh (the writers check: IO/Mesh_arrays.h, check_mesh_names).
+  std::vector<Boundary_group> boundary_groups;
+  std::vector<std::string> volume_names;  // per value of hex_volume; empty: "volume_<i>"
 
   std::size_t number_of_points() const { return points.size(); }
   std::size_t number_of_hexes() const { return hexes.size(); }

@@ -20,13 +20,6 @@
 
 namespace Sweep_mesher_3 {
 
-// Face `face` (a row of outward_hex_faces) of hex `hex`.
-struct Hex_face {
-  std::uint32_t hex = 0;
-  std::uint8_t face = 0;
-  friend bool operator==(const Hex_face& a, const Hex_face& b) { return a.hex == b.hex && a.face == b.face; }
-};
-
 struct Boundary_check {
   static constexpr std::size_t max_listed = 100;
   std::size_t faces = 0;
