@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One level of nodes of a swept hex mesh as a quad surface, the view the paper judges its
 // inner layers by (Figs. 4c, 6b-c, 7b, 8b): the bottom faces of the hexes of layer k, or the
-// top faces of the last layer for the target level, with their nodes renumbered.
+// top faces of the last layer for the target level, with their nodes renumbered and each
+// node's number in the hex mesh kept (node_id, point data for the writers).
 #ifndef SWEEP_MESHER_3_LEVEL_SURFACE_H
 #define SWEEP_MESHER_3_LEVEL_SURFACE_H
 
@@ -19,6 +20,7 @@ template <class Point_3>
 struct Quad_surface {
   std::vector<Point_3> points;
   std::vector<std::array<std::uint32_t, 4>> quads;  // counter-clockwise seen along the sweep
+  std::vector<std::int32_t> node_id;                 // per point: its index in the hex mesh
 };
 
 template <class Point_3>
@@ -36,12 +38,15 @@ Quad_surface<Point_3> level_surface(const Hex_mesh<Point_3>& mesh, int level) {
     throw Sweep_error(Error_code::invalid_argument,
                       "level " + std::to_string(level) + " does not exist: the mesh has levels 0 to " +
                           std::to_string(levels - 1));
+  if (mesh.points.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw Sweep_error(Error_code::invalid_argument, "level surface: more than 2^31 - 1 nodes");
   Quad_surface<Point_3> surface;
   std::vector<std::uint32_t> renumber(mesh.points.size(), std::numeric_limits<std::uint32_t>::max());
   const auto node = [&](std::uint32_t i) {
     if (renumber[i] == std::numeric_limits<std::uint32_t>::max()) {
       renumber[i] = std::uint32_t(surface.points.size());
       surface.points.push_back(mesh.points[i]);
+      surface.node_id.push_back(std::int32_t(i));
     }
     return renumber[i];
   };

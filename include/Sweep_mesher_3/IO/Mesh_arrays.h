@@ -7,9 +7,11 @@
 
 #include <Sweep_mesher_3/Hex_mesh.h>
 #include <Sweep_mesher_3/Sweep_error.h>
+#include <Sweep_mesher_3/internal/atomic_file.h>
 
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +21,15 @@
 #include <vector>
 
 namespace Sweep_mesher_3 {
+
+// Where the VTK writers put the boundary groups of a mesh written to `path`: beside it, named
+// after it, mesh.vtu -> mesh_boundary.vtu (VTK files hold one kind of cell).
+inline std::string boundary_file_path(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  return has_extension ? path.substr(0, dot) + "_boundary" + path.substr(dot) : path + "_boundary";
+}
 
 // Extra per-cell values written next to the mesh, e.g. {"scaled_jacobian", values}.
 using Cell_data = std::vector<std::pair<std::string, std::vector<double>>>;
@@ -33,6 +44,18 @@ struct Named_array {
   const T* values;
 };
 
+// The boundary groups in flat form: group g holds faces [start[g], start[g + 1]), each a quad
+// of node indices counter-clockwise seen from outside its hex (outward_hex_faces).
+struct Face_groups {
+  std::vector<std::string> names;
+  std::vector<std::size_t> start{0};
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  std::vector<std::uint32_t> hex;  // per face: the hex it bounds
+  std::vector<std::uint8_t> face;  // per face: its row of outward_hex_faces
+  std::size_t size() const { return names.size(); }
+  std::size_t number_of_faces() const { return quads.size(); }
+};
+
 struct Mesh_arrays {
   std::vector<double> xyz;                  // 3 per point
   std::size_t number_of_points = 0;
@@ -44,8 +67,16 @@ struct Mesh_arrays {
   std::vector<Named_array<double>> cell_doubles;
   const std::int32_t* region = nullptr;     // per cell: Gmsh entity, Medit reference
   const std::int32_t* point_ref = nullptr;  // per point: Medit reference
+  std::vector<std::string> region_names;    // per region value that occurs (others empty)
+  Face_groups groups;                       // hexahedral meshes only
+  std::vector<std::pair<std::string, std::int32_t>> field_ints;  // one-value arrays (VTK field data)
   int dimension() const { return corners == 8 ? 3 : 2; }
   const char* region_prefix() const { return corners == 8 ? "volume_" : "surface_"; }
+  std::string region_name(std::int32_t r) const {
+    if (std::size_t(r) < region_names.size() && !region_names[std::size_t(r)].empty())
+      return region_names[std::size_t(r)];
+    return region_prefix() + std::to_string(r);
+  }
 };
 
 // Names go unquoted into legacy VTK and XML attributes: keep them to a safe alphabet.
@@ -115,6 +146,92 @@ inline void add_cell_doubles(Mesh_arrays& arrays, const Cell_data& cell_data,
   }
 }
 
+// Volume and group names become Gmsh physical names, OpenFOAM patches, Exodus block and set
+// names and Abaqus/CalculiX set and surface names: a letter, then letters, digits, '_' or
+// '-', at most max_name_length characters (CalculiX reads up to 80, with a suffix of its own).
+inline constexpr std::size_t max_name_length = 64;
+
+inline void check_mesh_name(const std::string& name, const std::string& what) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  bool valid = !name.empty() && name.size() <= max_name_length && letter(name[0]);
+  for (char c : name) valid = valid && (letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-');
+  if (!valid)
+    throw Sweep_error(Error_code::invalid_argument,
+                      what + " '" + name + "' is not a valid name: it must begin with a letter, hold only letters, " +
+                          "digits, '_' and '-', and have at most " + std::to_string(max_name_length) + " characters");
+}
+
+inline std::string upper_case(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
+  return s;
+}
+
+// The names of volumes 0..volumes-1 (`given`, else "volume_<i>") after checking them and the
+// groups' names: valid, and all distinct ignoring case (Abaqus and CalculiX fold names to
+// upper case, and a group may not share a volume's name: both become node sets there).
+inline std::vector<std::string> checked_mesh_names(const std::vector<std::string>& given, std::size_t volumes,
+                                                   const std::vector<Boundary_group>& groups) {
+  if (!given.empty() && given.size() < volumes)
+    throw Sweep_error(Error_code::invalid_argument,
+                      "the mesh names " + std::to_string(given.size()) + " volumes but its hexahedra lie in " +
+                          std::to_string(volumes));
+  std::vector<std::string> names(std::max(volumes, given.size()));
+  std::vector<std::pair<std::string, std::string>> taken;  // upper-case name, what it names
+  const auto take = [&](const std::string& name, const std::string& what) {
+    check_mesh_name(name, what);
+    const std::string key = upper_case(name);
+    for (const auto& [other, other_what] : taken)
+      if (other == key)
+        throw Sweep_error(Error_code::invalid_argument,
+                          what + " and " + other_what + " have the same name '" + name +
+                              "' (names are compared ignoring case)");
+    taken.emplace_back(key, what);
+  };
+  for (std::size_t v = 0; v < names.size(); ++v) {
+    names[v] = given.empty() ? "volume_" + std::to_string(v) : given[v];
+    take(names[v], "volume " + std::to_string(v));
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) take(groups[g].name, "boundary group " + std::to_string(g));
+  return names;
+}
+
+// The groups' faces as quads, after checking that each names a face of a hex of the mesh,
+// once per group.
+template <class Hexes>
+Face_groups face_groups(const std::vector<Boundary_group>& groups, const Hexes& hexes) {
+  Face_groups flat;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const Boundary_group& group = groups[g];
+    std::vector<std::uint64_t> keys;
+    keys.reserve(group.faces.size());
+    for (std::size_t i = 0; i < group.faces.size(); ++i) {
+      const Hex_face& f = group.faces[i];
+      if (f.hex >= hexes.size() || f.face >= 6)
+        throw Sweep_error(Error_code::invalid_argument,
+                          "boundary group '" + group.name + "': its face " + std::to_string(i) + " (face " +
+                              std::to_string(int(f.face)) + " of hex " + std::to_string(f.hex) +
+                              ") is not in the mesh, which has " + std::to_string(hexes.size()) +
+                              " hexahedra of 6 faces (0 to 5)");
+      keys.push_back(std::uint64_t(f.hex) * 6 + f.face);
+      std::array<std::uint32_t, 4> quad;
+      for (int k = 0; k < 4; ++k) quad[std::size_t(k)] = hexes[f.hex][std::size_t(outward_hex_faces[f.face][k])];
+      flat.quads.push_back(quad);
+      flat.hex.push_back(f.hex);
+      flat.face.push_back(f.face);
+    }
+    std::sort(keys.begin(), keys.end());
+    const auto twice = std::adjacent_find(keys.begin(), keys.end());
+    if (twice != keys.end())
+      throw Sweep_error(Error_code::invalid_argument,
+                        "boundary group '" + group.name + "' holds face " + std::to_string(int(*twice % 6)) +
+                            " of hex " + std::to_string(*twice / 6) + " twice");
+    flat.names.push_back(group.name);
+    flat.start.push_back(flat.quads.size());
+  }
+  return flat;
+}
+
 // The flat form of a hexahedral mesh; the result points into `mesh` and `cell_data`.
 template <class Point>
 Mesh_arrays hex_mesh_arrays(const Hex_mesh<Point>& mesh, const Cell_data& cell_data) {
@@ -147,7 +264,73 @@ Mesh_arrays hex_mesh_arrays(const Hex_mesh<Point>& mesh, const Cell_data& cell_d
     taken.push_back("volume");
   }
   add_cell_doubles(arrays, cell_data, taken);
+  std::size_t volumes = mesh.hexes.empty() ? 0 : 1;
+  for (std::int32_t v : mesh.hex_volume) volumes = std::max(volumes, std::size_t(v) + 1);
+  arrays.region_names = checked_mesh_names(mesh.volume_names, volumes, mesh.boundary_groups);
+  arrays.groups = face_groups(mesh.boundary_groups, mesh.hexes);
   return arrays;
+}
+
+// The boundary groups' faces as a quad surface of their own, for the formats that hold one
+// cell type a file (VTK): the nodes the faces use, in increasing index, with point data
+// "node_id" (the node's index in the hex mesh) and cell data "group" (its index in
+// boundary_groups) and "hex" (the hex it bounds), group after group; and one field array a
+// group, named after it, holding its index.
+class Boundary_surface {
+public:
+  explicit Boundary_surface(const Mesh_arrays& volume) {
+    const Face_groups& groups = volume.groups;
+    std::vector<std::int32_t> number(volume.number_of_points, -1);
+    for (const auto& quad : groups.quads)
+      for (std::uint32_t v : quad) number[v] = 0;
+    for (std::size_t v = 0; v < number.size(); ++v)
+      if (number[v] == 0) {
+        number[v] = std::int32_t(node_id_.size());
+        node_id_.push_back(std::int32_t(v));
+        arrays_.xyz.insert(arrays_.xyz.end(), &volume.xyz[3 * v], &volume.xyz[3 * v] + 3);
+      }
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
+        const auto& quad = groups.quads[f];
+        quads_.push_back({std::uint32_t(number[quad[0]]), std::uint32_t(number[quad[1]]), std::uint32_t(number[quad[2]]),
+                          std::uint32_t(number[quad[3]])});
+        group_.push_back(std::int32_t(g));
+        hex_.push_back(std::int32_t(groups.hex[f]));
+      }
+    arrays_.number_of_points = node_id_.size();
+    arrays_.connectivity = quads_.empty() ? nullptr : quads_.front().data();
+    arrays_.number_of_cells = quads_.size();
+    arrays_.corners = 4;
+    arrays_.point_ints.push_back({"node_id", node_id_.data()});
+    arrays_.cell_ints.push_back({"group", group_.data()});
+    arrays_.cell_ints.push_back({"hex", hex_.data()});
+    for (std::size_t g = 0; g < groups.size(); ++g) arrays_.field_ints.emplace_back(groups.names[g], std::int32_t(g));
+  }
+  Boundary_surface(const Boundary_surface&) = delete;
+  Boundary_surface& operator=(const Boundary_surface&) = delete;
+  const Mesh_arrays& arrays() const { return arrays_; }
+
+private:
+  std::vector<std::int32_t> node_id_, group_, hex_;
+  std::vector<std::array<std::uint32_t, 4>> quads_;
+  Mesh_arrays arrays_;  // points into the vectors above
+};
+
+// Writes `m` with `fill(file, arrays)` and, when it has boundary groups, its Boundary_surface
+// to `boundary_path` the same way; both files appear only once both are complete.
+template <class Fill>
+void write_with_boundary_file(const std::string& path, const std::string& boundary_path, const Mesh_arrays& m,
+                              Fill&& fill) {
+  if (m.groups.size() == 0) {
+    write_file_atomically(path, [&](Atomic_file& file) { fill(file, m); });
+    return;
+  }
+  const Boundary_surface boundary(m);
+  Atomic_file volume(path), surface(boundary_path);
+  fill(volume, m);
+  fill(surface, boundary.arrays());
+  volume.commit();
+  surface.commit();
 }
 
 // The flat form of a quadrilateral surface; the first point array is the Medit reference.

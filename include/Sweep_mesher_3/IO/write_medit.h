@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Medit (.mesh) writer, ASCII MeshVersionFormatted 2 (double precision): vertices with
-// reference = level, hexahedra with reference = volume + 1. Medit numbers a hexahedron's
+// reference = level, hexahedra with reference = volume + 1, the boundary groups' faces as
+// quadrilaterals with reference = group + 1. Medit numbers a hexahedron's
 // corners as VTK does (bottom face 1-4, then the nodes above them; meshio and Gmsh both read
 // it without reordering), so the connectivity is written as is, 1-based.
 #ifndef SWEEP_MESHER_3_IO_WRITE_MEDIT_H
@@ -31,7 +32,16 @@ inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
       file.put_number(m.point_ref != nullptr ? m.point_ref[i] : 0);
       file.put('\n');
     }
-    file.write(m.corners == 8 ? "\nHexahedra\n" : "\nQuadrilaterals\n");
+    file.put('\n');
+    if (m.corners == 8)
+      for (std::size_t r = 0; r < m.region_names.size(); ++r) {
+        file.write("# volume ");
+        file.put_number(r + 1);
+        file.write(": ");
+        file.write(m.region_names[r]);
+        file.put('\n');
+      }
+    file.write(m.corners == 8 ? "Hexahedra\n" : "Quadrilaterals\n");
     file.put_number(c);
     file.put('\n');
     for (std::size_t i = 0; i < c; ++i) {
@@ -42,14 +52,39 @@ inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
       file.put_number(std::int64_t(m.region != nullptr ? m.region[i] : 0) + 1);
       file.put('\n');
     }
+    // The boundary groups as quads of reference g + 1; the format has no names, so comments
+    // (which readers skip) say which is which.
+    const Face_groups& groups = m.groups;
+    if (groups.size() > 0) {
+      file.write("\n");
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        file.write("# boundary group ");
+        file.put_number(g + 1);
+        file.write(": ");
+        file.write(groups.names[g]);
+        file.put('\n');
+      }
+      file.write("Quadrilaterals\n");
+      file.put_number(groups.number_of_faces());
+      file.put('\n');
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
+          for (std::uint32_t v : groups.quads[f]) {
+            file.put_number(std::uint64_t(v) + 1);
+            file.put(' ');
+          }
+          file.put_number(g + 1);
+          file.put('\n');
+        }
+    }
     file.write("\nEnd\n");
   });
 }
 
 } // namespace internal
 
-// Writes `mesh` to `path` as Medit .mesh. The format has no slot for "layer" or extra cell
-// data; those are dropped.
+// Writes `mesh` to `path` as Medit .mesh. The format has no slot for "layer", extra cell data
+// or names; those are dropped, the groups' and volumes' names kept in comments only.
 template <class Point>
 void write_medit(const std::string& path, const Hex_mesh<Point>& mesh) {
   internal::write_medit_arrays(path, internal::hex_mesh_arrays(mesh, {}));

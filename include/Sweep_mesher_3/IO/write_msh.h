@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Gmsh MSH 4.1 (.msh) writer, binary or ASCII: one volume entity and one named physical group
-// ("volume_<v>", tag v+1) per distinct hex volume, node tags index + 1, elements grouped by
-// volume, and the data arrays as $NodeData / $ElementData views.
+// (the volume's name, tag v+1) per distinct hex volume, one surface entity and physical group
+// of quads per boundary group (tags after the volumes'), node tags index + 1, elements grouped
+// by volume, and the data arrays as $NodeData / $ElementData views.
 #ifndef SWEEP_MESHER_3_IO_WRITE_MSH_H
 #define SWEEP_MESHER_3_IO_WRITE_MSH_H
 
@@ -58,7 +59,9 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   const std::size_t corners = std::size_t(m.corners);
   const int dim = m.dimension();
   const std::int32_t element_type = m.corners == 8 ? 5 : 3;  // 8-node hexahedron, 4-node quad
-  if (c > std::size_t(std::numeric_limits<std::int32_t>::max()))
+  const Face_groups& groups = m.groups;
+  const std::size_t faces = groups.number_of_faces(), elements = c + faces;
+  if (elements > std::size_t(std::numeric_limits<std::int32_t>::max()))
     throw Sweep_error(Error_code::invalid_argument,
                       "cannot write '" + path + "': too many cells for MSH data views (2^31 at most)");
   auto region_of = [&](std::size_t cell) { return m.region != nullptr ? m.region[cell] : 0; };
@@ -72,8 +75,17 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   std::sort(regions.begin(), regions.end());
   regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
   if (regions.empty()) regions.push_back(0);
+  using Box = std::array<double, 6>;
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::array<double, 6>> boxes(regions.size(), {inf, inf, inf, -inf, -inf, -inf});
+  const Box empty_box = {inf, inf, inf, -inf, -inf, -inf};
+  const auto extend = [&](Box& box, std::uint32_t node) {
+    const double* p = &m.xyz[3 * std::size_t(node)];
+    for (std::size_t d = 0; d < 3; ++d) {
+      box[d] = std::min(box[d], p[d]);
+      box[d + 3] = std::max(box[d + 3], p[d]);
+    }
+  };
+  std::vector<Box> boxes(regions.size(), empty_box);
   std::vector<std::size_t> block_start(regions.size() + 1, 0);
   std::vector<std::uint32_t> slot_of(c);
   std::size_t slot = 0;
@@ -83,16 +95,19 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
       slot = std::size_t(std::lower_bound(regions.begin(), regions.end(), r) - regions.begin());
     slot_of[i] = std::uint32_t(slot);
     ++block_start[slot + 1];
-    for (std::size_t k = 0; k < corners; ++k) {
-      const double* p = &m.xyz[3 * std::size_t(m.connectivity[i * corners + k])];
-      for (std::size_t d = 0; d < 3; ++d) {
-        boxes[slot][d] = std::min(boxes[slot][d], p[d]);
-        boxes[slot][d + 3] = std::max(boxes[slot][d + 3], p[d]);
-      }
-    }
+    for (std::size_t k = 0; k < corners; ++k) extend(boxes[slot], m.connectivity[i * corners + k]);
   }
-  for (auto& box : boxes)
-    if (box[0] > box[3]) box = {0, 0, 0, 0, 0, 0};  // no cells: a finite empty box
+  // Boundary group g: surface entity and physical group first_group_tag + g, of its name.
+  // gmshToFoam keys physical names by tag alone, whatever their dimension: the groups' tags
+  // follow the volumes'.
+  const std::size_t first_group_tag = std::max<std::size_t>(m.region_names.size(), std::size_t(regions.back()) + 1) + 1;
+  std::vector<Box> group_boxes(groups.size(), empty_box);
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f)
+      for (std::uint32_t node : groups.quads[f]) extend(group_boxes[g], node);
+  for (auto* all : {&boxes, &group_boxes})
+    for (auto& box : *all)
+      if (box[0] > box[3]) box = {0, 0, 0, 0, 0, 0};  // no cells: a finite empty box
   for (std::size_t s = 0; s < regions.size(); ++s) block_start[s + 1] += block_start[s];
   std::vector<std::size_t> order(c);  // cells in file order: a stable counting sort by region
   {
@@ -106,31 +121,37 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
     if (out.binary()) file.write_native(std::int32_t(1));  // lets readers detect the byte order
     out.end_section("$EndMeshFormat\n");
 
-    file.write("$PhysicalNames\n");
-    file.put_number(regions.size());
-    file.put('\n');
-    for (std::int32_t r : regions) {
-      file.put_number(dim);
+    const auto physical_name = [&](int d, std::size_t tag, const std::string& name) {
+      file.put_number(d);
       file.put(' ');
-      file.put_number(r + 1);
+      file.put_number(tag);
       file.write(" \"");
-      file.write(m.region_prefix());
-      file.put_number(r);
+      file.write(name);
       file.write("\"\n");
-    }
+    };
+    file.write("$PhysicalNames\n");
+    file.put_number(regions.size() + groups.size());
+    file.put('\n');
+    for (std::size_t g = 0; g < groups.size(); ++g) physical_name(2, first_group_tag + g, groups.names[g]);
+    for (std::int32_t r : regions) physical_name(dim, std::size_t(r) + 1, m.region_name(r));
     file.write("$EndPhysicalNames\n");
 
-    file.write("$Entities\n");
-    for (int d = 0; d < 4; ++d) out.size(d == dim ? regions.size() : 0);
-    out.end_line();
-    for (std::size_t s = 0; s < regions.size(); ++s) {
-      out.integer(regions[s] + 1);
-      for (double b : boxes[s]) out.real(b);
+    const auto entity = [&](std::size_t tag, const Box& box) {
+      out.integer(std::int32_t(tag));
+      for (double b : box) out.real(b);
       out.size(1);
-      out.integer(regions[s] + 1);
+      out.integer(std::int32_t(tag));
       out.size(0);
       out.end_line();
-    }
+    };
+    file.write("$Entities\n");
+    out.size(0);
+    out.size(0);
+    out.size(dim == 2 ? regions.size() : groups.size());
+    out.size(dim == 3 ? regions.size() : 0);
+    out.end_line();
+    for (std::size_t g = 0; g < groups.size(); ++g) entity(first_group_tag + g, group_boxes[g]);
+    for (std::size_t s = 0; s < regions.size(); ++s) entity(std::size_t(regions[s]) + 1, boxes[s]);
     out.end_section("$EndEntities\n");
 
     // All nodes in one block, on the first entity: tags stay index + 1 and in order.
@@ -157,14 +178,17 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
     }
     out.end_section("$EndNodes\n");
 
+    // The cells first (tags 1..c), then the groups' quads (tags c + 1 ...), group by group.
     file.write("$Elements\n");
     std::size_t blocks = 0;
     for (std::size_t s = 0; s < regions.size(); ++s)
       if (block_start[s + 1] > block_start[s]) ++blocks;
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      if (groups.start[g + 1] > groups.start[g]) ++blocks;
     out.size(blocks);
-    out.size(c);
-    out.size(c == 0 ? 0 : 1);
-    out.size(c);
+    out.size(elements);
+    out.size(elements == 0 ? 0 : 1);
+    out.size(elements);
     out.end_line();
     for (std::size_t s = 0; s < regions.size(); ++s) {
       if (block_start[s + 1] == block_start[s]) continue;
@@ -180,9 +204,24 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
         out.end_line();
       }
     }
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups.start[g + 1] == groups.start[g]) continue;
+      out.integer(2);
+      out.integer(std::int32_t(first_group_tag + g));
+      out.integer(3);
+      out.size(groups.start[g + 1] - groups.start[g]);
+      out.end_line();
+      for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
+        out.size(c + f + 1);
+        for (std::uint32_t node : groups.quads[f]) out.size(std::uint64_t(node) + 1);
+        out.end_line();
+      }
+    }
     out.end_section("$EndElements\n");
 
-    // A view: name, time 0, step 0, one component, then (tag, value) pairs.
+    // A view: name, time 0, step 0, one component, then (tag, value) pairs. Element views
+    // cover the groups' quads too, with the value of the hex each bounds, so that every
+    // element has a value (meshio splits a view over the element blocks).
     auto view = [&](const char* section, const std::string& name, std::size_t count, auto&& value) {
       if (count == 0) return;
       file.write("$");
@@ -199,21 +238,28 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
       }
       out.end_section(section[0] == 'N' ? "$EndNodeData\n" : "$EndElementData\n");
     };
+    const auto cell_at = [&](std::size_t position) {
+      return position < c ? order[position] : std::size_t(groups.hex[position - c]);
+    };
     for (const auto& a : m.point_ints) view("NodeData", a.name, n, [&](std::size_t i) { return a.values[i]; });
     for (const auto& a : m.cell_ints)
-      view("ElementData", a.name, c, [&](std::size_t position) { return a.values[order[position]]; });
+      view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
     for (const auto& a : m.cell_doubles)
-      view("ElementData", a.name, c, [&](std::size_t position) { return a.values[order[position]]; });
+      view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
   });
 }
 
 } // namespace internal
 
 // Writes `mesh` to `path` as Gmsh MSH 4.1 (binary unless `encoding` says ASCII). Hexes are
-// elements of type 5 grouped into one volume entity and physical group per hex volume, in
-// increasing volume and, within one, in the mesh's order; element tags 1..M follow that file
-// order (hex index + 1 when hex_volume is sorted). "level", "layer", "volume" and `cell_data`
-// become views.
+// elements of type 5 grouped into one volume entity and physical group per hex volume, named
+// after it, in increasing volume and, within one, in the mesh's order; element tags 1..M
+// follow that file order (hex index + 1 when hex_volume is sorted). Boundary group g is surface
+// entity and physical group V + 1 + g (V: the number of volumes, counting named ones), of the
+// group's name, holding its faces as quads (type 3, element tags after the hexes, counter-
+// clockwise seen from outside their hex): gmshToFoam makes one patch of each (it reads ASCII
+// files only) and one cellZone of each volume. "level", "layer", "volume" and `cell_data` become
+// views; a quad carries the value of its hex.
 template <class Point>
 void write_msh(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {},
                Msh_encoding encoding = Msh_encoding::binary) {

@@ -15,74 +15,89 @@
 namespace Sweep_mesher_3 {
 namespace internal {
 
-inline void write_vtk_arrays(const std::string& path, const Mesh_arrays& m) {
+inline void fill_vtk(Atomic_file& file, const Mesh_arrays& m) {
   const std::size_t n = m.number_of_points, c = m.number_of_cells;
   const std::size_t cell_list_size = c * std::size_t(m.corners + 1);
-  // Version 4.2 counts the cell list in 32-bit ints.
-  if (cell_list_size > std::size_t(std::numeric_limits<std::int32_t>::max()))
+  auto scalars = [&](const std::string& name, const char* type) {
+    file.write("SCALARS ");
+    file.write(name);
+    file.write(type);
+    file.write(" 1\nLOOKUP_TABLE default\n");
+  };
+  file.write("# vtk DataFile Version 4.2\n");
+  file.write(m.corners == 8 ? "Sweep_mesher_3 hexahedral mesh\n" : "Sweep_mesher_3 quadrilateral surface\n");
+  file.write("BINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
+  file.put_number(n);
+  file.write(" double\n");
+  for (double x : m.xyz) file.write_big_endian(x);
+  file.write("\nCELLS ");
+  file.put_number(c);
+  file.put(' ');
+  file.put_number(cell_list_size);
+  file.put('\n');
+  const std::int32_t corners = m.corners;
+  for (std::size_t i = 0; i < c; ++i) {
+    file.write_big_endian(corners);
+    for (int k = 0; k < m.corners; ++k)
+      file.write_big_endian(std::int32_t(m.connectivity[i * std::size_t(m.corners) + std::size_t(k)]));
+  }
+  file.write("\nCELL_TYPES ");
+  file.put_number(c);
+  file.put('\n');
+  const std::int32_t type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
+  for (std::size_t i = 0; i < c; ++i) file.write_big_endian(type);
+  file.put('\n');
+  // Here rather than after DATASET: meshio files FIELD there as the dataset's own.
+  if (!m.field_ints.empty()) {
+    file.write("FIELD FieldData ");
+    file.put_number(m.field_ints.size());
+    file.put('\n');
+    for (const auto& [name, value] : m.field_ints) {
+      file.write(name);
+      file.write(" 1 1 int\n");
+      file.write_big_endian(value);
+      file.put('\n');
+    }
+  }
+  if (!m.cell_ints.empty() || !m.cell_doubles.empty()) {
+    file.write("CELL_DATA ");
+    file.put_number(c);
+    file.put('\n');
+    for (const auto& a : m.cell_ints) {
+      scalars(a.name, " int");
+      for (std::size_t i = 0; i < c; ++i) file.write_big_endian(a.values[i]);
+      file.put('\n');
+    }
+    for (const auto& a : m.cell_doubles) {
+      scalars(a.name, " double");
+      for (std::size_t i = 0; i < c; ++i) file.write_big_endian(a.values[i]);
+      file.put('\n');
+    }
+  }
+  if (!m.point_ints.empty()) {
+    file.write("POINT_DATA ");
+    file.put_number(n);
+    file.put('\n');
+    for (const auto& a : m.point_ints) {
+      scalars(a.name, " int");
+      for (std::size_t i = 0; i < n; ++i) file.write_big_endian(a.values[i]);
+      file.put('\n');
+    }
+  }
+}
+
+inline void write_vtk_arrays(const std::string& path, const Mesh_arrays& m) {
+  // Version 4.2 counts the cell list in 32-bit ints (the boundary's list is shorter).
+  if (m.number_of_cells * std::size_t(m.corners + 1) > std::size_t(std::numeric_limits<std::int32_t>::max()))
     throw Sweep_error(Error_code::invalid_argument,
                       "cannot write '" + path + "': too many cells for legacy VTK, write .vtu instead");
-  write_file_atomically(path, [&](Atomic_file& file) {
-    auto scalars = [&](const std::string& name, const char* type) {
-      file.write("SCALARS ");
-      file.write(name);
-      file.write(type);
-      file.write(" 1\nLOOKUP_TABLE default\n");
-    };
-    file.write("# vtk DataFile Version 4.2\n");
-    file.write(m.corners == 8 ? "Sweep_mesher_3 hexahedral mesh\n" : "Sweep_mesher_3 quadrilateral surface\n");
-    file.write("BINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
-    file.put_number(n);
-    file.write(" double\n");
-    for (double x : m.xyz) file.write_big_endian(x);
-    file.write("\nCELLS ");
-    file.put_number(c);
-    file.put(' ');
-    file.put_number(cell_list_size);
-    file.put('\n');
-    const std::int32_t corners = m.corners;
-    for (std::size_t i = 0; i < c; ++i) {
-      file.write_big_endian(corners);
-      for (int k = 0; k < m.corners; ++k)
-        file.write_big_endian(std::int32_t(m.connectivity[i * std::size_t(m.corners) + std::size_t(k)]));
-    }
-    file.write("\nCELL_TYPES ");
-    file.put_number(c);
-    file.put('\n');
-    const std::int32_t type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
-    for (std::size_t i = 0; i < c; ++i) file.write_big_endian(type);
-    file.put('\n');
-    if (!m.cell_ints.empty() || !m.cell_doubles.empty()) {
-      file.write("CELL_DATA ");
-      file.put_number(c);
-      file.put('\n');
-      for (const auto& a : m.cell_ints) {
-        scalars(a.name, " int");
-        for (std::size_t i = 0; i < c; ++i) file.write_big_endian(a.values[i]);
-        file.put('\n');
-      }
-      for (const auto& a : m.cell_doubles) {
-        scalars(a.name, " double");
-        for (std::size_t i = 0; i < c; ++i) file.write_big_endian(a.values[i]);
-        file.put('\n');
-      }
-    }
-    if (!m.point_ints.empty()) {
-      file.write("POINT_DATA ");
-      file.put_number(n);
-      file.put('\n');
-      for (const auto& a : m.point_ints) {
-        scalars(a.name, " int");
-        for (std::size_t i = 0; i < n; ++i) file.write_big_endian(a.values[i]);
-        file.put('\n');
-      }
-    }
-  });
+  write_with_boundary_file(path, boundary_file_path(path), m, fill_vtk);
 }
 
 } // namespace internal
 
-// Writes `mesh` to `path` as legacy binary .vtk, with the same data as write_vtu().
+// Writes `mesh` to `path` as legacy binary .vtk, with the same data as write_vtu(), and its
+// boundary groups, if any, to boundary_file_path(path) (mesh.vtk -> mesh_boundary.vtk).
 template <class Point>
 void write_vtk(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_vtk_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));

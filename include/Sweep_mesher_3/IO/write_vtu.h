@@ -15,78 +15,97 @@
 namespace Sweep_mesher_3 {
 namespace internal {
 
-inline void write_vtu_arrays(const std::string& path, const Mesh_arrays& m) {
+inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
   const std::uint64_t n = m.number_of_points, c = m.number_of_cells;
   const std::uint64_t corners = std::uint64_t(m.corners);
-  write_file_atomically(path, [&](Atomic_file& file) {
-    // The XML header lists every array with its offset into the appended block; each block
-    // there is a UInt64 byte count followed by the bytes.
-    std::uint64_t offset = 0;
-    auto declare = [&](const char* type, const std::string& name, int components,
-                       std::uint64_t bytes) {
-      file.write("        <DataArray type=\"");
-      file.write(type);
-      file.write("\" Name=\"");
+  // The XML header lists every array with its offset into the appended block; each block
+  // there is a UInt64 byte count followed by the bytes.
+  std::uint64_t offset = 0;
+  auto declare = [&](const char* type, const std::string& name, int components,
+                     std::uint64_t bytes) {
+    file.write("        <DataArray type=\"");
+    file.write(type);
+    file.write("\" Name=\"");
+    file.write(name);
+    if (components != 1) {
+      file.write("\" NumberOfComponents=\"");
+      file.put_number(components);
+    }
+    file.write("\" format=\"appended\" offset=\"");
+    file.put_number(offset);
+    file.write("\"/>\n");
+    offset += sizeof(std::uint64_t) + bytes;
+  };
+  file.write("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"");
+  file.write(host_is_little_endian() ? "LittleEndian" : "BigEndian");
+  file.write("\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n");
+  if (!m.field_ints.empty()) {
+    file.write("    <FieldData>\n");
+    for (const auto& [name, value] : m.field_ints) {
+      file.write("      <DataArray type=\"Int32\" Name=\"");
       file.write(name);
-      if (components != 1) {
-        file.write("\" NumberOfComponents=\"");
-        file.put_number(components);
-      }
-      file.write("\" format=\"appended\" offset=\"");
-      file.put_number(offset);
-      file.write("\"/>\n");
-      offset += sizeof(std::uint64_t) + bytes;
-    };
-    file.write("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"");
-    file.write(host_is_little_endian() ? "LittleEndian" : "BigEndian");
-    file.write("\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
-    file.put_number(n);
-    file.write("\" NumberOfCells=\"");
-    file.put_number(c);
-    file.write("\">\n      <PointData>\n");
-    for (const auto& a : m.point_ints) declare("Int32", a.name, 1, 4 * n);
-    file.write("      </PointData>\n      <CellData>\n");
-    for (const auto& a : m.cell_ints) declare("Int32", a.name, 1, 4 * c);
-    for (const auto& a : m.cell_doubles) declare("Float64", a.name, 1, 8 * c);
-    file.write("      </CellData>\n      <Points>\n");
-    declare("Float64", "Points", 3, 24 * n);
-    file.write("      </Points>\n      <Cells>\n");
-    declare("Int64", "connectivity", 1, 8 * corners * c);
-    declare("Int64", "offsets", 1, 8 * c);
-    declare("UInt8", "types", 1, c);
-    file.write("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
-               "  <AppendedData encoding=\"raw\">\n   _");
+      file.write("\" NumberOfTuples=\"1\" format=\"ascii\">");
+      file.put_number(value);
+      file.write("</DataArray>\n");
+    }
+    file.write("    </FieldData>\n");
+  }
+  file.write("    <Piece NumberOfPoints=\"");
+  file.put_number(n);
+  file.write("\" NumberOfCells=\"");
+  file.put_number(c);
+  file.write("\">\n      <PointData>\n");
+  for (const auto& a : m.point_ints) declare("Int32", a.name, 1, 4 * n);
+  file.write("      </PointData>\n      <CellData>\n");
+  for (const auto& a : m.cell_ints) declare("Int32", a.name, 1, 4 * c);
+  for (const auto& a : m.cell_doubles) declare("Float64", a.name, 1, 8 * c);
+  file.write("      </CellData>\n      <Points>\n");
+  declare("Float64", "Points", 3, 24 * n);
+  file.write("      </Points>\n      <Cells>\n");
+  declare("Int64", "connectivity", 1, 8 * corners * c);
+  declare("Int64", "offsets", 1, 8 * c);
+  declare("UInt8", "types", 1, c);
+  file.write("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
+             "  <AppendedData encoding=\"raw\">\n   _");
 
-    for (const auto& a : m.point_ints) {
-      file.write_native(std::uint64_t(4 * n));
-      file.write(a.values, 4 * n);
-    }
-    for (const auto& a : m.cell_ints) {
-      file.write_native(std::uint64_t(4 * c));
-      file.write(a.values, 4 * c);
-    }
-    for (const auto& a : m.cell_doubles) {
-      file.write_native(std::uint64_t(8 * c));
-      file.write(a.values, 8 * c);
-    }
-    file.write_native(std::uint64_t(24 * n));
-    file.write(m.xyz.data(), 24 * n);
-    file.write_native(std::uint64_t(8 * corners * c));
-    for (std::uint64_t i = 0; i < corners * c; ++i) file.write_native(std::int64_t(m.connectivity[i]));
+  for (const auto& a : m.point_ints) {
+    file.write_native(std::uint64_t(4 * n));
+    file.write(a.values, 4 * n);
+  }
+  for (const auto& a : m.cell_ints) {
+    file.write_native(std::uint64_t(4 * c));
+    file.write(a.values, 4 * c);
+  }
+  for (const auto& a : m.cell_doubles) {
     file.write_native(std::uint64_t(8 * c));
-    for (std::uint64_t i = 1; i <= c; ++i) file.write_native(std::int64_t(corners * i));
-    file.write_native(std::uint64_t(c));
-    const unsigned char type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
-    for (std::uint64_t i = 0; i < c; ++i) file.write(&type, 1);
-    // Readers (meshio) find the end of the raw block at the last newline before the tag.
-    file.write("\n  </AppendedData>\n</VTKFile>\n");
-  });
+    file.write(a.values, 8 * c);
+  }
+  file.write_native(std::uint64_t(24 * n));
+  file.write(m.xyz.data(), 24 * n);
+  file.write_native(std::uint64_t(8 * corners * c));
+  for (std::uint64_t i = 0; i < corners * c; ++i) file.write_native(std::int64_t(m.connectivity[i]));
+  file.write_native(std::uint64_t(8 * c));
+  for (std::uint64_t i = 1; i <= c; ++i) file.write_native(std::int64_t(corners * i));
+  file.write_native(std::uint64_t(c));
+  const unsigned char type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
+  for (std::uint64_t i = 0; i < c; ++i) file.write(&type, 1);
+  // Readers (meshio) find the end of the raw block at the last newline before the tag.
+  file.write("\n  </AppendedData>\n</VTKFile>\n");
+}
+
+// Writes `m` to `path` and its boundary groups, if any, to boundary_file_path(path).
+inline void write_vtu_arrays(const std::string& path, const Mesh_arrays& m) {
+  write_with_boundary_file(path, boundary_file_path(path), m, fill_vtu);
 }
 
 } // namespace internal
 
 // Writes `mesh` to `path` as .vtu, with point data "level" and cell data "layer", "volume"
-// (those present) and `cell_data`. Throws Sweep_error (io_error) when the file cannot be written.
+// (those present) and `cell_data`. When the mesh has boundary groups, their faces go to a quad
+// surface beside it, boundary_file_path(path) (mesh.vtu -> mesh_boundary.vtu), with cell data
+// "group" (the index in boundary_groups) and "hex", point data "node_id" (the node's index in
+// the hex mesh) and field data naming the groups (array "<name>" = index). Throws Sweep_error
+// (io_error) when a file cannot be written; then neither is.
 template <class Point>
 void write_vtu(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_vtu_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));
