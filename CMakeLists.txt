@@ -29,8 +29,29 @@ target_include_directories(Sweep_mesher_3 INTERFACE
 target_compile_features(Sweep_mesher_3 INTERFACE cxx_std_17)
 target_link_libraries(Sweep_mesher_3 INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
 
+# Exodus II output (IO/write_exodus.h) needs the Exodus library and netCDF (Debian:
+# libexodusii-dev): an optional target, so that the core needs neither. Linking it also lets
+# write_hex_mesh() write .exo and .e.
+find_path(SWEEP_MESHER_3_EXODUS_INCLUDE_DIR exodusII.h)
+find_library(SWEEP_MESHER_3_EXODUS_LIBRARY NAMES exoIIv2c exodus)
+find_library(SWEEP_MESHER_3_NETCDF_LIBRARY NAMES netcdf)
+set(exodus_export)
+if(SWEEP_MESHER_3_EXODUS_INCLUDE_DIR AND SWEEP_MESHER_3_EXODUS_LIBRARY AND SWEEP_MESHER_3_NETCDF_LIBRARY)
+  add_library(Sweep_mesher_3_Exodus INTERFACE)
+  add_library(Sweep_mesher_3::Exodus ALIAS Sweep_mesher_3_Exodus)
+  set_target_properties(Sweep_mesher_3_Exodus PROPERTIES EXPORT_NAME Exodus)
+  target_include_directories(Sweep_mesher_3_Exodus INTERFACE ${SWEEP_MESHER_3_EXODUS_INCLUDE_DIR})
+  target_link_libraries(Sweep_mesher_3_Exodus INTERFACE Sweep_mesher_3
+    ${SWEEP_MESHER_3_EXODUS_LIBRARY} ${SWEEP_MESHER_3_NETCDF_LIBRARY})
+  target_compile_definitions(Sweep_mesher_3_Exodus INTERFACE SWEEP_MESHER_3_WITH_EXODUS)
+  set(exodus_export Sweep_mesher_3_Exodus)
+  message(STATUS "Exodus II writer: ${SWEEP_MESHER_3_EXODUS_LIBRARY}")
+else()
+  message(STATUS "Exodus II writer: not available (no exodusII.h, Exodus or netCDF library)")
+endif()
+
 install(DIRECTORY include/Sweep_mesher_3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Sweep_mesher_3 EXPORT Sweep_mesher_3Targets)
+install(TARGETS Sweep_mesher_3 ${exodus_export} EXPORT Sweep_mesher_3Targets)
 set(SWEEP_MESHER_3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Sweep_mesher_3)
 install(EXPORT Sweep_mesher_3Targets NAMESPACE Sweep_mesher_3:: DESTINATION ${SWEEP_MESHER_3_CMAKE_DIR})
 configure_package_config_file(cmake/Sweep_mesher_3Config.cmake.in

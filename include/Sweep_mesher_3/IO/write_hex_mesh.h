@@ -1,15 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One entry point for every hexahedral mesh format, chosen by the file's extension:
-// .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1, binary unless asked), .mesh (Medit).
+// .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1, binary unless asked), .mesh (Medit),
+// .inp (Abaqus, CalculiX) and, with the target Sweep_mesher_3::Exodus, .exo and .e (Exodus II).
 #ifndef SWEEP_MESHER_3_IO_WRITE_HEX_MESH_H
 #define SWEEP_MESHER_3_IO_WRITE_HEX_MESH_H
 
 #include <Sweep_mesher_3/Hex_mesh.h>
 #include <Sweep_mesher_3/IO/Mesh_arrays.h>
+#include <Sweep_mesher_3/IO/write_abaqus.h>
 #include <Sweep_mesher_3/IO/write_medit.h>
 #include <Sweep_mesher_3/IO/write_msh.h>
 #include <Sweep_mesher_3/IO/write_vtk.h>
 #include <Sweep_mesher_3/IO/write_vtu.h>
+
+// Sweep_mesher_3::Exodus defines SWEEP_MESHER_3_WITH_EXODUS: the core needs no Exodus library.
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+#include <Sweep_mesher_3/IO/write_exodus.h>
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -38,18 +45,36 @@ inline std::string lower_case_extension(const std::string& path) {
 } // namespace internal
 
 // Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
-// extension names. Medit has no slot for cell data: there only levels and volumes survive.
+// extension names, with its boundary groups (the VTK formats put them in a second file,
+// boundary_file_path(path)). Medit has no slot for cell data: there only levels and volumes
+// survive; Abaqus gets C3D8 elements and no data (write_abaqus() chooses the element type).
 template <class Point>
 void write_hex_mesh(const std::string& path, const Hex_mesh<Point>& mesh,
                     const Cell_data& cell_data = {}, Msh_encoding encoding = Msh_encoding::binary) {
   const std::string extension = internal::lower_case_extension(path);
-  if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh")
-    internal::unknown_extension(path, ".vtu, .vtk, .msh, .mesh");
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+  const bool exodus = extension == ".exo" || extension == ".e";
+  const char* supported = ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e";
+#else
+  if (extension == ".exo" || extension == ".e")
+    throw Sweep_error(Error_code::invalid_argument,
+                      "cannot write '" + path + "': Exodus II needs the Exodus library; link the target " +
+                          "Sweep_mesher_3::Exodus (Debian: libexodusii-dev)");
+  const bool exodus = false;
+  const char* supported = ".vtu, .vtk, .msh, .mesh, .inp";
+#endif
+  if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
+      extension != ".inp" && !exodus)
+    internal::unknown_extension(path, supported);
   const internal::Mesh_arrays arrays = internal::hex_mesh_arrays(mesh, cell_data);
   if (extension == ".vtu") internal::write_vtu_arrays(path, arrays);
   else if (extension == ".vtk") internal::write_vtk_arrays(path, arrays);
   else if (extension == ".msh") internal::write_msh_arrays(path, arrays, encoding);
-  else internal::write_medit_arrays(path, arrays);
+  else if (extension == ".mesh") internal::write_medit_arrays(path, arrays);
+  else if (extension == ".inp") internal::write_abaqus_arrays(path, arrays, "");
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+  else internal::write_exodus_arrays(path, arrays);
+#endif
 }
 
 } // namespace Sweep_mesher_3

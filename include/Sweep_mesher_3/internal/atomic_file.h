@@ -71,6 +71,17 @@ public:
 
   const std::string& path() const { return path_; }
 
+  // For a library that writes the file itself (Exodus II through netCDF): closes the empty
+  // temporary and returns its path, for the library to overwrite; commit() then renames it.
+  const std::string& release_temporary() {
+    if (file_ != nullptr) {
+      std::FILE* file = file_;
+      file_ = nullptr;
+      if (std::fclose(file) != 0) fail(std::strerror(errno != 0 ? errno : EIO));
+    }
+    return temp_path_;
+  }
+
   void write(const void* data, std::size_t size) {
     if (size == 0) return;
     if (size > buffer_.size() - used_) {
@@ -115,11 +126,13 @@ public:
 
   // Writes what is buffered, closes and renames onto the target.
   void commit() {
-    flush_buffer();
-    std::FILE* file = file_;
-    file_ = nullptr;
-    errno = 0;
-    if (std::fclose(file) != 0) fail(std::strerror(errno != 0 ? errno : EIO));
+    if (file_ != nullptr) {
+      flush_buffer();
+      std::FILE* file = file_;
+      file_ = nullptr;
+      errno = 0;
+      if (std::fclose(file) != 0) fail(std::strerror(errno != 0 ? errno : EIO));
+    }
     if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) fail(std::strerror(errno));
     temp_path_.clear();
   }
