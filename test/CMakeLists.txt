@@ -5,6 +5,11 @@ include(GoogleTest)
 # Debian's python3 sees python3-vtk9 and python3-meshio; a python3 earlier on PATH may not.
 find_program(SWEEP_MESHER_3_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SWEEP_MESHER_3_GMSH NAMES gmsh)
+# The solvers test_solvers runs; a missing one fails its test, saying so.
+find_program(SWEEP_MESHER_3_CCX NAMES ccx)
+find_program(SWEEP_MESHER_3_GMSHTOFOAM NAMES gmshToFoam)
+# OpenFOAM's tools need WM_PROJECT_DIR (etc/controlDict); Debian's openfoam keeps it here.
+find_path(SWEEP_MESHER_3_OPENFOAM_DIR NAMES etc/controlDict HINTS ENV WM_PROJECT_DIR PATHS /usr/share/openfoam)
 
 # One executable per test_*.cpp: few translation units, since CGAL compiles slowly.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -17,10 +22,18 @@ foreach(source ${test_sources})
     SWEEP_MESHER_3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWEEP_MESHER_3_PYTHON3="${SWEEP_MESHER_3_PYTHON3}"
     SWEEP_MESHER_3_GMSH="${SWEEP_MESHER_3_GMSH}"
+    SWEEP_MESHER_3_CCX="${SWEEP_MESHER_3_CCX}"
+    SWEEP_MESHER_3_GMSHTOFOAM="${SWEEP_MESHER_3_GMSHTOFOAM}"
+    SWEEP_MESHER_3_OPENFOAM_DIR="${SWEEP_MESHER_3_OPENFOAM_DIR}"
     SWEEP_MESHER_3_TOOL="$<TARGET_FILE:sweep_mesh>")
   add_dependencies(${name} sweep_mesh)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+# The Exodus II writer's tests: without the library they fail, saying so.
+if(TARGET Sweep_mesher_3::Exodus)
+  target_link_libraries(test_io PRIVATE Sweep_mesher_3::Exodus)
+  target_link_libraries(test_solvers PRIVATE Sweep_mesher_3::Exodus)
+endif()
 
 # The installed package works for a consumer project: install into a scratch prefix, then
 # configure and build test/consumer against it with find_package(Sweep_mesher_3).

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mesh writers, checked by reading every file back with independent readers (meshio,
-// VTK, Gmsh, CGAL's OFF reader): coordinates, connectivity, data, orientation; and the
-// atomic-write guarantees when writing fails.
+// VTK, Gmsh, netCDF, CGAL's OFF reader): coordinates, connectivity, data, orientation, the
+// boundary groups and names in every format; and the atomic-write guarantees when writing fails.
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
 #include <Sweep_mesher_3/IO/write_quad_surface.h>
 #include <Sweep_mesher_3/internal/atomic_file.h>
+#include <Sweep_mesher_3/level_surface.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -82,6 +84,7 @@ struct Read_back {
   std::vector<std::vector<std::size_t>> cells;
   std::map<std::string, Array> arrays;
   std::map<std::string, std::vector<double>> fields;
+  std::map<std::string, std::vector<std::vector<long>>> sets;  // "kind name": rows
 };
 
 std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
@@ -148,6 +151,18 @@ std::vector<Read_back> read_back(const std::string& reader, const std::vector<st
       std::getline(in, line);
       std::istringstream values(line);
       for (double v; values >> v;) result.fields[name].push_back(v);
+    } else if (word == "set") {
+      std::string kind, name, line;
+      std::size_t rows;
+      in >> kind >> name >> rows;
+      std::getline(in, line);
+      auto& set = result.sets[kind + " " + name];
+      for (std::size_t r = 0; r < rows; ++r) {
+        std::getline(in, line);
+        std::istringstream row(line);
+        set.emplace_back();
+        for (long v; row >> v;) set.back().push_back(v);
+      }
     } else if (word == "end") {
       results.push_back(result);
       result = Read_back();
@@ -629,7 +644,7 @@ TEST_F(Writers, surface_mesh_helper_writes_its_quads) {
   EXPECT_FALSE(fs::exists(file("tri.vtu")));
 }
 
-// --- failures ------------------------------------------------------------------------------
+// --- boundary groups ---------------------------------------------------------------------
 
 template <class F>
 void expect_sweep_error(F&& f, SM::Error_code code, const std::string& needle) {
@@ -642,6 +657,485 @@ void expect_sweep_error(F&& f, SM::Error_code code, const std::string& needle) {
   }
   ADD_FAILURE() << "no Sweep_error containing '" << needle << "'";
 }
+
+
+// The block with its boundary in six groups, one for each face of a hex (bottom 0, top 1,
+// front 2, right 3, back 4, left 5), an interface between its two volumes, and the volumes
+// named (mixed case and '-' are kept as given).
+Mesh grouped_block_mesh() {
+  Mesh mesh = block_mesh();
+  const int nx = 3, ny = 2, nz = 2;
+  using Kind = SM::Boundary_group::Kind;
+  mesh.boundary_groups = {{"bottom", Kind::source_cap, {}},    {"top", Kind::target_cap, {}},
+                          {"front", Kind::linking_side, {}},   {"right", Kind::linking_side, {}},
+                          {"back", Kind::linking_side, {}},    {"left", Kind::linking_side, {}},
+                          {"between", Kind::interface, {}}};
+  auto& g = mesh.boundary_groups;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::uint32_t h = std::uint32_t(i + nx * (j + ny * k));
+        if (k == 0) g[0].faces.push_back({h, 0});
+        if (k == nz - 1) g[1].faces.push_back({h, 1});
+        if (j == 0) g[2].faces.push_back({h, 2});
+        if (i == nx - 1) g[3].faces.push_back({h, 3});
+        if (j == ny - 1) g[4].faces.push_back({h, 4});
+        if (i == 0) g[5].faces.push_back({h, 5});
+        if (i == 1) g[6].faces.push_back({h, 3});  // hexes i = 1 (volume 0) touch i = 2 (volume 1)
+      }
+  mesh.volume_names = {"Left_part", "right-part"};
+  return mesh;
+}
+
+std::vector<std::size_t> face_nodes(const Mesh& mesh, const SM::Hex_face& f) {
+  std::vector<std::size_t> nodes;
+  for (int k = 0; k < 4; ++k) nodes.push_back(mesh.hexes[f.hex][std::size_t(SM::outward_hex_faces[f.face][k])]);
+  return nodes;
+}
+
+// Whether quad `q` of `points` faces away from the centroid of hex `h` of `mesh` (the
+// diagonals' cross product against the offset from the centroid): orientation by geometry.
+bool faces_out_of(const Mesh& mesh, std::size_t h, const std::vector<std::array<double, 3>>& points,
+                  const std::vector<std::size_t>& q) {
+  std::array<double, 3> centroid{0, 0, 0}, middle{0, 0, 0};
+  for (std::uint32_t v : mesh.hexes[h])
+    for (int d = 0; d < 3; ++d) centroid[std::size_t(d)] += CGAL::to_double(mesh.points[v][d]) / 8;
+  for (std::size_t v : q)
+    for (std::size_t d = 0; d < 3; ++d) middle[d] += points[v][d] / 4;
+  const auto a = minus(points[q[2]], points[q[0]]), b = minus(points[q[3]], points[q[1]]);
+  const std::array<double, 3> normal{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  const auto out = minus(middle, centroid);
+  return normal[0] * out[0] + normal[1] * out[1] + normal[2] * out[2] > 0;
+}
+
+std::vector<std::array<double, 3>> as_arrays(const std::vector<Point>& points) {
+  std::vector<std::array<double, 3>> result;
+  for (const Point& p : points) result.push_back({p.x(), p.y(), p.z()});
+  return result;
+}
+
+// `a` is `b` read from another start vertex (Exodus readers rebuild a side from their own tables).
+bool same_cycle(std::vector<std::size_t> a, const std::vector<std::size_t>& b) {
+  for (std::size_t turn = 0; turn < a.size(); ++turn) {
+    if (a == b) return true;
+    std::rotate(a.begin(), a.begin() + 1, a.end());
+  }
+  return false;
+}
+
+// The group's nodes, ascending and distinct; `base` 1 for 1-based numbers.
+std::vector<long> group_nodes(const Mesh& mesh, const SM::Boundary_group& group, long base) {
+  std::vector<long> nodes;
+  for (const auto& f : group.faces)
+    for (std::size_t v : face_nodes(mesh, f)) nodes.push_back(long(v) + base);
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+TEST_F(Writers, msh_carries_each_boundary_group_as_named_quads_and_the_volumes_by_name) {
+  const Mesh mesh = grouped_block_mesh();
+  const SM::Cell_data data = quality_data(mesh);
+  const std::vector<std::size_t> order = grouped_by_volume(mesh);
+  const auto hexes = permuted(mesh.hexes, order);
+  const auto volumes = permuted(mesh.hex_volume, order);
+  SM::write_msh(file("binary.msh"), mesh, data);
+  SM::write_msh(file("ascii.msh"), mesh, data, SM::Msh_encoding::ascii);
+  const std::vector<Read_back> reads = read_back("meshio", {file("binary.msh"), file("ascii.msh")});
+  const std::size_t volume_tags = 2;  // the groups' physical tags follow the volumes'
+  for (const Read_back& read : reads) {
+    const std::string what = std::string("meshio reading ") + (&read == &reads[0] ? "binary.msh" : "ascii.msh");
+    expect_same_points(mesh.points, read.points, what);
+    std::size_t faces = 0;
+    for (const auto& g : mesh.boundary_groups) faces += g.faces.size();
+    ASSERT_EQ(read.cells.size(), hexes.size() + faces) << what;
+    std::vector<std::int32_t> physical, layer;
+    std::vector<double> jacobian;
+    for (std::size_t h = 0; h < hexes.size(); ++h) {
+      EXPECT_EQ(read.cells[h], std::vector<std::size_t>(hexes[h].begin(), hexes[h].end())) << what;
+      physical.push_back(volumes[h] + 1);
+      layer.push_back(mesh.hex_layer[order[h]]);
+      jacobian.push_back(data[0].second[order[h]]);
+    }
+    std::size_t cell = hexes.size();
+    for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+      for (const SM::Hex_face& f : mesh.boundary_groups[g].faces) {
+        EXPECT_EQ(read.cell_types[cell], "quad") << what;
+        EXPECT_EQ(read.cells[cell], face_nodes(mesh, f)) << what << " group " << g;
+        EXPECT_TRUE(faces_out_of(mesh, f.hex, read.points, read.cells[cell])) << what << " group " << g;
+        physical.push_back(std::int32_t(volume_tags + 1 + g));
+        layer.push_back(mesh.hex_layer[f.hex]);  // a quad carries its hex's values
+        jacobian.push_back(data[0].second[f.hex]);
+        ++cell;
+      }
+    expect_array(read, "gmsh:physical", "cell", physical, "", what);
+    expect_array(read, "gmsh:geometrical", "cell", physical, "", what);
+    expect_array(read, "layer", "cell", layer, "", what);
+    expect_array(read, "scaled_jacobian", "cell", jacobian, "", what);
+    expect_array(read, "level", "point", mesh.node_level, "", what);
+    EXPECT_EQ(read.fields.at("Left_part"), (std::vector<double>{1, 3})) << what;
+    EXPECT_EQ(read.fields.at("right-part"), (std::vector<double>{2, 3})) << what;
+    for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+      EXPECT_EQ(read.fields.at(mesh.boundary_groups[g].name), (std::vector<double>{double(volume_tags + 1 + g), 2}))
+          << what;
+    EXPECT_EQ(read.fields.size(), 2 + mesh.boundary_groups.size()) << what;
+  }
+
+  // Gmsh loads both and saves them as MSH 2.2 with the physical names; its quads are ours,
+  // corner by corner, each in the physical group of its boundary group.
+  for (const std::string name : {"binary.msh", "ascii.msh"}) {
+    const std::string saved = file(name + ".22.msh");
+    std::string output;
+    ASSERT_EQ(run(shell_quote(SWEEP_MESHER_3_GMSH) + " " + shell_quote(file(name)) + " -save -format msh22 -o " +
+                      shell_quote(saved) + " 2>&1",
+                  output),
+              0)
+        << output;
+    const std::string text = read_file(saved);
+    for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+      EXPECT_NE(text.find("\n2 " + std::to_string(volume_tags + 1 + g) + " \"" + mesh.boundary_groups[g].name + "\"\n"),
+                std::string::npos)
+          << "Gmsh's " << saved << " lacks the physical name of group " << g;
+    EXPECT_NE(text.find("\n3 1 \"Left_part\"\n"), std::string::npos) << saved;
+    EXPECT_NE(text.find("\n3 2 \"right-part\"\n"), std::string::npos) << saved;
+    std::map<std::vector<std::array<double, 3>>, std::size_t> group_of;  // a face's corners, in order
+    for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+      for (const auto& f : mesh.boundary_groups[g].faces) {
+        std::vector<std::array<double, 3>> corners;
+        for (std::size_t v : face_nodes(mesh, f)) corners.push_back({mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z()});
+        group_of[corners] = g;
+      }
+    std::vector<std::size_t> quads(mesh.boundary_groups.size(), 0);
+    for (const Gmsh_element& e : read_msh22(saved)) {
+      if (e.type != 3) continue;
+      // Gmsh prints 16 digits: match to the nearest face of ours.
+      std::size_t best = 0;
+      double distance = HUGE_VAL;
+      for (const auto& [corners, g] : group_of) {
+        double d = 0;
+        for (int k = 0; k < 4; ++k) d += std::hypot(corners[std::size_t(k)][0] - e.corners[std::size_t(k)][0],
+                                                    corners[std::size_t(k)][1] - e.corners[std::size_t(k)][1],
+                                                    corners[std::size_t(k)][2] - e.corners[std::size_t(k)][2]);
+        if (d < distance) distance = d, best = g;
+      }
+      EXPECT_LT(distance, 1e-12) << "Gmsh holds a quad that is none of our faces (or reordered)";
+      EXPECT_EQ(e.tags[0], long(volume_tags + 1 + best)) << "physical group of a quad of group " << best;
+      ++quads[best];
+    }
+    for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+      EXPECT_EQ(quads[g], mesh.boundary_groups[g].faces.size()) << "Gmsh's quads of group " << g;
+  }
+}
+
+TEST_F(Writers, vtk_formats_write_the_groups_beside_the_mesh_with_ids_names_and_node_numbers) {
+  const Mesh mesh = grouped_block_mesh();
+  EXPECT_EQ(SM::boundary_file_path("dir.v1/mesh.vtu"), "dir.v1/mesh_boundary.vtu");
+  EXPECT_EQ(SM::boundary_file_path("dir.v1/mesh"), "dir.v1/mesh_boundary");
+  const std::vector<std::string> paths = {file("block.vtu"), file("block.vtk")};
+  for (const std::string& path : paths) SM::write_hex_mesh(path, mesh, quality_data(mesh));
+  EXPECT_EQ(entries(), (std::vector<std::string>{"block.vtk", "block.vtu", "block_boundary.vtk", "block_boundary.vtu"}));
+  const std::vector<std::string> boundaries = {file("block_boundary.vtu"), file("block_boundary.vtk")};
+  for (const std::string reader : {"meshio", "vtk"}) {
+    const std::vector<Read_back> volumes = read_back(reader, paths);
+    for (std::size_t f = 0; f < paths.size(); ++f) expect_same_hex_mesh(mesh, volumes[f], reader + " reading " + paths[f]);
+    const std::vector<Read_back> reads = read_back(reader, boundaries);
+    for (std::size_t f = 0; f < reads.size(); ++f) {
+      const Read_back& read = reads[f];
+      const std::string what = reader + " reading " + boundaries[f];
+      const auto id = read.arrays.find("point node_id");
+      ASSERT_NE(id, read.arrays.end()) << what;
+      EXPECT_EQ(id->second.dtype, "int32") << what;
+      // The points are the nodes the groups use, ascending, at their coordinates.
+      std::vector<long> used;
+      for (const auto& group : mesh.boundary_groups)
+        for (long v : group_nodes(mesh, group, 0)) used.push_back(v);
+      std::sort(used.begin(), used.end());
+      used.erase(std::unique(used.begin(), used.end()), used.end());
+      ASSERT_EQ(id->second.values, std::vector<double>(used.begin(), used.end())) << what;
+      std::vector<Point> points;
+      for (long v : used) points.push_back(mesh.points[std::size_t(v)]);
+      expect_same_points(points, read.points, what);
+      std::vector<std::int32_t> group, hex;
+      std::size_t cell = 0;
+      for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+        for (const SM::Hex_face& face : mesh.boundary_groups[g].faces) {
+          ASSERT_LT(cell, read.cells.size()) << what;
+          EXPECT_EQ(read.cell_types[cell], "quad") << what;
+          std::vector<std::size_t> nodes;
+          for (std::size_t local : read.cells[cell]) nodes.push_back(std::size_t(id->second.values[local]));
+          EXPECT_EQ(nodes, face_nodes(mesh, face)) << what << " group " << g;
+          EXPECT_TRUE(faces_out_of(mesh, face.hex, read.points, read.cells[cell])) << what;
+          group.push_back(std::int32_t(g));
+          hex.push_back(std::int32_t(face.hex));
+          ++cell;
+        }
+      EXPECT_EQ(cell, read.cells.size()) << what;
+      expect_array(read, "group", "cell", group, "int32", what);
+      expect_array(read, "hex", "cell", hex, "int32", what);
+      ASSERT_EQ(read.fields.size(), mesh.boundary_groups.size()) << what;
+      for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+        EXPECT_EQ(read.fields.at(mesh.boundary_groups[g].name), std::vector<double>{double(g)}) << what;
+    }
+  }
+}
+
+TEST_F(Writers, medit_holds_the_groups_as_quadrilaterals_referenced_by_group) {
+  const Mesh mesh = grouped_block_mesh();
+  SM::write_hex_mesh(file("block.mesh"), mesh);
+  const Read_back read = read_back("meshio", file("block.mesh"));
+  expect_same_points(mesh.points, read.points, "block.mesh");
+  std::vector<std::int32_t> refs;
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+    EXPECT_EQ(read.cells[h], std::vector<std::size_t>(mesh.hexes[h].begin(), mesh.hexes[h].end()));
+    refs.push_back(mesh.hex_volume[h] + 1);
+  }
+  std::size_t cell = mesh.hexes.size();
+  for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+    for (const SM::Hex_face& f : mesh.boundary_groups[g].faces) {
+      ASSERT_LT(cell, read.cells.size());
+      EXPECT_EQ(read.cell_types[cell], "quad");
+      EXPECT_EQ(read.cells[cell], face_nodes(mesh, f)) << "group " << g;
+      refs.push_back(std::int32_t(g + 1));
+      ++cell;
+    }
+  EXPECT_EQ(cell, read.cells.size());
+  expect_array(read, "medit:ref", "cell", refs, "", "block.mesh");
+  const std::string text = read_file(file("block.mesh"));
+  EXPECT_NE(text.find("# boundary group 7: between\n"), std::string::npos);
+  EXPECT_NE(text.find("# volume 2: right-part\n"), std::string::npos);
+  // Gmsh reads it too: reference r becomes elementary entity r, of quads and of hexes.
+  std::string output;
+  ASSERT_EQ(run(shell_quote(SWEEP_MESHER_3_GMSH) + " " + shell_quote(file("block.mesh")) + " -save -format msh22 -o " +
+                    shell_quote(file("block_22.msh")) + " 2>&1",
+                output),
+            0)
+      << output;
+  std::vector<std::size_t> quads(mesh.boundary_groups.size() + 1, 0);
+  for (const Gmsh_element& e : read_msh22(file("block_22.msh")))
+    if (e.type == 3 && e.tags[1] >= 1 && std::size_t(e.tags[1]) <= mesh.boundary_groups.size()) ++quads[std::size_t(e.tags[1])];
+  for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g)
+    EXPECT_EQ(quads[g + 1], mesh.boundary_groups[g].faces.size()) << "Gmsh's quads of group " << g;
+}
+
+// The *SURFACE data lines of `name`: (element, label) as written.
+std::vector<std::pair<long, std::string>> abaqus_surface(const std::string& text, const std::string& name) {
+  std::vector<std::pair<long, std::string>> lines;
+  const std::size_t start = text.find("*SURFACE, NAME=" + name + ", TYPE=ELEMENT\n");
+  if (start == std::string::npos) return lines;
+  std::istringstream in(text.substr(text.find('\n', start) + 1));
+  std::string line;
+  while (std::getline(in, line) && !line.empty() && line[0] != '*') {
+    const std::size_t comma = line.find(',');
+    lines.emplace_back(std::stol(line.substr(0, comma)), line.substr(comma + 2));
+  }
+  return lines;
+}
+
+TEST_F(Writers, abaqus_input_has_nodes_elements_and_the_sets_and_surfaces_of_each_group_and_volume) {
+  Mesh mesh = grouped_block_mesh();
+  // CalculiX reads 20 characters of a real: this one's shortest form has 23.
+  mesh.points[7] = Point(-1.2345678901234567e-05, 0.7 - 2.0 / 7, 1e-3 * std::sqrt(2.0));
+  SM::write_abaqus(file("block.inp"), mesh, "c3d8i");
+  SM::write_hex_mesh(file("plain.inp"), mesh);
+  const std::string text = read_file(file("block.inp"));
+  EXPECT_NE(text.find("*ELEMENT, TYPE=C3D8I, ELSET=Left_part\n"), std::string::npos);
+  EXPECT_NE(read_file(file("plain.inp")).find("*ELEMENT, TYPE=C3D8, ELSET=right-part\n"), std::string::npos);
+  EXPECT_NE(text.find("\n8, -1.2345678901235e-05, "), std::string::npos) << "not cut to 20 characters";
+  // Every real fits CalculiX's 20 characters: exact when its shortest form does.
+  {
+    std::istringstream nodes(text.substr(text.find("*NODE\n") + 6, text.find("*ELEMENT") - text.find("*NODE\n") - 6));
+    std::string line;
+    while (std::getline(nodes, line))
+      for (std::size_t start = line.find(", "); start != std::string::npos; start = line.find(", ", start + 2)) {
+        const std::size_t end = line.find(", ", start + 2);
+        EXPECT_LE((end == std::string::npos ? line.size() : end) - start - 2, 20u) << line;
+      }
+  }
+  const Read_back read = read_back("meshio", file("block.inp"));
+  ASSERT_EQ(read.points.size(), mesh.points.size());
+  std::size_t exact = 0;
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double x = mesh.points[i][d];
+      char shortest[32];
+      if (std::to_chars(shortest, shortest + 32, x).ptr - shortest <= 20) {
+        EXPECT_EQ(read.points[i][std::size_t(d)], x) << "point " << i;
+        ++exact;
+      } else {
+        EXPECT_NEAR(read.points[i][std::size_t(d)], x, 5e-14 * std::abs(x)) << "point " << i;
+      }
+    }
+  EXPECT_GT(exact, mesh.points.size());
+  // meshio numbers the cells in file order: volume after volume.
+  const std::vector<std::size_t> order = grouped_by_volume(mesh);
+  ASSERT_EQ(read.cells.size(), mesh.hexes.size());
+  for (std::size_t c = 0; c < order.size(); ++c)
+    EXPECT_EQ(read.cells[c], std::vector<std::size_t>(mesh.hexes[order[c]].begin(), mesh.hexes[order[c]].end()));
+  for (std::size_t g = 0; g < mesh.boundary_groups.size(); ++g) {
+    const SM::Boundary_group& group = mesh.boundary_groups[g];
+    std::vector<std::vector<long>> nodes;
+    for (long v : group_nodes(mesh, group, 0)) nodes.push_back({v});
+    EXPECT_EQ(read.sets.at("points " + group.name), nodes) << group.name;
+    const auto surface = abaqus_surface(text, group.name);
+    ASSERT_EQ(surface.size(), group.faces.size()) << group.name;
+    std::vector<long> elements;
+    for (std::size_t i = 0; i < surface.size(); ++i) {
+      EXPECT_EQ(surface[i].first, long(group.faces[i].hex) + 1) << group.name;
+      EXPECT_EQ(surface[i].second, "S" + std::to_string(SM::abaqus_face_label[group.faces[i].face])) << group.name;
+      elements.push_back(long(group.faces[i].hex));
+    }
+    std::sort(elements.begin(), elements.end());
+    elements.erase(std::unique(elements.begin(), elements.end()), elements.end());
+    std::vector<long> read_elements;  // meshio: (block, index in block)
+    for (const auto& row : read.sets.at("cells " + group.name))
+      read_elements.push_back(long(order[std::size_t(row[0] == 0 ? row[1] : row[1] + 8)]));
+    std::sort(read_elements.begin(), read_elements.end());
+    EXPECT_EQ(read_elements, elements) << group.name;
+  }
+  for (std::int32_t v = 0; v < 2; ++v) {
+    std::vector<long> nodes;
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+      if (mesh.hex_volume[h] == v) nodes.insert(nodes.end(), mesh.hexes[h].begin(), mesh.hexes[h].end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    std::vector<long> read_nodes;
+    for (const auto& row : read.sets.at("points " + mesh.volume_names[std::size_t(v)])) read_nodes.push_back(row[0]);
+    EXPECT_EQ(read_nodes, nodes) << mesh.volume_names[std::size_t(v)];
+    EXPECT_EQ(read.sets.at("cells " + mesh.volume_names[std::size_t(v)]).size(), v == 0 ? 8u : 4u);
+  }
+  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D20R"); }, SM::Error_code::invalid_argument,
+                     "Abaqus element type 'C3D20R' does not fit 8-node hexahedra");
+  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D8, X"); }, SM::Error_code::invalid_argument,
+                     "'C3D8, X'");
+  EXPECT_FALSE(fs::exists(file("bad.inp")));
+}
+
+TEST_F(Writers, exodus_has_a_named_block_per_volume_and_a_named_side_set_and_node_set_per_group) {
+#ifndef SWEEP_MESHER_3_WITH_EXODUS
+  FAIL() << "built without the Exodus II library (Debian: libexodusii-dev): the Exodus writer is untested";
+#else
+  Mesh mesh = grouped_block_mesh();
+  const std::string long_name(SM::internal::max_name_length - 5, 'n');
+  mesh.boundary_groups[6].name = long_name + "_long";  // beyond Exodus's default of 32 characters
+  const SM::Cell_data data = quality_data(mesh);
+  SM::write_exodus(file("block.exo"), mesh, data);
+  SM::write_hex_mesh(file("block.e"), mesh, data);
+  const std::vector<Read_back> reads = read_back("exodus", {file("block.exo"), file("block.e")});
+  const std::vector<std::size_t> order = grouped_by_volume(mesh);
+  for (const Read_back& read : reads) {
+    const std::string what = std::string("reading ") + (&read == &reads[0] ? "block.exo" : "block.e");
+    expect_same_points(mesh.points, read.points, what);
+    ASSERT_EQ(read.cells.size(), mesh.hexes.size()) << what;
+    std::vector<long> position(mesh.hexes.size());  // Exodus's element number of each hex
+    std::vector<std::vector<long>> element_map;
+    for (std::size_t c = 0; c < order.size(); ++c) {
+      EXPECT_EQ(read.cell_types[c], "hexahedron") << what;
+      EXPECT_EQ(read.cells[c], std::vector<std::size_t>(mesh.hexes[order[c]].begin(), mesh.hexes[order[c]].end())) << what;
+      position[order[c]] = long(c) + 1;
+      element_map.push_back({long(order[c]) + 1});
+    }
+    EXPECT_EQ(read.sets.at("element_map -"), element_map) << what;
+    std::string group_names;
+    for (const auto& g : mesh.boundary_groups) group_names += (group_names.empty() ? "" : ",") + g.name;
+    EXPECT_EQ(read.sets.count("names_blocks Left_part,right-part"), 1u) << what;
+    EXPECT_EQ(read.sets.count("names_sidesets " + group_names), 1u) << what;
+    EXPECT_EQ(read.sets.count("names_nodesets " + group_names), 1u) << what;
+    for (const SM::Boundary_group& group : mesh.boundary_groups) {
+      const auto& sides = read.sets.at("sides " + group.name);
+      const auto& faces = read.sets.at("vtk_faces " + group.name);
+      ASSERT_EQ(sides.size(), group.faces.size()) << what << " " << group.name;
+      ASSERT_EQ(faces.size(), group.faces.size()) << what << " " << group.name;
+      for (std::size_t i = 0; i < group.faces.size(); ++i) {
+        const SM::Hex_face& f = group.faces[i];
+        EXPECT_EQ(sides[i], (std::vector<long>{position[f.hex], SM::exodus_hex_side[f.face]})) << what;
+        // VTK rebuilds the side from its own table: the same face, seen from outside.
+        const std::vector<std::size_t> vtk_face(faces[i].begin(), faces[i].end());
+        EXPECT_TRUE(same_cycle(vtk_face, face_nodes(mesh, f)))
+            << what << " " << group.name << " face " << i << ": side " << sides[i][1] << " of element " << sides[i][0];
+      }
+      std::vector<std::vector<long>> nodes;
+      for (long v : group_nodes(mesh, group, 0)) nodes.push_back({v});
+      EXPECT_EQ(read.sets.at("nodeset " + group.name), nodes) << what;
+    }
+    expect_array(read, "level", "point", mesh.node_level, "float64", what);
+    expect_array(read, "layer", "cell", permuted(mesh.hex_layer, order), "float64", what);
+    expect_array(read, "scaled_jacobian", "cell", permuted(data[0].second, order), "float64", what);
+  }
+  // An unwritable place is an io_error naming the file, and leaves nothing behind.
+  const std::vector<std::string> before = entries();
+  const std::string missing = file("no_such_dir/block.exo");
+  expect_sweep_error([&] { SM::write_exodus(missing, mesh); }, SM::Error_code::io_error,
+                     "cannot write '" + missing + "': No such file or directory");
+  fs::create_directory(file("a_directory.exo"));
+  expect_sweep_error([&] { SM::write_exodus(file("a_directory.exo"), mesh); }, SM::Error_code::io_error, "is a directory");
+  fs::remove(file("a_directory.exo"));
+  EXPECT_EQ(entries(), before);
+#endif
+}
+
+TEST_F(Writers, bad_names_and_faces_are_rejected_by_every_writer_before_any_file_is_touched) {
+  const Mesh good = grouped_block_mesh();
+  std::vector<std::pair<Mesh, std::string>> bad;
+  const auto with = [&](auto&& change, const std::string& message) {
+    Mesh mesh = good;
+    change(mesh);
+    bad.emplace_back(mesh, message);
+  };
+  with([](Mesh& m) { m.boundary_groups[3].name = "top"; }, "boundary group 3 and boundary group 1 have the same name 'top'");
+  with([](Mesh& m) { m.boundary_groups[3].name = "TOP"; }, "same name 'TOP' (names are compared ignoring case)");
+  with([](Mesh& m) { m.boundary_groups[0].name = "left_PART"; },
+       "boundary group 0 and volume 0 have the same name 'left_PART'");
+  with([](Mesh& m) { m.volume_names[1] = "Left_part"; }, "volume 1 and volume 0 have the same name");
+  with([](Mesh& m) { m.boundary_groups[2].name = "front face"; }, "boundary group 2 'front face' is not a valid name");
+  with([](Mesh& m) { m.boundary_groups[2].name = "0front"; }, "'0front' is not a valid name: it must begin with a letter");
+  with([](Mesh& m) { m.boundary_groups[2].name = ""; }, "boundary group 2 '' is not a valid name");
+  with([](Mesh& m) { m.boundary_groups[2].name = "x\"y"; }, "is not a valid name");
+  with([](Mesh& m) { m.boundary_groups[2].name = std::string(65, 'a'); }, "at most 64 characters");
+  with([](Mesh& m) { m.volume_names.pop_back(); }, "the mesh names 1 volumes but its hexahedra lie in 2");
+  with([](Mesh& m) { m.boundary_groups[4].faces[1].hex = 12; },
+       "boundary group 'back': its face 1 (face 4 of hex 12) is not in the mesh, which has 12 hexahedra");
+  with([](Mesh& m) { m.boundary_groups[4].faces[1].face = 6; }, "its face 1 (face 6 of hex 4) is not in the mesh");
+  with([](Mesh& m) { m.boundary_groups[5].faces.push_back(m.boundary_groups[5].faces[2]); },
+       "boundary group 'left' holds face 5 of hex 6 twice");
+  std::vector<std::string> formats = {"mesh.vtu", "mesh.vtk", "mesh.msh", "mesh.mesh", "mesh.inp"};
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+  formats.push_back("mesh.exo");
+#endif
+  for (const auto& [mesh, message] : bad)
+    for (const std::string& name : formats)
+      expect_sweep_error([&, m = &mesh] { SM::write_hex_mesh(file(name), *m); }, SM::Error_code::invalid_argument, message);
+  EXPECT_TRUE(entries().empty());
+  // The sides of a block hex, from the same names as before: all writers accept the mesh.
+  for (const std::string& name : formats) SM::write_hex_mesh(file(name), good);
+}
+
+TEST_F(Writers, vtk_mesh_and_its_boundary_file_appear_together_or_not_at_all) {
+  const Mesh mesh = grouped_block_mesh();
+  fs::create_directory(file("mesh_boundary.vtu"));  // the boundary cannot be written
+  expect_sweep_error([&] { SM::write_vtu(file("mesh.vtu"), mesh); }, SM::Error_code::io_error, "is a directory");
+  EXPECT_EQ(entries(), std::vector<std::string>{"mesh_boundary.vtu"});
+  Mesh no_groups = mesh;
+  no_groups.boundary_groups.clear();
+  SM::write_vtu(file("mesh.vtu"), no_groups);  // no groups, no boundary file
+  EXPECT_EQ(entries(), (std::vector<std::string>{"mesh.vtu", "mesh_boundary.vtu"}));
+}
+
+TEST_F(Writers, a_level_surface_keeps_the_hex_meshs_node_numbers) {
+  const Mesh mesh = block_mesh();
+  for (int level = 0; level < 3; ++level) {
+    const auto surface = SM::level_surface(mesh, level);
+    ASSERT_EQ(surface.node_id.size(), surface.points.size());
+    ASSERT_EQ(surface.points.size(), 12u);
+    for (std::size_t i = 0; i < surface.points.size(); ++i) {
+      EXPECT_EQ(surface.points[i], mesh.points[std::size_t(surface.node_id[i])]);
+      EXPECT_EQ(mesh.node_level[std::size_t(surface.node_id[i])], level);
+    }
+    SM::write_quad_surface(file("level.vtu"), surface.points, surface.quads, {{"node_id", surface.node_id}});
+    expect_array(read_back("vtk", file("level.vtu")), "node_id", "point", surface.node_id, "int32", "level.vtu");
+  }
+}
+
+// --- failures ------------------------------------------------------------------------------
 
 TEST_F(Writers, missing_directory_or_file_in_the_path_is_an_io_error_naming_the_path) {
   const Mesh mesh = block_mesh();
@@ -713,7 +1207,7 @@ TEST_F(Writers, bad_input_is_rejected_before_any_file_is_touched) {
   expect_sweep_error([&] { SM::write_hex_mesh(path, good, {{"scaled_jacobian", jacobian}}); },
                      SM::Error_code::invalid_argument, "non-finite value at cell 4");
   expect_sweep_error([&] { SM::write_hex_mesh(file("mesh.stl"), good); }, SM::Error_code::invalid_argument,
-                     "unknown extension '.stl'; supported: .vtu, .vtk, .msh, .mesh");
+                     "unknown extension '.stl'; supported: .vtu, .vtk, .msh, .mesh, .inp");
   expect_sweep_error([&] { SM::write_quad_surface(file("cap.obj"), good.points, {}); },
                      SM::Error_code::invalid_argument, "supported: .vtu, .vtk, .msh, .mesh, .off");
   EXPECT_EQ(read_file(path), "old content");
