@@ -987,7 +987,7 @@ TEST_F(Writers, abaqus_input_has_nodes_elements_and_the_sets_and_surfaces_of_eac
     std::sort(elements.begin(), elements.end());
     elements.erase(std::unique(elements.begin(), elements.end()), elements.end());
     std::vector<long> read_elements;  // meshio: (block, index in block)
-    for (const auto& row : read.sets.at("cells " + group.name))
+    for (const auto& row : read.sets.at("cells " + group.name + "_elements"))
       read_elements.push_back(long(order[std::size_t(row[0] == 0 ? row[1] : row[1] + 8)]));
     std::sort(read_elements.begin(), read_elements.end());
     EXPECT_EQ(read_elements, elements) << group.name;
@@ -1003,6 +1003,10 @@ TEST_F(Writers, abaqus_input_has_nodes_elements_and_the_sets_and_surfaces_of_eac
     EXPECT_EQ(read_nodes, nodes) << mesh.volume_names[std::size_t(v)];
     EXPECT_EQ(read.sets.at("cells " + mesh.volume_names[std::size_t(v)]).size(), v == 0 ? 8u : 4u);
   }
+  Mesh clash = mesh;  // group "right"'s element set against a volume's name
+  clash.volume_names[0] = "right_elements";
+  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), clash); }, SM::Error_code::invalid_argument,
+                     "two element sets would be named 'RIGHT_ELEMENTS'");
   expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D20R"); }, SM::Error_code::invalid_argument,
                      "Abaqus element type 'C3D20R' does not fit 8-node hexahedra");
   expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D8, X"); }, SM::Error_code::invalid_argument,

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Abaqus input (.inp) writer, read unchanged by CalculiX (ccx) and Abaqus: *NODE, *ELEMENT per
-// volume (ELSET and NSET of its name), and per boundary group an NSET, an ELSET and an
-// element-face *SURFACE with the face labels S1..S6, for an input deck to *INCLUDE.
+// volume (ELSET and NSET of its name), and per boundary group an NSET and an element-face
+// *SURFACE (face labels S1..S6) of its name and an ELSET <name>_elements, for a deck to *INCLUDE.
 #ifndef SWEEP_MESHER_3_IO_WRITE_ABAQUS_H
 #define SWEEP_MESHER_3_IO_WRITE_ABAQUS_H
 
@@ -62,9 +62,24 @@ inline std::string abaqus_element_type(const std::string& given, int nodes) {
   return type;
 }
 
+// A group's element set: CalculiX ignores a *DSLOAD on a surface that shares its name with an
+// element set (no load, no message), so the element set takes a suffix.
+inline std::string abaqus_group_elset(const std::string& group) { return group + "_elements"; }
+
 inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, const std::string& element_type) {
   const std::size_t n = m.number_of_points, c = m.number_of_cells, corners = std::size_t(m.corners);
   const std::string type = abaqus_element_type(element_type, m.corners);
+  {
+    std::vector<std::string> elsets;  // distinct ignoring case, as CalculiX compares them
+    for (const std::string& name : m.region_names) elsets.push_back(upper_case(name));
+    for (const std::string& name : m.groups.names) elsets.push_back(upper_case(abaqus_group_elset(name)));
+    std::sort(elsets.begin(), elsets.end());
+    const auto twice = std::adjacent_find(elsets.begin(), elsets.end());
+    if (twice != elsets.end())
+      throw Sweep_error(Error_code::invalid_argument,
+                        "cannot write '" + path + "': two element sets would be named '" + *twice +
+                            "' (a volume's name, or a boundary group's name + '_elements')");
+  }
   const auto region_of = [&](std::size_t cell) { return m.region != nullptr ? m.region[cell] : 0; };
   std::vector<std::int32_t> regions;
   for (std::size_t i = 0; i < c; ++i) regions.push_back(region_of(i));
@@ -89,8 +104,9 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
     file.write(", ");
     file.put_number(groups.size());
     file.write(" boundary groups.\n"
-               "** For an input deck: *INCLUDE, INPUT=<this file>. Per volume an ELSET and an NSET, per\n"
-               "** boundary group an NSET, an ELSET and an element-face *SURFACE, all of the same name.\n"
+               "** For an input deck: *INCLUDE, INPUT=<this file>. Per volume an ELSET and an NSET of its\n"
+               "** name; per boundary group an NSET and an element-face *SURFACE of its name and an ELSET\n"
+               "** <name>_elements.\n"
                "*NODE\n");
     for (std::size_t i = 0; i < n; ++i) {
       file.put_number(i + 1);
@@ -138,7 +154,7 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
       file.put('\n');
       put_abaqus_list(file, numbers(std::move(nodes)));
       file.write("*ELSET, ELSET=");
-      file.write(groups.names[g]);
+      file.write(abaqus_group_elset(groups.names[g]));
       file.put('\n');
       put_abaqus_list(file, numbers(std::move(elements)));
       file.write("*SURFACE, NAME=");
@@ -160,9 +176,10 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
 // + 1; coordinates exact where CalculiX's 20-character fields allow, else to 14 or more
 // significant digits), elements of `element_type` (empty: C3D8; C3D8I, C3D8R ... must fit the
 // hexes' node count) numbered hex index + 1, in one *ELEMENT block a volume with an ELSET of
-// the volume's name, an NSET per volume, and per boundary group an NSET (its faces' nodes), an
-// ELSET (the hexes it bounds) and a *SURFACE (TYPE=ELEMENT, face labels abaqus_face_label) of
-// its name. No material, section or step: the deck that includes the file gives those.
+// the volume's name, an NSET per volume, and per boundary group an NSET (its faces' nodes) and
+// a *SURFACE (TYPE=ELEMENT, face labels abaqus_face_label) of its name and an ELSET (the hexes
+// it bounds) named <name>_elements. No material, section or step: the deck that includes the
+// file gives those.
 template <class Point>
 void write_abaqus(const std::string& path, const Hex_mesh<Point>& mesh, const std::string& element_type = "") {
   internal::write_abaqus_arrays(path, internal::hex_mesh_arrays(mesh, {}), element_type);
