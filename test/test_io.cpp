@@ -1109,8 +1109,13 @@ TEST_F(Writers, bad_names_and_faces_are_rejected_by_every_writer_before_any_file
     for (const std::string& name : formats)
       expect_sweep_error([&, m = &mesh] { SM::write_hex_mesh(file(name), *m); }, SM::Error_code::invalid_argument, message);
   EXPECT_TRUE(entries().empty());
-  // The sides of a block hex, from the same names as before: all writers accept the mesh.
-  for (const std::string& name : formats) SM::write_hex_mesh(file(name), good);
+  // All writers accept the mesh itself, and a group without faces.
+  Mesh with_empty_group = good;
+  with_empty_group.boundary_groups.push_back({"empty", SM::Boundary_group::Kind::other, {}});
+  for (const std::string& name : formats) {
+    SM::write_hex_mesh(file(name), good);
+    SM::write_hex_mesh(file("empty_" + name), with_empty_group);
+  }
 }
 
 TEST_F(Writers, vtk_mesh_and_its_boundary_file_appear_together_or_not_at_all) {
@@ -1143,7 +1148,7 @@ TEST_F(Writers, a_level_surface_keeps_the_hex_meshs_node_numbers) {
 
 TEST_F(Writers, missing_directory_or_file_in_the_path_is_an_io_error_naming_the_path) {
   const Mesh mesh = block_mesh();
-  for (const std::string ext : {".vtu", ".vtk", ".msh", ".mesh"}) {
+  for (const std::string ext : {".vtu", ".vtk", ".msh", ".mesh", ".inp"}) {
     const std::string path = file("no_such_dir/mesh" + ext);
     expect_sweep_error([&] { SM::write_hex_mesh(path, mesh); }, SM::Error_code::io_error,
                        "cannot write '" + path + "': No such file or directory");

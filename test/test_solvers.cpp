@@ -114,6 +114,9 @@ const Beam& twisted_beam() {
 
 std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
 
+// CMake's find_program and find_path leave "...-NOTFOUND" for what they do not find.
+bool found(const std::string& path) { return !path.empty() && path.find("NOTFOUND") == std::string::npos; }
+
 // Runs `command` in `directory`, returning its exit status; its output goes to `log`.
 int run(const std::string& directory, const std::string& command, const std::string& log) {
   const int status = std::system(("cd " + shell_quote(directory) + " && " + command + " > " + shell_quote(log) + " 2>&1").c_str());
@@ -194,8 +197,8 @@ std::vector<double> foam_scalars(const std::string& path) {
 // gmshToFoam on an ASCII .msh (it reads no binary files) makes one patch per group with its
 // faces' count and no defaultFaces; checkMesh passes it.
 void expect_openfoam_mesh(const Beam& beam, const std::string& dir) {
-  ASSERT_FALSE(std::string(SWEEP_MESHER_3_GMSHTOFOAM).empty() || std::string(SWEEP_MESHER_3_OPENFOAM_DIR).empty())
-      << "OpenFOAM (gmshToFoam) is not installed: run scripts/install-dependencies";
+  ASSERT_TRUE(found(SWEEP_MESHER_3_GMSHTOFOAM) && found(SWEEP_MESHER_3_OPENFOAM_DIR))
+      << "OpenFOAM (gmshToFoam, etc/controlDict) is not installed: run scripts/install-dependencies";
   write_foam_file(dir + "/system/controlDict", "controlDict",
                   "application laplacianFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\nendTime 1;\n"
                   "deltaT 1;\nwriteControl timeStep;\nwriteInterval 1;\nwriteFormat ascii;\nwritePrecision 17;\n");
@@ -252,7 +255,7 @@ constexpr double young = 210000, poisson = 0.3;
 
 // Runs ccx on dir/<job>.inp, which includes beam.inp; fails on an error message.
 void run_ccx(const std::string& dir, const std::string& job, const std::string& deck) {
-  ASSERT_FALSE(std::string(SWEEP_MESHER_3_CCX).empty()) << "CalculiX (ccx) is not installed: run scripts/install-dependencies";
+  ASSERT_TRUE(found(SWEEP_MESHER_3_CCX)) << "CalculiX (ccx) is not installed: run scripts/install-dependencies";
   std::ofstream(dir + "/" + job + ".inp") << "*INCLUDE, INPUT=beam.inp\n*MATERIAL, NAME=STEEL\n*ELASTIC\n"
                                            << young << ", " << poisson
                                            << "\n*SOLID SECTION, ELSET=beam, MATERIAL=STEEL\n*STEP\n*STATIC\n"

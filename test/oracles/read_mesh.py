@@ -102,6 +102,9 @@ def read_exodus(path):
         for kind, variable in (("blocks", "eb_names"), ("sidesets", "ss_names"), ("nodesets", "ns_names")):
             sets.append(("names_" + kind, ",".join(names(variable)) or "-", []))
         for k, name in enumerate(names("ss_names")):
+            if f"elem_ss{k + 1}" not in nc.variables:  # an empty side set has no lists
+                sets.append(("sides", name, []))
+                continue
             elements = nc.variables[f"elem_ss{k + 1}"][:]
             sides = nc.variables[f"side_ss{k + 1}"][:]
             sets.append(("sides", name, [[e, s] for e, s in zip(elements, sides)]))
