@@ -242,7 +242,7 @@ TEST_F(Solvers, openfoam_gets_a_patch_per_group_and_laplacianfoam_is_exact_on_a_
   double worst = 0;
   for (std::size_t c = 0; c < T.size(); ++c) worst = std::max(worst, std::abs(T[c] - z[c] / beam.L));
   EXPECT_LT(worst, 1e-9) << "laplacianFoam's T against z / L";
-  RecordProperty("laplacianFoam_max_error", std::to_string(worst));
+  std::printf("laplacianFoam on %zu hexes: max |T - z/L| = %.3g\n", T.size(), worst);
 }
 
 TEST_F(Solvers, openfoam_gets_a_patch_per_group_of_a_twisted_beam) {
@@ -318,7 +318,6 @@ TEST_F(Solvers, calculix_cantilever_clamped_and_loaded_through_the_sets_bends_as
   const double load = 10;
   const double computed = cantilever(beam, dir_, load, "C3D8I"), theory = timoshenko_tip_deflection(beam, load);
   EXPECT_NEAR(computed / theory, 1.0, 0.01) << "C3D8I tip deflection " << computed << ", Timoshenko " << theory;
-  RecordProperty("C3D8I_over_Timoshenko", std::to_string(computed / theory));
   std::printf("straight cantilever, C3D8I: tip deflection %.6g, Timoshenko %.6g, ratio %.5f\n", computed, theory,
               computed / theory);
 }
