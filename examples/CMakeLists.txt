@@ -15,3 +15,9 @@ foreach(source ${example_sources})
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endforeach()
+
+# The README shows example_quick_start.cpp: the two must not drift apart.
+if(SWEEP_MESHER_3_BUILD_TESTS)
+  add_test(NAME readme_example_is_compiled
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)
+endif()

@@ -3,6 +3,7 @@
 // well-posed fit where Knupp's normal equations are singular, conformity, orientation and
 // the extrusion identity of the scaled Jacobian.
 #include <Sweep_mesher_3/mesh_cap_structured.h>
+#include <Sweep_mesher_3/Assembly_3.h>
 #include <Sweep_mesher_3/sweep.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -303,4 +304,125 @@ TEST(Sweep, BadVolumesGetErrorsThatNameTheProblem) {
   } catch (const Sweep_error& e) {
     EXPECT_EQ(e.code(), Error_code::loop_mismatch);
   }
+}
+
+namespace {
+
+// A square twisted by 90 degrees about its centre line while it rises: non-affine levels, so
+// that the corrections of the default method run.
+template <class K>
+typename K::Point_3 twisted(const typename K::FT& u, const typename K::FT& v, const typename K::FT& t) {
+  const double a = CGAL::to_double(t) * std::acos(0.0), x = CGAL::to_double(u) - 0.5, y = CGAL::to_double(v) - 0.5;
+  return typename K::Point_3(0.5 + std::cos(a) * x - std::sin(a) * y, 0.5 + std::sin(a) * x + std::cos(a) * y,
+                             2 * CGAL::to_double(t));
+}
+
+// The same volume and source mesh with u -> -u on both caps: the same 3D mesh, with (u,v)
+// loops and faces that run clockwise.
+template <class K>
+void mirror_u(Sweep_volume_3<K>& volume, Quad_mesh<K>& source) {
+  using FT = typename K::FT;
+  using Point_2 = typename K::Point_2;
+  for (auto* cap : {&volume.source, &volume.target}) {
+    const Function_surface_3<K> surface = cap->surface;
+    const auto& d = surface.domain();
+    cap->surface = Function_surface_3<K>([surface](const FT& u, const FT& v) { return surface(-u, v); },
+                                         {-d.u_max, -d.u_min, d.v_min, d.v_max},
+                                         [surface](const FT& u, const FT& v) { return -surface.du(-u, v); },
+                                         [surface](const FT& u, const FT& v) { return surface.dv(-u, v); });
+    for (auto& loop : cap->loops)
+      for (auto& p : loop) p = Point_2(-p.x(), p.y());
+  }
+  auto uv = uv_map<K>(source);
+  for (auto v : source.vertices()) uv[v] = Point_2(-uv[v].x(), uv[v].y());
+}
+
+} // namespace
+
+// A cap whose (u,v) runs clockwise is the same cap: the fold count, the corrections and the
+// smoothing decisions do not depend on the way the loops turn.
+TEST(Sweep, ClockwiseParametersGiveTheSameMesh) {
+  using K = Epick;
+  Box_volume<K> box(twisted<K>, 6, Level_distribution::uniform(8));
+  auto volume = box.volume;
+  auto source = box.source_mesh;
+  mirror_u<K>(volume, source);
+  ASSERT_EQ(uv_orientation<K>(source), CGAL::RIGHT_TURN);
+  ASSERT_LT(twice_signed_area<K>(volume.target.loops[0]), 0);
+  for (const Sweep_method method : {Sweep_method::corrected, Sweep_method::paper}) {
+    SCOPED_TRACE(method == Sweep_method::paper ? "paper" : "corrected");
+    const auto a = sweep<K>(box.volume, box.source_mesh, parameters::method(method));
+    const auto b = sweep<K>(volume, source, parameters::method(method));
+    EXPECT_EQ(b.statistics.folded_target_quads_before, 0u);
+    EXPECT_EQ(b.statistics.folded_target_quads, 0u);
+    EXPECT_FALSE(b.statistics.smoothed_target_cap);
+    EXPECT_EQ(b.statistics.smoothed_hexes, a.statistics.smoothed_hexes);
+    EXPECT_EQ(b.statistics.cap_residual, a.statistics.cap_residual);
+    ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+    for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(a.mesh.points[i], b.mesh.points[i])), 1e-14) << "node " << i;
+    EXPECT_TRUE(a.mesh.hexes == b.mesh.hexes);
+    EXPECT_EQ(b.report.inverted, 0u);
+    EXPECT_EQ(b.report.min_scaled_jacobian, a.report.min_scaled_jacobian);
+  }
+  // And through an assembly of that one volume, its target cap projected.
+  Assembly_3<K> assembly;
+  const std::size_t rim = assembly.add_loop("rim"), top = assembly.add_loop("top");
+  const std::size_t bottom_cap = assembly.add_cap("bottom", source, volume.source.loops, {{rim}});
+  const std::size_t top_cap = assembly.add_cap("top_cap", {{top}});
+  assembly.add_volume("block", volume, bottom_cap, top_cap);
+  const auto meshed = assembly.mesh();
+  const auto single = sweep<K>(volume, source);
+  ASSERT_EQ(meshed.mesh.hexes.size(), single.mesh.hexes.size());
+  EXPECT_EQ(meshed.volumes[0].statistics.folded_target_quads_before, 0u);
+  EXPECT_EQ(meshed.report.inverted, 0u);
+  EXPECT_NEAR(meshed.report.min_scaled_jacobian, single.report.min_scaled_jacobian, 1e-12);
+}
+
+// The boundary comes as named groups: the caps, one side per chain of loop edges; together
+// they are the mesh's boundary, each face once, and each face points out of the volume.
+TEST(Sweep, BoundaryGroupsAreTheCapsAndTheLinkingSides) {
+  using K = Epick;
+  const int n = 4, r = 3;
+  Box_volume<K> box(affine_levels<K>, n, Level_distribution::uniform(r));
+  auto result = sweep<K>(box.volume, box.source_mesh);
+  const auto& groups = result.mesh.boundary_groups;
+  ASSERT_EQ(groups.size(), 6u);
+  const std::vector<std::string> names{"source", "target", "side_0_0", "side_0_1", "side_0_2", "side_0_3"};
+  std::vector<Hex_face> all;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    EXPECT_EQ(groups[g].name, names[g]);
+    EXPECT_EQ(groups[g].faces.size(), g < 2 ? std::size_t(n * n) : std::size_t(n * r)) << names[g];
+    all.insert(all.end(), groups[g].faces.begin(), groups[g].faces.end());
+  }
+  EXPECT_EQ(groups[0].kind, Boundary_group::Kind::source_cap);
+  EXPECT_EQ(groups[1].kind, Boundary_group::Kind::target_cap);
+  EXPECT_EQ(groups[4].kind, Boundary_group::Kind::linking_side);
+  const auto by_hex_and_face = [](const Hex_face& a, const Hex_face& b) { return std::tie(a.hex, a.face) < std::tie(b.hex, b.face); };
+  std::sort(all.begin(), all.end(), by_hex_and_face);
+  EXPECT_TRUE(all == boundary_faces(result.mesh));
+  // Outward: from the hex's centroid to the face's centroid along the face's normal.
+  for (const auto& group : groups)
+    for (const Hex_face& f : group.faces) {
+      const auto& h = result.mesh.hexes[f.hex];
+      K::Vector_3 centre(0, 0, 0), face(0, 0, 0);
+      for (int i = 0; i < 8; ++i) centre = centre + (result.mesh.points[h[i]] - CGAL::ORIGIN) / 8;
+      std::array<K::Point_3, 4> q;
+      for (int i = 0; i < 4; ++i) {
+        q[i] = result.mesh.points[h[outward_hex_faces[f.face][i]]];
+        face = face + (q[i] - CGAL::ORIGIN) / 4;
+      }
+      const K::Vector_3 normal = CGAL::cross_product(q[2] - q[0], q[3] - q[1]);
+      EXPECT_GT(normal * (face - centre), 0) << group.name << ": hex " << f.hex << " face " << int(f.face);
+    }
+  // The volume's names, when it gives them.
+  box.volume.source_name = "inlet";
+  box.volume.target_name = "outlet";
+  box.volume.loop_names = {"wall"};
+  const auto named = sweep<K>(box.volume, box.source_mesh);
+  const auto& g = named.mesh.boundary_groups;
+  EXPECT_EQ(g[0].name, "inlet");
+  EXPECT_EQ(g[1].name, "outlet");
+  EXPECT_EQ(g[2].name, "wall_0");
+  EXPECT_EQ(g[5].name, "wall_3");
 }

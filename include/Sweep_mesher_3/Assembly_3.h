@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <memory>
 #include <queue>
 #include <string>
@@ -396,6 +397,21 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh_with(const internal::Sweep_sett
   };
   std::map<std::pair<std::size_t, std::size_t>, Side> sides;
   std::vector<bool> on_a_volume_boundary;  // per global node: kept by the hex smoothing
+  // The boundary groups: a cap by its name, a linking side by its two loops' names; one that
+  // a second volume meets again is an interface, its faces those of the first volume's hexes.
+  auto& groups = result.mesh.boundary_groups;
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::size_t> group_of;  // (kind, a, b, chain) below
+  const auto add_group = [&](std::tuple<std::size_t, std::size_t, std::size_t> key, const std::string& name,
+                             Boundary_group::Kind kind, std::vector<Hex_face> faces) {
+    const auto found = group_of.find(key);
+    if (found != group_of.end()) {
+      groups[found->second].kind = Boundary_group::Kind::interface;
+      return;
+    }
+    group_of.emplace(key, groups.size());
+    groups.push_back({solver_name(name), kind, std::move(faces)});
+  };
+  constexpr std::size_t cap_key = std::numeric_limits<std::size_t>::max();
 
   for (std::size_t vi = 0; vi < volumes_.size(); ++vi) {
     const Volume& vol = volumes_[vi];
@@ -534,8 +550,24 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh_with(const internal::Sweep_sett
       }
     }
     on_a_volume_boundary.resize(points.size(), false);
-    for (const Hex_face& f : pipeline.boundary_faces())
-      for (int i : outward_hex_faces[f.face]) on_a_volume_boundary[mesh.hexes[first_hex + f.hex][std::size_t(i)]] = true;
+    auto volume_groups = pipeline.boundary_groups();
+    for (auto& group : volume_groups)
+      for (Hex_face& f : group.faces) {
+        f.hex += std::uint32_t(first_hex);
+        for (int i : outward_hex_faces[f.face]) on_a_volume_boundary[mesh.hexes[f.hex][std::size_t(i)]] = true;
+      }
+    add_group({cap_key, vol.source, 0}, caps_[vol.source].name, Boundary_group::Kind::source_cap,
+              std::move(volume_groups[0].faces));
+    add_group({cap_key, vol.target, 0}, caps_[vol.target].name, Boundary_group::Kind::target_cap,
+              std::move(volume_groups[1].faces));
+    for (std::size_t l = 0, g = 2; l < volume.chain_starts.size(); ++l) {
+      const std::size_t a = caps_[vol.source].uses[l].loop, b = caps_[vol.target].uses[l].loop;
+      const std::size_t chains = volume.chain_starts[l].size();
+      for (std::size_t c = 0; c < chains; ++c, ++g)
+        add_group({a, b, c}, "side_" + loops_[a].name + "_" + loops_[b].name + (chains > 1 ? "_" + std::to_string(c) : ""),
+                  Boundary_group::Kind::linking_side, std::move(volume_groups[g].faces));
+    }
+    result.mesh.volume_names.push_back(solver_name(vol.name));
     pipeline.statistics().seconds_hexes = internal::seconds_since(hexes_start);
     if (settings.compute_quality) pipeline.measure_linking_sides();
     stats.hexes = std::size_t(r) * pipeline.quads().size();

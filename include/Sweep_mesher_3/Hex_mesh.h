@@ -35,6 +35,18 @@ struct Boundary_group {
   std::vector<Hex_face> faces;
 };
 
+/// `name` as every writer and solver takes it (Gmsh physical names, OpenFOAM patches, Exodus
+/// and Abaqus names): each character other than a letter, a digit, '_' or '-' becomes '_', a
+/// name that does not begin with a letter gets "g_" before it, and at most 64 characters stay.
+/// The sweep names its groups and volumes this way, so "plate 1" becomes "plate_1".
+inline std::string solver_name(const std::string& name) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  std::string out;
+  for (char c : name) out += letter(c) || (c >= '0' && c <= '9') || c == '-' ? c : '_';
+  if (out.empty() || !letter(out[0])) out = "g_" + out;
+  return out.substr(0, 64);
+}
+
 template <class Point_3_>
 struct Hex_mesh {
   using Point_3 = Point_3_;

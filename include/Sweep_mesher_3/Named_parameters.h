@@ -143,7 +143,7 @@ template <class Self>
 struct Parameter_setters {
 #define SWEEP_MESHER_3_SETTER(tag)                                                                  \
   template <class V>                                                                                \
-  Named_parameters<internal_np::tag##_t, std::decay_t<V>, Self> tag(const V& value) const {         \
+  Named_parameters<internal_np::tag##_t, std::decay_t<const V&>, Self> tag(const V& value) const {  \
     return {value, static_cast<const Self&>(*this)};                                                \
   }
   SWEEP_MESHER_3_SETTER(geom_traits)

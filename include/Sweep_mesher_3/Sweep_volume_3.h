@@ -39,6 +39,12 @@ struct Sweep_volume_3 {
   // Optional: a curve through the volume along the sweep, t in [0,1] (a profile sweep's path).
   // The edge mesher that follows the opposite edge takes it as the edge to follow.
   std::function<Point_3(double)> spine;
+  // Optional names of the boundary groups the sweep makes (Hex_mesh::boundary_groups): the
+  // caps ("source" and "target" when empty) and, per loop, its linking sides ("side_<l>_<c>"
+  // for chain c of loop l when empty; the loop's name alone for a loop of one chain, else
+  // "<name>_<c>").
+  std::string source_name, target_name;
+  std::vector<std::string> loop_names;
 };
 
 } // namespace Sweep_mesher_3

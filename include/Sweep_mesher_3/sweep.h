@@ -162,7 +162,9 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
   pipeline.make_hexes(mesh);
   auto& stats = pipeline.statistics();
   stats.seconds_hexes = seconds_since(start);
-  const std::vector<Hex_face> boundary = pipeline.boundary_faces();
+  mesh.boundary_groups = pipeline.boundary_groups();
+  std::vector<Hex_face> boundary;
+  for (const auto& group : mesh.boundary_groups) boundary.insert(boundary.end(), group.faces.begin(), group.faces.end());
 
   if (settings.compute_quality) {
     settings.tell("quality");

@@ -338,18 +338,48 @@ public:
     }
   }
 
-  /// The boundary of the local hex mesh: the source cap under layer 0, the target cap over
-  /// layer r - 1 and, layer by layer, the linking sides over the cap's border.
-  std::vector<Hex_face> boundary_faces() const {
+  /// The boundary of the local hex mesh as named groups: the source cap under layer 0, the
+  /// target cap over layer r - 1, then each linking side (loop l, chain c), layer by layer.
+  /// Names from the volume's names, or "source", "target", "side_<l>_<c>".
+  std::vector<Boundary_group> boundary_groups() const {
     const int r = layers();
     const std::size_t F = quads_.size();
-    std::vector<Hex_face> boundary;
-    boundary.reserve(2 * F + std::size_t(r) * border_sides_.size());
-    for (std::size_t f = 0; f < F; ++f) boundary.push_back({std::uint32_t(f), 0});
-    for (std::size_t f = 0; f < F; ++f) boundary.push_back({std::uint32_t(std::size_t(r - 1) * F + f), 1});
+    std::vector<Boundary_group> groups(2);
+    groups[0] = {volume_.source_name.empty() ? "source" : solver_name(volume_.source_name),
+                 Boundary_group::Kind::source_cap, {}};
+    groups[1] = {volume_.target_name.empty() ? "target" : solver_name(volume_.target_name),
+                 Boundary_group::Kind::target_cap, {}};
+    groups[0].faces.reserve(F);
+    groups[1].faces.reserve(F);
+    for (std::size_t f = 0; f < F; ++f) {
+      groups[0].faces.push_back({std::uint32_t(f), 0});
+      groups[1].faces.push_back({std::uint32_t(std::size_t(r - 1) * F + f), 1});
+    }
+    std::vector<std::vector<std::size_t>> side_group(volume_.chain_starts.size());
+    for (std::size_t l = 0; l < volume_.chain_starts.size(); ++l)
+      for (std::size_t c = 0; c < volume_.chain_starts[l].size(); ++c) {
+        side_group[l].push_back(groups.size());
+        groups.push_back({side_name(l, c), Boundary_group::Kind::linking_side, {}});
+      }
     for (int k = 0; k < r; ++k)
       for (const Border_side& s : border_sides_)
-        boundary.push_back({std::uint32_t(std::size_t(k) * F + s.quad), std::uint8_t(2 + s.side)});
+        groups[side_group[s.loop][s.chain]].faces.push_back(
+            {std::uint32_t(std::size_t(k) * F + s.quad), std::uint8_t(2 + s.side)});
+    return groups;
+  }
+
+  /// The name of the group of chain c of loop l.
+  std::string side_name(std::size_t l, std::size_t c) const {
+    const bool named = l < volume_.loop_names.size() && !volume_.loop_names[l].empty();
+    if (!named) return "side_" + std::to_string(l) + "_" + std::to_string(c);
+    const std::string name = solver_name(volume_.loop_names[l]);
+    return volume_.chain_starts[l].size() == 1 ? name : name + "_" + std::to_string(c);
+  }
+
+  /// All the boundary faces of the local hex mesh, the groups' faces one after another.
+  std::vector<Hex_face> boundary_faces() const {
+    std::vector<Hex_face> boundary;
+    for (const auto& group : boundary_groups()) boundary.insert(boundary.end(), group.faces.begin(), group.faces.end());
     return boundary;
   }
 
