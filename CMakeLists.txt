@@ -20,7 +20,8 @@ find_package(nlohmann_json 3 REQUIRED)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# Header-only library: an INTERFACE target that carries its dependencies.
+# Header-only library: an INTERFACE target that carries its dependencies. The application
+# code (the tool, its case files, the built-in cases) lives in examples/sweep_mesh.
 add_library(Sweep_mesher_3 INTERFACE)
 add_library(Sweep_mesher_3::Sweep_mesher_3 ALIAS Sweep_mesher_3)
 target_include_directories(Sweep_mesher_3 INTERFACE
@@ -45,8 +46,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3Config.cmake
 if(SWEEP_MESHER_3_BUILD_TESTS)
   enable_testing()
 endif()
-if(SWEEP_MESHER_3_BUILD_EXAMPLES OR SWEEP_MESHER_3_BUILD_TESTS)
-  add_subdirectory(examples)
+if(SWEEP_MESHER_3_BUILD_EXAMPLES OR SWEEP_MESHER_3_BUILD_TESTS OR SWEEP_MESHER_3_BUILD_BENCHMARKS)
+  add_subdirectory(examples)  # the tool: the tests and some benchmarks link its library
 endif()
 if(SWEEP_MESHER_3_BUILD_TESTS)
   add_subdirectory(test)

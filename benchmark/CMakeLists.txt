@@ -2,11 +2,17 @@
 # One executable per bench_*.cpp; each prints its own table of timings and ratios. Google
 # Benchmark is linked when installed, for the benchmarks that use it (none needs its main).
 find_package(benchmark QUIET)
+find_package(nlohmann_json 3 REQUIRED)
+# Those that take a built-in case or read a case file link the tool's library.
+set(benchmarks_of_builtin_cases bench_boundary bench_extrusion)
 file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+  if(name IN_LIST benchmarks_of_builtin_cases)
+    target_link_libraries(${name} PRIVATE sweep_mesh_app)
+  endif()
   if(benchmark_FOUND)
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
   endif()
@@ -15,4 +21,4 @@ endforeach()
 # The non-affine study (doc/non_affine.md, scripts/non-affine-table): a program that prints
 # tables, not a timing benchmark.
 add_executable(study_non_affine ${CMAKE_CURRENT_SOURCE_DIR}/study_non_affine.cpp)
-target_link_libraries(study_non_affine PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+target_link_libraries(study_non_affine PRIVATE Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json)

@@ -4,9 +4,10 @@
 // case, a slender twisted strip whose faces' boxes overlap many others. Best of 3, CPU time.
 //
 // Usage: bench_boundary [n...]      (default 22 46 100)
-#include <Sweep_mesher_3/IO/read_case_file.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/read_case_file.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

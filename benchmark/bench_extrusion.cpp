@@ -7,11 +7,12 @@
 // Usage: bench_extrusion [--large]
 // Every measurement runs in a fresh child process (the program re-executed with --child), so
 // that each peak RSS (VmHWM) belongs to that measurement alone.
-#include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
 #include <Sweep_mesher_3/mesh_cap_structured.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -1,14 +1,19 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-add_executable(sweep_mesh sweep_mesh.cpp)
-target_link_libraries(sweep_mesh PRIVATE Sweep_mesher_3::Sweep_mesher_3)
-install(TARGETS sweep_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The tool in its own folder; its binary directory is named apart so that the executable can
+# sit at build/examples/sweep_mesh.
+add_subdirectory(sweep_mesh tool)
 
-# Small programs, one idea each; each runs as a test so that none rots.
+# Small programs, one idea each; each runs as a test so that none rots. Those that take a
+# built-in case link the tool's library.
+set(examples_of_builtin_cases example_linear_cell_complex)
 file(GLOB example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/example_*.cpp)
 foreach(source ${example_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+  if(name IN_LIST examples_of_builtin_cases)
+    target_link_libraries(${name} PRIVATE sweep_mesh_app)
+  endif()
   if(SWEEP_MESHER_3_BUILD_TESTS)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The hexahedral mesh of a built-in case as a CGAL Linear_cell_complex: one 3-cell per hex,
 // shared vertices, every interior face 3-sewn.
-#include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/Linear_cell_complex_builder.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <iostream>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: parse_case on nlohmann::json::parse of arbitrary bytes. Bad input must end
 // in Sweep_error or a nlohmann exception (not JSON), never in a crash or another exception.
-#include <Sweep_mesher_3/IO/read_case_file.h>
+#include <sweep_mesh/read_case_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <nlohmann/json.hpp>

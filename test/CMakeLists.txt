@@ -1,17 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # Debian's python3 sees python3-vtk9 and python3-meshio; a python3 earlier on PATH may not.
 find_program(SWEEP_MESHER_3_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SWEEP_MESHER_3_GMSH NAMES gmsh)
 
-# One executable per test_*.cpp: few translation units, since CGAL compiles slowly.
+# One executable per test_*.cpp: few translation units, since CGAL compiles slowly. The tests
+# of the case files, the built-in cases and the tool link the tool's library.
+set(tests_of_the_tool test_assembly test_assembly_file test_bad_inputs test_case_file test_cases
+    test_extreme_inputs test_profile_sweep test_smoothing)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3 GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json
+                        GTest::gtest GTest::gtest_main)
+  if(name IN_LIST tests_of_the_tool)
+    target_link_libraries(${name} PRIVATE sweep_mesh_app)
+  endif()
   target_compile_definitions(${name} PRIVATE
     SWEEP_MESHER_3_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SWEEP_MESHER_3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

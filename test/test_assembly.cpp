@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Assemblies of sweep volumes: the power chain of Fig. 9 as one conforming hex mesh (no
-// duplicated node, every interior face in two hexes of opposite orientation, a closed boundary,
-// twelve connected volumes), the interval matching and its conflict messages, and the errors
-// of the assembly layer.
-#include <Sweep_mesher_3/Power_chain.h>
+// Assemblies of sweep volumes: the power chain of Fig. 9 (the built-in case) as one conforming
+// hex mesh (no duplicated node, every interior face in two hexes of opposite orientation, a
+// closed boundary, twelve connected volumes), the interval matching and its conflict messages,
+// and the errors of the assembly layer.
+#include <Sweep_mesher_3/Assembly_3.h>
+#include <Sweep_mesher_3/mesh_cap_unstructured.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/read_assembly_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -17,6 +21,7 @@
 using namespace Sweep_mesher_3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = Hex_mesh<K::Point_3>;
+using json = nlohmann::json;
 
 namespace {
 
@@ -66,7 +71,7 @@ double hex_volume(const Mesh& mesh, std::size_t h) {
 struct Power_chain_fixture : ::testing::Test {
   static void SetUpTestSuite() {
     const auto start = std::chrono::steady_clock::now();
-    chain = new Assembly_result<K>(mesh_power_chain<K>());
+    chain = new Assembly_result<K>(mesh_assembly<K>(builtin_assembly<K>("power_chain")));
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     faces = new std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>>(faces_of(chain->mesh));
   }
@@ -238,18 +243,18 @@ TEST_F(Power_chain_fixture, SharedFacesHaveTheMatchedCounts) {
       if (a != b) ++between[{std::min(a, b), std::max(a, b)}];
     }
   EXPECT_EQ(between.size(), 4u + 8u);  // before shared() adds empty entries
-  const std::size_t rim = interval("pin disk boundary"), disk_quads = chain->volumes[2].cap_quads;
-  EXPECT_EQ(shared(0, 3), rim * interval("plate 1 thickness"));
-  EXPECT_EQ(shared(0, 8), rim * interval("plate 1 thickness"));
-  EXPECT_EQ(shared(1, 5), rim * interval("plate 2 thickness"));
-  EXPECT_EQ(shared(1, 10), rim * interval("plate 2 thickness"));
+  const std::size_t rim = interval("loop 'pin A circle at z=0'"), disk_quads = chain->volumes[2].cap_quads;
+  EXPECT_EQ(shared(0, 3), rim * interval("layers of 'plate 1'"));
+  EXPECT_EQ(shared(0, 8), rim * interval("layers of 'plate 1'"));
+  EXPECT_EQ(shared(1, 5), rim * interval("layers of 'plate 2'"));
+  EXPECT_EQ(shared(1, 10), rim * interval("layers of 'plate 2'"));
   for (int pin = 0; pin < 2; ++pin)
     for (int s = 0; s < 4; ++s) EXPECT_EQ(shared(2 + 5 * pin + s, 3 + 5 * pin + s), disk_quads);
   EXPECT_EQ(shared(0, 2), 0u);
   EXPECT_EQ(shared(0, 4), 0u);
-  EXPECT_EQ(interval("pin A circle at z=0.75"), rim);
+  EXPECT_EQ(interval("loop 'pin A circle at z=0.75'"), rim);
   EXPECT_EQ(rim % 2, 0u);
-  EXPECT_EQ(interval("plate 1 thickness"), interval("pin B segment 2"));
+  EXPECT_EQ(interval("layers of 'plate 1'"), interval("layers of 'pin B segment 2'"));
 }
 
 TEST(Interval_matching, GroupsTakeOneCountEvenWhereNeeded) {
@@ -279,37 +284,70 @@ TEST(Interval_matching, GroupsTakeOneCountEvenWhereNeeded) {
   EXPECT_THROW(im.add_edge("a", 1.0), Sweep_error);
 }
 
+namespace {
+
+// The built-in power chain's JSON with `change` applied to the volume named `name`.
+json chain_with(const std::string& name, const std::function<void(json&)>& change) {
+  json j = builtin_case_json("power_chain");
+  for (auto& v : j["volumes"])
+    if (v["name"] == name) change(v);
+  return j;
+}
+
+std::string matching_error(const json& j) {
+  try {
+    mesh_assembly<K>(parse_assembly<K>(j, "chain.json"));
+  } catch (const Sweep_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "conflicting counts were accepted";
+  return "";
+}
+
+} // namespace
+
 TEST(Power_chain, ConflictingFixedCountsNameTheEdgesAndWhyTheyMustAgree) {
-  Power_chain_parameters p;
-  p.fixed_intervals = {{"pin A circle at z=0", 40}, {"pin B circle at z=1", 44}};
+  // Pin A's bottom and top segments: their circles are one chain of loops and stacked disks.
+  json j = chain_with("pin A segment 1", [](json& v) { v["profile"]["outer"]["circle"]["segments"] = 40; });
+  for (auto& v : j["volumes"])
+    if (v["name"] == "pin A segment 5") v["profile"]["outer"]["circle"]["segments"] = 44;
+  std::string m = matching_error(j);
+  EXPECT_NE(m.find("'/volumes/2/profile/outer (volume 'pin A segment 1')' is fixed to 40"), std::string::npos) << m;
+  EXPECT_NE(m.find("'/volumes/6/profile/outer (volume 'pin A segment 5')' to 44"), std::string::npos) << m;
+  EXPECT_NE(m.find("both run along loop 'pin A circle at z=0'"), std::string::npos) << m;
+  // A plate and the pin segment in its hole share the hole's side, so its layers.
+  j = chain_with("plate 1", [](json& v) { v["layers"] = 4; });
+  for (auto& v : j["volumes"])
+    if (v["name"] == "pin B segment 2") v["layers"] = 6;
+  m = matching_error(j);
+  EXPECT_NE(m.find("'/volumes/0/layers (volume 'plate 1')' is fixed to 4"), std::string::npos) << m;
+  EXPECT_NE(m.find("'/volumes/8/layers (volume 'pin B segment 2')' to 6"), std::string::npos) << m;
+  EXPECT_NE(m.find("both sweep the side between loops 'pin B circle at z=0' and 'pin B circle at z=0.25'"),
+            std::string::npos) << m;
+}
+
+TEST(Power_chain, IsTheBuiltinAssemblyAndTheOnlyOne) {
+  std::vector<std::string> assemblies;
+  for (const auto& name : builtin_case_names())
+    if (is_builtin_assembly(name)) assemblies.push_back(name);
+  EXPECT_EQ(assemblies, std::vector<std::string>{"power_chain"});
   try {
-    mesh_power_chain<K>(p);
-    FAIL() << "conflicting counts were accepted";
+    builtin_assembly<K>("omega");
+    ADD_FAILURE() << "a single volume was read as an assembly";
   } catch (const Sweep_error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'pin A circle at z=0' is fixed to 40"), std::string::npos) << m;
-    EXPECT_NE(m.find("'pin B circle at z=1' to 44"), std::string::npos) << m;
-    EXPECT_NE(m.find("disk cap mesh is reused"), std::string::npos) << m;
+    EXPECT_EQ(e.code(), Error_code::invalid_argument);
+    EXPECT_EQ(std::string(e.what()), "built-in case \"omega\" is a single sweep volume; read it with builtin_case");
   }
-  p.fixed_intervals = {{"plate 1 thickness", 4}, {"pin B segment 2", 6}};
-  try {
-    mesh_power_chain<K>(p);
-    FAIL() << "conflicting layer counts were accepted";
-  } catch (const Sweep_error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'plate 1 thickness' is fixed to 4"), std::string::npos) << m;
-    EXPECT_NE(m.find("'pin B segment 2' to 6"), std::string::npos) << m;
-    EXPECT_NE(m.find("shares its side with the hole of plate 1"), std::string::npos) << m;
-  }
-  p.fixed_intervals = {{"pin C circle at z=0", 40}};
-  EXPECT_THROW(mesh_power_chain<K>(p), Sweep_error);
 }
 
 TEST(Power_chain, FixedCountsPropagateThroughTheSharedFaces) {
-  Power_chain_parameters p;
-  p.element_size = 0.12;
-  p.fixed_intervals = {{"pin B circle at z=1.25", 28}, {"pin A segment 4", 3}};
-  const auto r = mesh_power_chain<K>(p, parameters::compute_quality(true));
+  json j = chain_with("pin B segment 5", [](json& v) { v["profile"]["outer"]["circle"]["segments"] = 28; });
+  j["mesher"]["unstructured"]["element_size"] = 0.12;
+  for (auto& v : j["volumes"]) {
+    if (v["name"] == "pin A segment 1") v["profile"]["outer"]["circle"]["segments"] = 28;
+    if (v["name"] == "pin A segment 4") v["layers"] = 3;
+  }
+  const auto r = mesh_assembly<K>(parse_assembly<K>(j, "chain.json"), parameters::compute_quality(true));
   EXPECT_EQ(r.report.inverted, 0u);
   EXPECT_EQ(r.volumes[1].layers, 3);  // plate 2, through pin A segment 4's side
   EXPECT_EQ(r.volumes[10].layers, 3);

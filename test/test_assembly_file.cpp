@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Assembly files (IO/read_assembly_file.h): cases/power_chain.json meshes to the built-in power
-// chain's mesh, conformally, through the library and the tool; counts given in a file propagate
+// Assembly files (sweep_mesh/read_assembly_file.h): cases/power_chain.json meshes conformally,
+// through the library and the tool, at any element size; counts given in a file propagate
 // through shared loops and sides; bad files get messages that name the volume and the field.
-#include <Sweep_mesher_3/IO/read_assembly_file.h>
-#include <Sweep_mesher_3/Power_chain.h>
+#include <sweep_mesh/read_assembly_file.h>
+#include <sweep_mesh/read_case_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -95,24 +95,6 @@ std::map<std::pair<int, int>, std::size_t> check_conforming(const Mesh& mesh) {
   return between;
 }
 
-// The largest distance from a point of `a` to the point of `b` in the same place (matched on
-// a grid of 1e-7), infinity when some point has no partner.
-double largest_point_difference(const Mesh& a, const Mesh& b) {
-  if (a.points.size() != b.points.size()) return HUGE_VAL;
-  const auto cell = [](const K::Point_3& p) {
-    return std::array<long long, 3>{std::llround(p.x() * 1e7), std::llround(p.y() * 1e7), std::llround(p.z() * 1e7)};
-  };
-  std::map<std::array<long long, 3>, K::Point_3> in_b;
-  for (const auto& p : b.points) in_b.emplace(cell(p), p);
-  double worst = 0;
-  for (const auto& p : a.points) {
-    const auto it = in_b.find(cell(p));
-    if (it == in_b.end()) return HUGE_VAL;
-    worst = std::max(worst, std::sqrt(CGAL::squared_distance(p, it->second)));
-  }
-  return worst;
-}
-
 std::size_t interval(const std::vector<std::pair<std::string, std::size_t>>& intervals, const std::string& name) {
   for (const auto& [n, c] : intervals)
     if (n == name) return c;
@@ -120,44 +102,52 @@ std::size_t interval(const std::vector<std::pair<std::string, std::size_t>>& int
   return 0;
 }
 
-// The file's mesh against mesh_power_chain at one element size.
-void compare_with_builtin(const json& file, double element_size) {
-  const auto a = mesh_assembly<K>(parse_assembly<K>(file, "power_chain.json"));
-  Power_chain_parameters p;
-  p.element_size = element_size;
-  const auto b = mesh_power_chain<K>(p);
-  std::printf("element size %g: file %zu hexes, %zu nodes, min SJ %.15f; built-in %zu, %zu, %.15f; points within %.3g\n",
-              element_size, a.mesh.hexes.size(), a.mesh.points.size(), a.report.min_scaled_jacobian,
-              b.mesh.hexes.size(), b.mesh.points.size(), b.report.min_scaled_jacobian,
-              largest_point_difference(a.mesh, b.mesh));
-  EXPECT_EQ(a.mesh.hexes.size(), b.mesh.hexes.size());
-  EXPECT_EQ(a.mesh.points.size(), b.mesh.points.size());
+// The power chain of the file at its element size: twelve volumes meshed conformally, no hex
+// inverted, the plates alike and the pins alike, the counts the shared faces force.
+Assembly_result<K> check_power_chain(const json& file) {
+  const auto c = parse_assembly<K>(file, "power_chain.json");
+  const auto a = mesh_assembly<K>(c);
+  std::printf("element size %g: %zu hexes, %zu nodes, min SJ %.6f, mean %.6f\n",
+              file["mesher"]["unstructured"]["element_size"].get<double>(), a.mesh.hexes.size(), a.mesh.points.size(),
+              a.report.min_scaled_jacobian, a.report.mean_scaled_jacobian);
   EXPECT_EQ(a.report.inverted, 0u);
-  EXPECT_NEAR(a.report.min_scaled_jacobian, b.report.min_scaled_jacobian, 1e-12);
-  EXPECT_NEAR(a.report.mean_scaled_jacobian, b.report.mean_scaled_jacobian, 1e-12);
-  EXPECT_LE(largest_point_difference(a.mesh, b.mesh), 1e-12);
-  ASSERT_EQ(a.volumes.size(), b.volumes.size());
-  for (std::size_t v = 0; v < a.volumes.size(); ++v) {
-    EXPECT_EQ(a.volumes[v].name, b.volumes[v].name);
-    EXPECT_EQ(a.volumes[v].hexes, b.volumes[v].hexes) << a.volumes[v].name;
-    EXPECT_EQ(a.volumes[v].cap_quads, b.volumes[v].cap_quads) << a.volumes[v].name;
-    EXPECT_EQ(a.volumes[v].layers, b.volumes[v].layers) << a.volumes[v].name;
-    EXPECT_EQ(a.volumes[v].shared_sides, b.volumes[v].shared_sides) << a.volumes[v].name;
-  }
+  EXPECT_GT(a.report.min_scaled_jacobian, 0.2);
+  EXPECT_EQ(a.report.hexes, a.mesh.hexes.size());
   EXPECT_EQ(a.mesh.hex_volume.size(), a.mesh.hexes.size());
-  for (std::size_t h = 0; h < a.mesh.hexes.size(); h += 97) EXPECT_EQ(a.mesh.hex_volume[h], b.mesh.hex_volume[h]);
-  // The loops' counts, which the file leaves to the matching, are the built-in ones.
-  for (const char* loop : {"pin A circle at z=0", "pin B circle at z=1.25", "plate 1 outline at z=0", "plate 2 outline at z=1"})
-    EXPECT_EQ(interval(a.intervals, std::string("loop '") + loop + "'"), interval(b.intervals, loop)) << loop;
-  EXPECT_EQ(interval(a.intervals, "layers of 'pin A segment 3'"), interval(b.intervals, "pin A segment 3"));
+  EXPECT_EQ(std::set<int>(a.mesh.hex_volume.begin(), a.mesh.hex_volume.end()).size(), 12u);
+  EXPECT_EQ(std::accumulate(a.volumes.begin(), a.volumes.end(), std::size_t(0),
+                            [](std::size_t n, const auto& v) { return n + v.hexes; }),
+            a.mesh.hexes.size());
+  EXPECT_EQ(a.volumes.size(), 12u);
+  if (a.volumes.size() != 12u) return a;
+  for (const auto& v : a.volumes) EXPECT_EQ(v.hexes, v.cap_quads * std::size_t(v.layers)) << v.name;
+  // The plates alike, the two pins alike segment by segment, one disk mesh for every pin volume.
+  EXPECT_EQ(a.volumes[0].name, "plate 1");
+  EXPECT_EQ(a.volumes[0].hexes, a.volumes[1].hexes);
+  for (std::size_t s = 0; s < 5; ++s) {
+    EXPECT_EQ(a.volumes[2 + s].name, "pin A segment " + std::to_string(s + 1));
+    EXPECT_EQ(a.volumes[2 + s].hexes, a.volumes[7 + s].hexes);
+    EXPECT_EQ(a.volumes[2 + s].cap_quads, a.volumes[2].cap_quads);
+  }
+  // Every hole and pin circle has the same length, so the same count (pin A's and pin B's are
+  // chosen apart), an even one (the unstructured disk mesher's).
+  const std::size_t rim = interval(a.intervals, "loop 'pin A circle at z=0'");
+  EXPECT_EQ(rim % 2, 0u);
+  for (const char* pin : {"A", "B"})
+    for (const char* z : {"-0.25", "0", "0.25", "0.75", "1", "1.25"})
+      EXPECT_EQ(interval(a.intervals, std::string("loop 'pin ") + pin + " circle at z=" + z + "'"), rim) << pin << z;
+  EXPECT_EQ(interval(a.intervals, "loop 'plate 1 outline at z=0'"), interval(a.intervals, "loop 'plate 2 outline at z=1'"));
+  // A plate and the pin segment in its hole share the hole's side, so its layers.
+  EXPECT_EQ(interval(a.intervals, "layers of 'plate 1'"), interval(a.intervals, "layers of 'pin A segment 2'"));
+  EXPECT_EQ(interval(a.intervals, "layers of 'plate 2'"), interval(a.intervals, "layers of 'pin B segment 4'"));
 
   const auto between = check_conforming(a.mesh);
   // A plate shares its hole's side with the pin segment in it; stacked segments a disk.
-  const std::size_t rim = interval(a.intervals, "loop 'pin A circle at z=0'");
   EXPECT_EQ(between.at({0, 3}), rim * std::size_t(a.volumes[0].layers));
   EXPECT_EQ(between.at({1, 10}), rim * std::size_t(a.volumes[1].layers));
   EXPECT_EQ(between.at({2, 3}), a.volumes[2].cap_quads);
   EXPECT_EQ(between.size(), 12u);
+  return a;
 }
 
 struct Command_result {
@@ -231,12 +221,12 @@ std::string error_of(const json& j) {
 
 } // namespace
 
-TEST(Assembly_file, power_chain_file_gives_the_builtin_mesh) {
+TEST(Assembly_file, power_chain_file_meshes_conformally_at_any_element_size) {
   const json file = read_json(source_dir + "/cases/power_chain.json");
   const auto c = parse_assembly<K>(file, "power_chain.json");
   EXPECT_EQ(c.name, "power_chain");
-  EXPECT_EQ(c.about, power_chain_about);
-  EXPECT_EQ(c.paper_hexes, power_chain_paper_hexes);
+  EXPECT_EQ(c.about, "Fig. 9: power chain, two link plates and two pins cut into 12 sweep volumes, meshed conformally");
+  EXPECT_EQ(c.paper_hexes, 33940u);
   ASSERT_EQ(c.volumes.size(), 12u);
   EXPECT_EQ(c.loops.size(), 4u + 12u);
   // Meshed: the plates' bottoms and each pin's lowest disk; the other caps projected.
@@ -244,11 +234,14 @@ TEST(Assembly_file, power_chain_file_gives_the_builtin_mesh) {
   for (const auto& cap : c.caps) meshed += cap.meshed_by != Assembly_case<K>::npos;
   EXPECT_EQ(c.caps.size(), 4u + 12u);
   EXPECT_EQ(meshed, 4u);
-  compare_with_builtin(file, 0.0556);
-  // Another element size, where the matching chooses other counts for both.
+  // The figures of the README's case table: test_cases.cpp.
+  const auto fine = check_power_chain(file);
+  // Another element size, where the matching chooses other counts.
   json coarse = file;
   coarse["mesher"]["unstructured"]["element_size"] = 0.12;
-  compare_with_builtin(coarse, 0.12);
+  const auto r = check_power_chain(coarse);
+  EXPECT_LT(4 * r.mesh.hexes.size(), fine.mesh.hexes.size());
+  EXPECT_LT(interval(r.intervals, "loop 'pin A circle at z=0'"), interval(fine.intervals, "loop 'pin A circle at z=0'"));
 }
 
 TEST(Assembly_file, tool_meshes_the_power_chain_file_as_the_builtin_case) {
@@ -256,14 +249,19 @@ TEST(Assembly_file, tool_meshes_the_power_chain_file_as_the_builtin_case) {
   const auto r = run_tool(source_dir + "/cases/power_chain.json -o " + mesh.string() + " --report " + from_file.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("case power_chain: Fig. 9"), std::string::npos) << r.out;
-  ASSERT_EQ(run_tool("--case power_chain --report " + builtin.string()).status, 0);
+  // The built-in case is the file, embedded: the same report and the same mesh, byte for byte.
+  const auto builtin_mesh = scratch("builtin.vtu");
+  ASSERT_EQ(run_tool("--case power_chain -o " + builtin_mesh.string() + " --report " + builtin.string()).status, 0);
   const json a = read_json(from_file.string()), b = read_json(builtin.string());
-  EXPECT_EQ(a.at("hexes"), b.at("hexes"));
-  EXPECT_EQ(a.at("nodes"), b.at("nodes"));
-  EXPECT_NEAR(a.at("min_scaled_jacobian").get<double>(), b.at("min_scaled_jacobian").get<double>(), 1e-12);
+  for (const char* key : {"hexes", "nodes", "min_scaled_jacobian", "mean_scaled_jacobian", "max_condition", "case"})
+    EXPECT_EQ(a.at(key), b.at(key)) << key;
   EXPECT_EQ(a.at("paper_hexes").get<int>(), 33940);
-  std::ifstream in(mesh, std::ios::binary);
-  const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto slurp = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string vtu = slurp(mesh);
+  EXPECT_EQ(vtu, slurp(builtin_mesh));
   EXPECT_NE(vtu.find("Name=\"volume\""), std::string::npos);  // the per-volume tag
   // Options of single volumes do not apply.
   const auto bad = run_tool(source_dir + "/cases/power_chain.json --layers 3");
@@ -414,7 +412,7 @@ TEST(Assembly_file, bad_files_name_the_volume_and_the_field) {
     ADD_FAILURE() << "read_case_file took an assembly";
   } catch (const Sweep_error& e) {
     EXPECT_EQ(std::string(e.what()), "assembly.json: /volumes: this file describes an assembly of sweep volumes; read it "
-                                     "with read_assembly_file (IO/read_assembly_file.h)");
+                                     "with read_assembly_file (sweep_mesh/read_assembly_file.h)");
   }
   EXPECT_EQ(error_of(json::parse(R"({"path": {}})")), "/volumes: missing; a single sweep volume is read by read_case_file");
 }

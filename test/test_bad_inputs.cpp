@@ -4,15 +4,16 @@
 // sweep_mesh tool (exit status, message naming the file, no partial output).
 #include <Sweep_mesher_3/Cap_3.h>
 #include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
-#include <Sweep_mesher_3/IO/read_case_file.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
 #include <Sweep_mesher_3/Least_squares_affine_map.h>
 #include <Sweep_mesher_3/Level_distribution.h>
 #include <Sweep_mesher_3/Quad_mesh.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/project_cap_mesh.h>
 #include <Sweep_mesher_3/sweep.h>
 #include <Sweep_mesher_3/surfaces/Function_surface_3.h>
+
+#include <sweep_mesh/read_case_file.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>

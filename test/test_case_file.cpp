@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Case files (IO/read_case_file.h): every built-in case written in cases/ reads back as the
-// same volume and meshing choices, each feature of the vocabulary has its documented effect,
-// the examples in doc/case_file.md parse, and bad files give exact messages.
-#include <Sweep_mesher_3/IO/read_case_file.h>
+// Case files (sweep_mesh/read_case_file.h): the built-in cases are the files of cases/ (their
+// meshes: test_cases.cpp), each feature of the vocabulary has its documented effect, the
+// examples in doc/case_file.md parse, and bad files give exact messages.
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/read_case_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -23,60 +24,6 @@ const std::string source_dir = SWEEP_MESHER_3_SOURCE_DIR;
 
 double distance(const K::Point_3& a, const K::Point_3& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 double distance(const K::Point_2& a, const K::Point_2& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
-
-// The largest difference between two volumes at every place the pipeline reads them; the
-// discrete data (loop sizes, chain starts, levels) must be equal.
-using Cap = Cap_3<K, Function_surface_3<K>>;
-
-double compare_volumes(const Sweep_volume_3<K>& a, const Sweep_volume_3<K>& b) {
-  double worst = 0;
-  const auto see = [&worst](double d) { worst = std::max(worst, d); };
-  const std::pair<const Cap*, const Cap*> caps[2] = {
-    {&a.source, &b.source}, {&a.target, &b.target}};
-  for (const auto& [pa, pb] : caps) {
-    const auto& ca = *pa;
-    const auto& cb = *pb;
-    EXPECT_EQ(ca.loops.size(), cb.loops.size());
-    for (std::size_t l = 0; l < std::min(ca.loops.size(), cb.loops.size()); ++l) {
-      EXPECT_EQ(ca.loops[l].size(), cb.loops[l].size()) << "loop " << l;
-      for (std::size_t i = 0; i < std::min(ca.loops[l].size(), cb.loops[l].size()); ++i) see(distance(ca.loops[l][i], cb.loops[l][i]));
-    }
-    const auto& da = ca.surface.domain();
-    const auto& db = cb.surface.domain();
-    see(std::abs(CGAL::to_double(da.u_min - db.u_min)));
-    see(std::abs(CGAL::to_double(da.u_max - db.u_max)));
-    see(std::abs(CGAL::to_double(da.v_min - db.v_min)));
-    see(std::abs(CGAL::to_double(da.v_max - db.v_max)));
-    for (int i = 0; i <= 4; ++i)
-      for (int j = 0; j <= 4; ++j) {
-        const K::FT u = da.u_min + (da.u_max - da.u_min) * i / 4, v = da.v_min + (da.v_max - da.v_min) * j / 4;
-        see(distance(ca.surface(u, v), cb.surface(u, v)));
-      }
-  }
-  EXPECT_EQ(a.chain_starts, b.chain_starts);
-  EXPECT_EQ(a.sides.size(), b.sides.size());
-  for (std::size_t l = 0; l < std::min(a.sides.size(), b.sides.size()); ++l) {
-    EXPECT_EQ(a.sides[l].size(), b.sides[l].size());
-    for (std::size_t c = 0; c < std::min(a.sides[l].size(), b.sides[l].size()); ++c) {
-      const auto& sa = a.sides[l][c];
-      const auto& sb = b.sides[l][c];
-      EXPECT_EQ(sa.source_s.size(), sb.source_s.size());
-      EXPECT_EQ(sa.target_s.size(), sb.target_s.size());
-      for (std::size_t k = 0; k < std::min(sa.source_s.size(), sb.source_s.size()); ++k)
-        see(std::abs(CGAL::to_double(sa.source_s[k] - sb.source_s[k])));
-      for (std::size_t k = 0; k < std::min(sa.target_s.size(), sb.target_s.size()); ++k)
-        see(std::abs(CGAL::to_double(sa.target_s[k] - sb.target_s[k])));
-      for (int i = 0; i <= 4; ++i)
-        for (int j = 0; j <= 4; ++j) see(distance(sa.surface(K::FT(i) / 4, K::FT(j) / 4), sb.surface(K::FT(i) / 4, K::FT(j) / 4)));
-    }
-  }
-  EXPECT_EQ(a.levels.kind(), b.levels.kind());
-  EXPECT_EQ(a.levels.layers(), b.levels.layers());
-  EXPECT_EQ(a.levels.ratio(), b.levels.ratio());
-  EXPECT_EQ(a.levels.levels<double>(), b.levels.levels<double>());
-  for (double t : {0.0, 0.3, 0.7, 1.0}) see(distance(a.spine(t), b.spine(t)));
-  return worst;
-}
 
 // A small valid case that the error tests spoil one field at a time.
 json base_case() {
@@ -116,37 +63,17 @@ Sweep_case<K> parse(const std::string& text) { return parse_case<K>(json::parse(
 
 } // namespace
 
-TEST(Case_file, cases_directory_holds_exactly_the_builtin_cases) {
+// The built-in cases are the shipped files, each as the build embedded it.
+TEST(Case_file, the_builtin_cases_are_the_files_of_the_cases_directory) {
   std::set<std::string> files, names;
   for (const auto& entry : fs::directory_iterator(source_dir + "/cases")) files.insert(entry.path().filename().string());
   for (const auto& n : builtin_case_names()) names.insert(n + ".json");
-  names.insert("power_chain.json");  // an assembly: test_assembly_file.cpp
   EXPECT_EQ(files, names);
-}
-
-TEST(Case_file, every_builtin_case_reads_back_as_the_same_volume) {
+  EXPECT_EQ(builtin_case_names().front(), "twisted_squares");  // the tool's default
   for (const auto& name : builtin_case_names()) {
-    SCOPED_TRACE(name);
-    const auto b = builtin_case<K>(name);
-    const auto c = read_case_file<K>(source_dir + "/cases/" + name + ".json");
-    EXPECT_EQ(c.name, b.name);
-    EXPECT_EQ(c.about, b.about);
-    EXPECT_EQ(c.structured_cap, b.structured_cap);
-    EXPECT_EQ(c.cap_corners, b.cap_corners);
-    EXPECT_EQ(c.element_size, b.element_size);
-    EXPECT_EQ(c.edge_nodes, b.edge_nodes);
-    EXPECT_EQ(c.paper_hexes, b.paper_hexes);
-    const double worst = compare_volumes(c.volume, b.volume);
-    EXPECT_LE(worst, 1e-12);
-    std::cout << name << ": largest difference from the built-in case " << worst << "\n";
+    std::ifstream in(source_dir + "/cases/" + name + ".json");
+    EXPECT_EQ(builtin_case_json(name), json::parse(in)) << name;
   }
-  // The comparison sees a small change: a twist of 90.001 instead of 90 degrees.
-  std::ifstream in(source_dir + "/cases/twisted_block.json");
-  json j = json::parse(in);
-  j["twist"]["degrees"] = 90.001;
-  const double worst = compare_volumes(parse_case<K>(j, "twisted_block.json").volume, builtin_case<K>("twisted_block").volume);
-  EXPECT_GT(worst, 1e-6);
-  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(Case_file, laws_heights_levels_and_default_corners_take_effect) {

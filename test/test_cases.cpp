@@ -2,8 +2,10 @@
 // Every built-in case of cases.md meshed end to end, and the sweep_mesh tool as a user runs it:
 // its output files, its JSON report and its errors.
 #include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -15,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <regex>
 #include <sstream>
 
 using namespace Sweep_mesher_3;
@@ -59,6 +63,36 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;
+}
+
+// A row of the README's case table (scripts/case-table writes it from the tool's reports).
+struct Table_row {
+  std::size_t hexes, paper_hexes, inverted;
+  double min_sj, mean_sj, below_0_2, worst_condition;  // below_0_2 as a fraction
+  std::size_t paper_inverted;                          // --method paper
+  double paper_min_sj, paper_mean_sj;
+};
+
+std::map<std::string, Table_row> readme_case_table() {
+  std::ifstream in(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const std::size_t begin = readme.find("<!-- case-table:begin -->"), end = readme.find("<!-- case-table:end -->");
+  EXPECT_NE(begin, std::string::npos);
+  EXPECT_NE(end, std::string::npos);
+  std::map<std::string, Table_row> rows;
+  std::istringstream lines(readme.substr(begin, end - begin));
+  const std::regex row("\\| `(\\w+)` \\| (\\d+) \\| (\\d*) \\| (\\d+) \\| ([-\\d.]+) \\| ([-\\d.]+) \\| ([\\d.]+)% \\| "
+                       "([\\d.]+) \\| [\\d.]+ \\| (\\d+), ([-\\d.]+), ([-\\d.]+) \\|");
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (!std::regex_match(line, m, row)) continue;
+    const auto count = [&](int i) { return m[i].length() ? std::size_t(std::stoull(m[i])) : std::size_t(0); };
+    const auto number = [&](int i) { return std::stod(m[i]); };
+    rows[m[1]] = {count(2), count(3), count(4), number(5), number(6), number(7) / 100, number(8), count(9), number(10), number(11)};
+  }
+  return rows;
 }
 
 } // namespace
@@ -166,7 +200,43 @@ TEST(Tool, ListsTheBuiltinCases) {
   EXPECT_EQ(r.status, 0);
   std::string expected;
   for (const auto& name : builtin_case_names()) expected += name + "\n";
-  EXPECT_EQ(r.out, expected + "power_chain\n");
+  EXPECT_EQ(r.out, expected);
+  EXPECT_EQ(expected.substr(0, expected.find('\n')), "twisted_squares");  // the default comes first
+  EXPECT_NE(expected.find("\npower_chain\n"), std::string::npos);       // assemblies too
+}
+
+// What a user of a built-in case relies on: the tool's report, with the figures of the README's
+// case table (to the digits shown there), by the default method and the paper's.
+TEST(Tool, EveryBuiltinCaseMeshesAsTheCaseTableSays) {
+  const auto table = readme_case_table();
+  EXPECT_EQ(table.size(), builtin_case_names().size());
+  const auto report = scratch("table.json");
+  const auto read = [&](const std::string& options) {
+    fs::remove(report);
+    const auto r = run_tool(options + " --quiet --report " + report.string());
+    std::ifstream in(report);
+    const auto json = nlohmann::json::parse(in);
+    // The report is written whether the mesh passes the gate (status 0) or not (1).
+    EXPECT_EQ(r.status, json.at("passes_quality_gate").get<bool>() ? 0 : 1) << options << ": " << r.err;
+    return json;
+  };
+  for (const auto& name : builtin_case_names()) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(table.count(name), 1u);
+    const Table_row& row = table.at(name);
+    const auto corrected = read("--case " + name), paper = read("--case " + name + " --method paper");
+    EXPECT_EQ(corrected.at("hexes").get<std::size_t>(), row.hexes);
+    EXPECT_EQ(corrected.at("paper_hexes").get<std::size_t>(), row.paper_hexes);
+    EXPECT_EQ(corrected.at("inverted").get<std::size_t>(), row.inverted);
+    EXPECT_NEAR(corrected.at("min_scaled_jacobian").get<double>(), row.min_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("mean_scaled_jacobian").get<double>(), row.mean_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("fraction_below_0_2").get<double>(), row.below_0_2, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("max_condition").get<double>(), row.worst_condition, 0.005 + 1e-9);
+    EXPECT_EQ(paper.at("hexes").get<std::size_t>(), row.hexes);
+    EXPECT_EQ(paper.at("inverted").get<std::size_t>(), row.paper_inverted);
+    EXPECT_NEAR(paper.at("min_scaled_jacobian").get<double>(), row.paper_min_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(paper.at("mean_scaled_jacobian").get<double>(), row.paper_mean_sj, 0.0005 + 1e-9);
+  }
 }
 
 TEST(Tool, HelpNamesTheOptions) {
@@ -204,7 +274,8 @@ TEST(Tool, ErrorsGoToStderrWithANonZeroStatusAndNoFile) {
   auto r = run_tool("--case no_such_case -o " + mesh.string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("unknown built-in case \"no_such_case\""), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("twisted_squares"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the known cases are twisted_squares, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", power_chain"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(mesh));
 
   const auto wrong = scratch("mesh.stl");

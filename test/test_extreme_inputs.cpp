@@ -3,9 +3,10 @@
 // millionth thick, a gap thinner than the element size, a twist of 720 degrees. Each gives a
 // valid mesh or a clear error, never a crash or an inverted mesh reported as good. (Ten
 // million hexes: benchmark/bench_extrusion --large, since tests never measure memory or time.)
-#include <Sweep_mesher_3/IO/read_case_file.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/read_case_file.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Profile sweeps: arc-length paths, the rotation-minimising frame, twist, profile laws and node
 // distributions, the consistency of the Sweep_volume_3 they build, and the built-in cases.
-#include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/Profile_sweep_3.h>
+
+#include <sweep_mesh/Builtin_cases.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -161,7 +162,7 @@ TEST(Sweep_path, every_kind_is_parameterized_by_arc_length) {
 }
 
 TEST(Sweep_path, omega_matches_cases_md) {
-  const Sweep_path omega = internal::omega_path();
+  const Sweep_path omega = builtin_profile_sweep("omega").path;  // cases/omega.json
   const double a = std::sqrt(1.32), phi = std::atan2(0.8, a);
   EXPECT_NEAR(omega.length(), 2 * (2.2 - a) + 2 * 0.4 * (pi / 2 + phi) + (pi + 2 * phi), 1e-12);
   EXPECT_LT(dist(omega.point(0), P3(-2.2, 0, 0)), 1e-15);
@@ -189,7 +190,7 @@ TEST(Sweep_path, omega_matches_cases_md) {
 }
 
 TEST(Rotation_minimizing_frame, orthonormal_and_constant_binormal_on_a_planar_path) {
-  const Rotation_minimizing_frame rmf(internal::omega_path(), V3(0, 0, 1), 1024);
+  const Rotation_minimizing_frame rmf(builtin_profile_sweep("omega").path, V3(0, 0, 1), 1024);
   for (int k = 0; k <= 997; ++k) {
     const double t = k / 997.0;
     const auto f = rmf(t);
@@ -426,8 +427,13 @@ TEST(Profile_sweep, scale_and_blend_laws) {
 TEST(Builtin_cases, every_case_constructs_consistently_and_near_the_paper_count) {
   const auto names = builtin_case_names();
   EXPECT_EQ(names.front(), "twisted_squares");
-  EXPECT_EQ(names.size(), 10u);
+  EXPECT_EQ(names.size(), 11u);
   for (const auto& name : names) {
+    if (name == "power_chain") {  // the assembly: test_assembly.cpp
+      EXPECT_TRUE(is_builtin_assembly(name));
+      continue;
+    }
+    EXPECT_FALSE(is_builtin_assembly(name)) << name;
     const auto c = builtin_case<Epick>(name);
     EXPECT_EQ(c.name, name);
     EXPECT_FALSE(c.about.empty());
@@ -505,6 +511,9 @@ TEST(Errors, bad_paths_profiles_and_names_are_reported) {
   const double nan = std::nan("");
   expect_error([] { builtin_case<Epick>("no_such_case"); }, Error_code::invalid_argument, "no_such_case");
   expect_error([] { builtin_case<Epick>("no_such_case"); }, Error_code::invalid_argument, "concave_target");
+  expect_error([] { builtin_case<Epick>("no_such_case"); }, Error_code::invalid_argument, "power_chain");
+  expect_error([] { builtin_case<Epick>("power_chain"); }, Error_code::invalid_argument, "read it with builtin_assembly");
+  EXPECT_FALSE(is_builtin_assembly("no_such_case"));
   expect_error([&] { Sweep_path::segment(P3(0, 0, 0), P3(nan, 0, 1)); }, Error_code::invalid_argument, "NaN");
   expect_error([] { Sweep_path::segment(P3(1, 1, 1), P3(1, 1, 1)); }, Error_code::invalid_argument, "zero length");
   expect_error([] { Sweep_path::spline({P3(1, 1, 1)}); }, Error_code::invalid_argument, "at least 2 points");

@@ -2,10 +2,12 @@
 // Cap untangling and smoothing in (u,v) on curved surfaces, grading kept; the residual
 // correction exact for affine data and on the loops; hex untangling and smoothing; and the
 // cases that fold without them (concave_target, graded_box) brought to valid meshes.
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/residual_correction.h>
 #include <Sweep_mesher_3/smoothing.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

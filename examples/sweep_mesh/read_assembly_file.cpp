@@ -1,58 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Assembly files (doc/case_file.md, "Assemblies"): several profile sweeps in the case-file
-// vocabulary, with the names of the caps and loops they share, read into an Assembly_case whose
-// node and layer counts an Interval_matching chose; mesh_assembly meshes it with Assembly_3.
-#ifndef SWEEP_MESHER_3_IO_READ_ASSEMBLY_FILE_H
-#define SWEEP_MESHER_3_IO_READ_ASSEMBLY_FILE_H
+// Reads assembly files in three passes (the volumes in the single-volume vocabulary, the
+// interval matching, the loop bindings) and turns an Assembly_case into an Assembly_3 with its
+// source caps meshed; compiled once per kernel.
+#include "read_assembly_file.h"
 
-#include <Sweep_mesher_3/Assembly_3.h>
-#include <Sweep_mesher_3/IO/read_case_file.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
+#include "Case_file_parser.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <map>
+#include <memory>
 #include <queue>
 #include <sstream>
-#include <string>
-#include <vector>
 
 namespace Sweep_mesher_3 {
-
-// An assembly read from a file: loops and caps by name, and the volumes in file order (the
-// order Assembly_3 meshes them and numbers their hex tags).
-template <class Kernel>
-struct Assembly_case {
-  using Loop_use = typename Assembly_3<Kernel>::Loop_use;
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
-  struct Cap {
-    std::string name;
-    std::vector<Loop_use> uses;  // per cap loop, outer first
-    // The volume whose cap mesher meshes this cap as its source; npos: projected (step 2) by
-    // `projected_by`, the first volume that has it as target.
-    std::size_t meshed_by = npos, projected_by = npos;
-  };
-  struct Volume {
-    Sweep_case<Kernel> sweep;  // sweep.name: the volume's name
-    std::size_t source_cap = 0, target_cap = 0;
-    std::string pointer;  // "/volumes/3", for messages
-  };
-  std::string source;  // the file name, which starts every message
-  std::string name, about;
-  std::size_t paper_hexes = 0;
-  Edge_nodes edge_nodes = Edge_nodes::follow;
-  std::vector<std::string> loops;
-  std::vector<Cap> caps;
-  std::vector<Volume> volumes;
-  // What the interval matching chose: "loop 'NAME'" -> nodes, "layers of 'VOLUME'" -> layers.
-  std::vector<std::pair<std::string, std::size_t>> intervals;
-};
-
-// Whether a case file's JSON describes an assembly (it has "volumes").
-inline bool is_assembly(const nlohmann::json& j) { return j.is_object() && j.contains("volumes"); }
-
 namespace internal {
+namespace {
 
 // Reads an assembly in three passes: the volumes with their cap and loop names (in the
 // single-volume vocabulary, by Case_file_parser), the interval matching that chooses the
@@ -75,10 +41,10 @@ public:
   Assembly_case<Kernel> build() {
     Assembly_case<Kernel> out;
     out.source = top_.source();
-    out.name = name_;
-    out.about = about_;
-    out.paper_hexes = paper_hexes_;
-    out.edge_nodes = edge_nodes_;
+    out.name = header_.name;
+    out.about = header_.about;
+    out.paper_hexes = header_.paper_hexes;
+    out.edge_nodes = header_.edge_nodes;
     for (Volume& v : volumes_)
       out.volumes.push_back({make_case_from_file<Kernel>(v.parser, v.file, v.at), v.source, v.target, v.at});
     bind_loops(out);
@@ -113,15 +79,8 @@ private:
     p.expect_object(root, "");
     if (!root.contains("volumes")) p.fail("/volumes", "missing; a single sweep volume is read by read_case_file");
     p.only_keys(root, "", {"$schema", "name", "about", "paper_hexes", "element_size", "mesher", "edge_nodes", "volumes"});
-    if (const json* j = p.find(root, "name")) {
-      name_ = p.string(*j, "/name");
-      if (name_.empty()) p.fail("/name", "must not be empty");
-    } else {
-      name_ = std::filesystem::path(p.source()).stem().string();
-    }
-    if (const json* j = p.find(root, "about")) about_ = p.string(*j, "/about");
-    if (const json* j = p.find(root, "paper_hexes")) paper_hexes_ = p.paper_hexes(*j, "/paper_hexes");
-    if (const json* j = p.find(root, "edge_nodes")) edge_nodes_ = p.edge_nodes(*j, "/edge_nodes");
+    p.read_title(root, header_);
+    p.read_choices(root, header_);
     if (const json* j = p.find(root, "element_size")) element_size_ = p.positive(*j, "/element_size");
     if (const json* j = p.find(root, "mesher")) {
       Case_file_data check;  // checked here even if every volume has its own
@@ -148,11 +107,11 @@ private:
     p.only_keys(j, at, {"name", "path", "initial_normal", "profile", "target_profile", "blend", "scale", "twist", "caps",
                         "element_size", "layers", "levels", "mesher", "frame_samples", "source_cap", "target_cap",
                         "source_loops", "target_loops"});
-    v.file.name = name;
+    v.file.header.name = name;
     const std::pair<const json*, std::string> mesher{mesher_, "/mesher"};
     p.volume(j, at, &mesher, true, v.file);
     v.levels_pointer = at + (j.contains("levels") ? "/levels" : "/layers");
-    const Builtin_case_data& d = v.file.data;
+    const Case_file_data& d = v.file;
     if (j.contains("element_size")) v.element_size = d.sweep.element_size;
     else if (element_size_ > 0) v.element_size = element_size_;
     else if (!d.structured_cap) v.element_size = d.element_size;
@@ -170,7 +129,7 @@ private:
     if (name.empty()) p.fail(at, "must not be empty");
     if (key == "target_cap" && name == caps_[vol.source].name)
       p.fail(at, "is source_cap too; a volume sweeps its source cap onto another cap");
-    const std::size_t n = vol.file.data.sweep.source.loops.size();
+    const std::size_t n = vol.file.sweep.source.loops.size();
     std::vector<std::string> given;
     const std::string lp = vol.at + "/" + loops_key;
     if (const json* list = p.find(j, loops_key)) {
@@ -219,8 +178,8 @@ private:
     for (std::size_t i = 0; i < volumes_.size(); ++i) {
       Volume& v = volumes_[i];
       const Case_file_parser& p = v.parser;
-      const Profile_sweep_3& s = v.file.data.sweep;
-      const bool even = caps_[v.source].meshed_by == i && !v.file.data.structured_cap;
+      const Profile_sweep_3& s = v.file.sweep;
+      const bool even = caps_[v.source].meshed_by == i && !v.file.structured_cap;
       for (std::size_t l = 0; l < s.source.loops.size(); ++l) {
         const std::string field = v.at + "/profile" + (l == 0 ? std::string("/outer") : "/holes/" + std::to_string(l - 1));
         const auto lengths = piece_lengths(s, l);
@@ -238,7 +197,7 @@ private:
         const double ideal = free > 0 ? length / v.element_size : length;
         if (free > 0 && !(ideal <= max_count))
           p.fail(field, "its length over the element size asks for more than 10^7 segments");
-        const std::size_t e = im_.add_edge(field + p.label_, ideal);
+        const std::size_t e = im_.add_edge(field + p.label(), ideal);
         if (free == 0) im_.fix(e, fixed);
         im_.set_minimum(e, std::max<std::size_t>({fixed + free, 3, even ? std::size_t(4) : std::size_t(0)}));
         if (even) im_.require_even(e);
@@ -254,7 +213,7 @@ private:
       const double ideal = v.file.levels_given ? path_length : path_length / v.element_size;
       if (!v.file.levels_given && !(ideal <= max_count))
         p.fail(v.at + "/path", "its length over the element size asks for more than 10^7 layers");
-      v.layer_edge = im_.add_edge(v.levels_pointer + p.label_, ideal);
+      v.layer_edge = im_.add_edge(v.levels_pointer + p.label(), ideal);
       if (v.file.levels_given) im_.fix(v.layer_edge, std::size_t(s.levels.layers()));
       // A side is keyed by its (source, target) loops, as in Assembly_3.
       for (std::size_t l = 0; l < s.source.loops.size(); ++l) {
@@ -280,7 +239,7 @@ private:
       top_.fail_whole(e.what());
     }
     for (Volume& v : volumes_) {
-      Profile_sweep_3& s = v.file.data.sweep;
+      Profile_sweep_3& s = v.file.sweep;
       for (std::size_t l = 0; l < s.source.loops.size(); ++l) {
         std::vector<std::size_t> n;
         for (std::size_t c = 0; c < s.source.loops[l].size(); ++c) n.push_back(given_segments(s, l, c));
@@ -490,9 +449,7 @@ private:
   }
 
   Case_file_parser top_;
-  std::string name_, about_;
-  std::size_t paper_hexes_ = 0;
-  Edge_nodes edge_nodes_ = Edge_nodes::follow;
+  Case_header header_;
   double element_size_ = 0;
   const json* mesher_ = nullptr;
   std::vector<Cap> caps_;
@@ -518,10 +475,9 @@ bool same_connectivity(const Quad_mesh<Kernel>& a, const Quad_mesh<Kernel>& b) {
   return true;
 }
 
+} // namespace
 } // namespace internal
 
-// The assembly described by the JSON value `j`; `source_name` (a file name) starts every
-// error message: Sweep_error(parse_error) "<source>: <JSON pointer> (volume 'NAME'): <what>".
 template <class Kernel>
 Assembly_case<Kernel> parse_assembly(const nlohmann::json& j, const std::string& source_name) {
   internal::Assembly_file_parser parser(source_name);
@@ -529,20 +485,16 @@ Assembly_case<Kernel> parse_assembly(const nlohmann::json& j, const std::string&
   return parser.build<Kernel>();
 }
 
-// The assembly in the JSON file `path` (errors as read_case_file and parse_assembly).
 template <class Kernel>
 Assembly_case<Kernel> read_assembly_file(const std::string& path) {
   return parse_assembly<Kernel>(internal::read_json_file(path), path);
 }
 
-// Meshes the caps that volumes mesh as their source (mesh_source_cap), checks that a cap met
-// as the target of several volumes gets one mesh from all of them, and runs Assembly_3::mesh.
-// Named parameters as for Assembly_3::mesh; edge_nodes defaults to the file's.
-template <class Kernel, class NamedParameters = No_parameters>
-Assembly_result<Kernel> mesh_assembly(const Assembly_case<Kernel>& a, const NamedParameters& np = {}) {
+namespace internal {
+
+template <class Kernel>
+Assembly_3<Kernel> make_assembly(const Assembly_case<Kernel>& a) {
   constexpr std::size_t npos = Assembly_case<Kernel>::npos;
-  const auto start = std::chrono::steady_clock::now();
-  const auto prefixed = [&](const Sweep_error& e) { return Sweep_error(e.code(), a.source + ": " + e.what()); };
   const auto where = [&](std::size_t v, const std::string& key) {
     return a.source + ": " + a.volumes[v].pointer + key + " (volume '" + a.volumes[v].sweep.name + "'): ";
   };
@@ -566,7 +518,7 @@ Assembly_result<Kernel> mesh_assembly(const Assembly_case<Kernel>& a, const Name
     if (s == npos) continue;  // Assembly_3 names the missing source mesh
     if (t == npos) {
       if (a.caps[vol.target_cap].projected_by == v) origin[vol.target_cap] = s;
-    } else if (s != t && !internal::same_connectivity<Kernel>(*meshes[s], *meshes[t])) {
+    } else if (s != t && !same_connectivity<Kernel>(*meshes[s], *meshes[t])) {
       const auto describe = [&](std::size_t c, std::size_t o) {
         return "cap '" + a.caps[c].name + "' (" +
                (o == c ? "meshed as the source of volume '" + a.volumes[a.caps[c].meshed_by].sweep.name + "'"
@@ -579,7 +531,6 @@ Assembly_result<Kernel> mesh_assembly(const Assembly_case<Kernel>& a, const Name
                             " have different meshes; a volume's target cap must carry its source cap's mesh");
     }
   }
-  Assembly_result<Kernel> result;
   try {
     Assembly_3<Kernel> assembly;
     for (const auto& name : a.loops) assembly.add_loop(name);
@@ -591,17 +542,20 @@ Assembly_result<Kernel> mesh_assembly(const Assembly_case<Kernel>& a, const Name
         assembly.add_cap(a.caps[c].name, a.caps[c].uses);
     }
     for (const auto& v : a.volumes) assembly.add_volume(v.sweep.name, v.sweep.volume, v.source_cap, v.target_cap);
-    const double seconds_caps = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result = assembly.mesh(np.edge_nodes(internal::get_parameter<internal_np::edge_nodes_t>(np, a.edge_nodes)));
-    result.seconds_cap_meshing = seconds_caps;
-    result.report.seconds = seconds_caps + result.seconds_meshing;
+    return assembly;
   } catch (const Sweep_error& e) {
-    throw prefixed(e);
+    throw Sweep_error(e.code(), a.source + ": " + e.what());
   }
-  result.intervals = a.intervals;
-  return result;
 }
 
-} // namespace Sweep_mesher_3
+} // namespace internal
 
-#endif
+#define SWEEP_MESH_INSTANTIATE(K)                                                                                    \
+  template Assembly_case<K> parse_assembly<K>(const nlohmann::json&, const std::string&);                            \
+  template Assembly_case<K> read_assembly_file<K>(const std::string&);                                               \
+  template Assembly_3<K> internal::make_assembly<K>(const Assembly_case<K>&);
+SWEEP_MESH_INSTANTIATE(CGAL::Epick)
+SWEEP_MESH_INSTANTIATE(CGAL::Epeck)
+#undef SWEEP_MESH_INSTANTIATE
+
+} // namespace Sweep_mesher_3

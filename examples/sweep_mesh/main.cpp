@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // sweep_mesh: meshes a built-in sweep volume with hexahedra, writes the mesh in the format its
 // extension names and prints (and optionally writes as JSON) the quality report.
-#include <Sweep_mesher_3/Builtin_cases.h>
-#include <Sweep_mesher_3/Power_chain.h>
+#include "Builtin_cases.h"
+#include "Case_file_parser.h"
+#include "Sweep_case.h"
+#include "read_assembly_file.h"
+#include "read_case_file.h"
+
 #include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
-#include <Sweep_mesher_3/IO/read_assembly_file.h>
-#include <Sweep_mesher_3/IO/read_case_file.h>
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
 #include <Sweep_mesher_3/IO/write_quad_surface.h>
 #include <Sweep_mesher_3/level_surface.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
 #include <Sweep_mesher_3/internal/atomic_file.h>
 
@@ -169,7 +170,6 @@ int run(int argc, char** argv) {
     if (a == "--help" || a == "-h") { std::cout << usage; return 0; }
     else if (a == "--list-cases") {
       for (const auto& n : builtin_case_names()) std::cout << n << "\n";
-      std::cout << "power_chain\n";
       return 0;
     }
     else if (a == "--case") o.case_name = value();
@@ -264,31 +264,25 @@ int run(int argc, char** argv) {
   };
   const auto start = std::chrono::steady_clock::now();
   const bool caps = !o.source_cap.empty() || !o.target_cap.empty();
-  // An assembly: the built-in power_chain, or a case file with "volumes".
+  // An assembly: a built-in one, or a case file with "volumes".
   std::optional<Assembly_case<K>> assembly_file;
   if (!o.case_file.empty() && !caps) {
     const auto j = internal::read_json_file(o.case_file);
     if (is_assembly(j)) assembly_file = parse_assembly<K>(j, o.case_file);
   }
-  if ((o.case_name == "power_chain" && o.case_file.empty() && !caps) || assembly_file) {
-    const std::string what = assembly_file ? "an assembly" : "the power_chain assembly";
+  const bool builtin_assembly_case = o.case_file.empty() && !caps && is_builtin_assembly(o.case_name);
+  if (builtin_assembly_case || assembly_file) {
+    const std::string what = assembly_file ? "an assembly" : "the " + o.case_name + " assembly";
     if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to " + what);
     if (o.layers > 0 || !o.path.empty() || o.element_size > 0)
       usage_error("--layers, --path and --element-size go with --source-cap and --target-cap");
     progress("assembly", 0);
-    Assembly_result<K> assembly;
-    if (assembly_file) {
-      const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : assembly_file->edge_nodes;
-      assembly = mesh_assembly<K>(*assembly_file, step_parameters(edge_nodes));
-      result.name = assembly_file->name;
-      result.about = assembly_file->about;
-      result.paper_hexes = assembly_file->paper_hexes;
-    } else {
-      assembly = mesh_power_chain<K>({}, step_parameters(o.edge_nodes));
-      result.name = "power_chain";
-      result.about = power_chain_about;
-      result.paper_hexes = power_chain_paper_hexes;
-    }
+    if (!assembly_file) assembly_file = builtin_assembly<K>(o.case_name);
+    const Edge_nodes edge_nodes = o.edge_nodes_given ? o.edge_nodes : assembly_file->edge_nodes;
+    Assembly_result<K> assembly = mesh_assembly<K>(*assembly_file, step_parameters(edge_nodes));
+    result.name = assembly_file->name;
+    result.about = assembly_file->about;
+    result.paper_hexes = assembly_file->paper_hexes;
     result.mesh = std::move(assembly.mesh);
     result.report = std::move(assembly.report);
     result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

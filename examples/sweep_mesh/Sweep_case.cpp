@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Step 1 for a described case: the source cap's quad mesh, structured by transfinite
-// interpolation when the cap has four logical sides, unstructured otherwise.
-#ifndef SWEEP_MESHER_3_MESH_SOURCE_CAP_H
-#define SWEEP_MESHER_3_MESH_SOURCE_CAP_H
+// Step 1 for a case, compiled once for the kernels the tool and its tests use.
+#include "Sweep_case.h"
 
-#include <Sweep_mesher_3/Builtin_cases.h>
 #include <Sweep_mesher_3/mesh_cap_structured.h>
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 namespace Sweep_mesher_3 {
 
@@ -22,6 +22,7 @@ Quad_mesh<Kernel> mesh_source_cap(const Sweep_case<Kernel>& c) {
   return mesh_cap_unstructured<Kernel>(source.surface, source.loops, c.element_size);
 }
 
-} // namespace Sweep_mesher_3
+template Quad_mesh<CGAL::Epick> mesh_source_cap(const Sweep_case<CGAL::Epick>&);
+template Quad_mesh<CGAL::Epeck> mesh_source_cap(const Sweep_case<CGAL::Epeck>&);
 
-#endif
+} // namespace Sweep_mesher_3
