@@ -451,6 +451,13 @@ TEST(Tool, ReadsCaseFiles) {
   const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
   EXPECT_EQ(ja.at("hexes"), jb.at("hexes"));
   EXPECT_EQ(ja.at("min_scaled_jacobian"), jb.at("min_scaled_jacobian"));
+  // Read once, so that it can come from a pipe.
+  const auto piped = scratch("piped.json");
+  const int raw = std::system(("cat " + cases + "twisted_block.json | " + SWEEP_MESHER_3_TOOL +
+                               " --case-file /dev/stdin --quiet --report " + piped.string()).c_str());
+  ASSERT_EQ(WEXITSTATUS(raw), 0);
+  std::ifstream p(piped);
+  EXPECT_EQ(nlohmann::json::parse(p).at("hexes").get<int>(), 2000);
   const auto broken = scratch("broken.json");
   std::ofstream(broken) << "{\"name\": \"x\", \"layers\": 0}";
   const auto r = run_tool(broken.string());

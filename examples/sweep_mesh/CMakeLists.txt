@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The sweep_mesh tool: application code that uses the library as any program would. A static
-# library holds the case-file readers and the built-in cases (the tests link it too, so that
-# each is compiled once), main.cpp the program.
+# library holds the case-file readers, the built-in cases and the tool's parts (the tests
+# link it too, so that each is compiled once), main.cpp the program.
 find_package(nlohmann_json 3 REQUIRED)
 
 # The built-in cases, in the order --list-cases prints them; the first is the default.
@@ -31,7 +31,8 @@ add_custom_command(OUTPUT ${embedded}
   COMMENT "Embedding the built-in cases" VERBATIM)
 
 add_library(sweep_mesh_app STATIC
-  Builtin_cases.cpp Case_file_parser.cpp Sweep_case.cpp read_assembly_file.cpp read_case_file.cpp ${embedded})
+  Builtin_cases.cpp Case_file_parser.cpp Sweep_case.cpp read_assembly_file.cpp read_case_file.cpp
+  input.cpp options.cpp quality_gate.cpp report.cpp writers.cpp ${embedded})
 # Users of the library write #include <sweep_mesh/read_case_file.h>.
 target_include_directories(sweep_mesh_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json)

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What sweep_mesh meshes, from whichever description its options give (a built-in case, a
+// case file, two triangle-mesh caps, an assembly), and that mesh with its report.
+#ifndef SWEEP_MESH_INPUT_H
+#define SWEEP_MESH_INPUT_H
+
+#include "options.h"
+
+#include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/sweep.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <functional>
+#include <string>
+
+namespace Sweep_mesher_3 {
+namespace tool {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Progress = std::function<void(const std::string& step, double fraction)>;
+
+// What was meshed: a single sweep volume, or an assembly.
+struct Meshed {
+  std::string name, about;
+  std::size_t paper_hexes = 0;
+  Hex_mesh<Kernel::Point_3> mesh;
+  Quality_report report;
+  Sweep_statistics statistics;  // an assembly's: the sums of its volumes' counts
+  double seconds_cap = 0;       // a single volume's source cap
+};
+
+// Reads the description (each file once), meshes it and reports on it: report.seconds is the
+// time from the start of reading to the mesh, without writing.
+Meshed mesh_input(const Options& options, const Progress& progress);
+
+} // namespace tool
+} // namespace Sweep_mesher_3
+
+#endif

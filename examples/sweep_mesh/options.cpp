@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Parsing sweep_mesh's command line (options.h).
+#include "options.h"
+
+#include "Builtin_cases.h"
+
+#include <Sweep_mesher_3/IO/write_hex_mesh.h>
+#include <Sweep_mesher_3/Sweep_error.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+namespace Sweep_mesher_3 {
+namespace tool {
+
+const char* const usage =
+    "usage: sweep_mesh [--case NAME | CASE.json | --source-cap S.off --target-cap T.off --layers N]\n"
+    "                  [-o FILE] [options]\n"
+    "Meshes a sweep volume with hexahedra (Roca, Sarrate and Huerta's projection method).\n"
+    "\n"
+    "  --case NAME          the built-in case to mesh (default: twisted_squares)\n"
+    "  --list-cases         print the built-in case names, one a line\n"
+    "  CASE.json            a case file (doc/case_file.md): one sweep volume, or an assembly of\n"
+    "                       volumes meshed conformally (\"volumes\"); the built-in cases are in cases/\n"
+    "  --source-cap FILE    the source cap as a triangle mesh (.off, .stl, .ply, .obj), a disk\n"
+    "                       with any holes; with --target-cap and --layers: the volume between\n"
+    "                       the two caps, their loops joined by ruled sides\n"
+    "  --target-cap FILE    the target cap as a triangle mesh\n"
+    "  --layers N           the number of layers between the two caps\n"
+    "  --path FILE          a polyline from cap to cap, one \"x y z\" a line: the sides follow it\n"
+    "  --element-size H     the boundary spacing and cap element size for triangle-mesh caps\n"
+    "                       (default: the source cap's mean boundary edge)\n"
+    "  --source-mesh FILE   a quad mesh of the source cap (OFF or STOFF with (u,v)) instead of\n"
+    "                       the generated one; its boundary must pass through the cap's loop nodes\n"
+    "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
+    "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit)\n"
+    "  --msh-ascii          write .msh as ASCII instead of binary\n"
+    "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
+    "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
+    "  --report FILE.json   write the quality report as JSON\n"
+    "  --min-scaled-jacobian X\n"
+    "                       quality gate: fail (exit 1, no mesh written) when a hex has a scaled\n"
+    "                       Jacobian <= X or is inverted (default 0), or when the mesh's boundary\n"
+    "                       intersects itself (the volume overlaps itself)\n"
+    "  --keep-invalid       write the mesh even when it fails the quality gate\n"
+    "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
+    "                       the opposite edge, default), equidistant, parameter\n"
+    "  --layer-fit FIT      the inner levels' maps: centred (default), knupp (the paper's eq.\n"
+    "                       (18)-(24), default with --method paper) or normal_constrained\n"
+    "  --blend WEIGHT       weight of eq. (26): level_ratio (k/r, default) or arc_length\n"
+    "  --projection METHOD  target cap: least_squares_uv (eq. (15), default) or closest_point\n"
+    "  --method METHOD      corrected (default: residual correction of the affine maps, smoothing of\n"
+    "                       a folded target cap and of inverted hexes) or paper (the published\n"
+    "                       method alone: eq. (14)-(15), (24)-(26), no correction, no smoothing)\n"
+    "  --threads N          threads for the layers (0: all cores, default)\n"
+    "  --quiet              print nothing but errors\n"
+    "  --verbose            also print the time of each step and the per-layer quality\n"
+    "  --help               this text\n";
+
+void usage_error(const std::string& message) {
+  throw Sweep_error(Error_code::invalid_argument, message + " (see sweep_mesh --help)");
+}
+
+namespace {
+
+template <class Enum>
+Enum parse_choice(const std::string& option, const std::string& value, const std::map<std::string, Enum>& choices) {
+  const auto it = choices.find(value);
+  if (it != choices.end()) return it->second;
+  std::string known;
+  for (const auto& [name, e] : choices) known += (known.empty() ? "" : ", ") + name;
+  usage_error(option + ": unknown value '" + value + "'; expected one of " + known);
+}
+
+} // namespace
+
+Request parse_command_line(int argc, char** argv, Options& o) {
+  o.case_name = builtin_case_names().front();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") return Request::help;
+    else if (a == "--list-cases") return Request::list_cases;
+    else if (a == "--case") o.case_name = value();
+    else if (a == "--case-file") o.case_file = value();
+    else if (a == "--source-cap") o.source_cap = value();
+    else if (a == "--target-cap") o.target_cap = value();
+    else if (a == "--path") o.path = value();
+    else if (a == "--source-mesh") o.source_mesh = value();
+    else if (a == "--layers") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 100000) usage_error("--layers: expected a count from 1 to 100000, got '" + v + "'");
+      o.layers = int(n);
+    } else if (a == "--element-size") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.element_size = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.element_size > 0) || !std::isfinite(o.element_size))
+        usage_error("--element-size: expected a positive number, got '" + v + "'");
+    } else if (a.size() > 5 && a.substr(a.size() - 5) == ".json" && a[0] != '-') o.case_file = a;
+    else if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--report") o.report = value();
+    else if (a == "--msh-ascii") o.msh_ascii = true;
+    else if (a == "--quiet") o.quiet = true;
+    else if (a == "--verbose") o.verbose = true;
+    else if (a == "--level-surfaces") o.level_surfaces = true;
+    else if (a == "--keep-invalid") o.keep_invalid = true;
+    else if (a == "--layer") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long k = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || k < 0) usage_error("--layer: expected a level number from 0, got '" + v + "'");
+      o.layer = int(k);
+    } else if (a == "--min-scaled-jacobian") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.min_scaled_jacobian = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.min_scaled_jacobian >= -1 && o.min_scaled_jacobian < 1))
+        usage_error("--min-scaled-jacobian: expected a number in [-1, 1), got '" + v + "'");
+    }
+    else if (a == "--edge-nodes") {
+      o.edge_nodes = parse_choice<Edge_nodes>(a, value(), {{"follow", Edge_nodes::follow}, {"equidistant", Edge_nodes::equidistant}, {"parameter", Edge_nodes::parameter}});
+      o.edge_nodes_given = true;
+    } else if (a == "--layer-fit")
+      o.layer_fit = parse_choice<Layer_fit>(a, value(), {{"knupp", Layer_fit::knupp}, {"centred", Layer_fit::centred},
+                                                        {"normal_constrained", Layer_fit::normal_constrained}});
+    else if (a == "--blend")
+      o.blend = parse_choice<Blend_weight>(a, value(), {{"level_ratio", Blend_weight::level_ratio}, {"arc_length", Blend_weight::arc_length}});
+    else if (a == "--projection")
+      o.projection = parse_choice<Cap_projection>(a, value(), {{"least_squares_uv", Cap_projection::least_squares_uv}, {"closest_point", Cap_projection::closest_point}});
+    else if (a == "--method")
+      o.method = parse_choice<Sweep_method>(a, value(), {{"corrected", Sweep_method::corrected}, {"paper", Sweep_method::paper}});
+    else if (a == "--threads") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 0 || n > 1024) usage_error("--threads: expected a count from 0 to 1024, got '" + v + "'");
+      o.threads = unsigned(n);
+    } else usage_error("unknown argument '" + a + "'");
+  }
+  // Fail on an unknown format before meshing, not after.
+  if (!o.output.empty()) {
+    const std::string extension = internal::lower_case_extension(o.output);
+    const bool surface = o.layer >= 0;
+    if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
+        !(surface && extension == ".off"))
+      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh");
+  }
+  if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
+  return Request::mesh;
+}
+
+} // namespace tool
+} // namespace Sweep_mesher_3

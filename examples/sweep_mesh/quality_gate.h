@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// sweep_mesh's quality gate: a mesh passes when no hex is inverted (by exact predicates) or at
+// or below the scaled-Jacobian bound, and its boundary does not intersect itself.
+#ifndef SWEEP_MESH_QUALITY_GATE_H
+#define SWEEP_MESH_QUALITY_GATE_H
+
+#include "input.h"
+
+#include <ostream>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+namespace tool {
+
+struct Gate_result {
+  std::vector<double> scaled_jacobian;  // per hex, also written with the mesh
+  std::vector<std::size_t> failing;     // the hexes that fail, in order
+  bool passes = false;
+};
+
+Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian);
+
+// Names what failed: the first failing hexes with their layer and scaled Jacobian, and the
+// boundary faces that cross.
+void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_result& gate, double min_scaled_jacobian);
+
+} // namespace tool
+} // namespace Sweep_mesher_3
+
+#endif

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// sweep_mesh's JSON and text reports (report.h).
+#include "report.h"
+
+#include <Sweep_mesher_3/internal/atomic_file.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace Sweep_mesher_3 {
+namespace tool {
+
+void write_json_report(const std::string& path, const Meshed& meshed, Sweep_method method, bool passes_quality_gate) {
+  const auto& s = meshed.statistics;
+  auto json = nlohmann::json::parse(to_json(meshed.report));
+  json["case"] = meshed.name;
+  json["paper_hexes"] = meshed.paper_hexes;
+  json["folded_side_quads"] = s.folded_side_quads;
+  json["min_side_quad_scaled_jacobian"] = s.min_side_quad_scaled_jacobian;
+  json["normal_constrained_fits"] = s.normal_constrained_fits;
+  json["passes_quality_gate"] = passes_quality_gate;
+  json["method"] = method == Sweep_method::paper ? "paper" : "corrected";
+  json["folded_target_quads_before_smoothing"] = s.folded_target_quads_before;
+  json["folded_target_quads"] = s.folded_target_quads;
+  json["smoothed_target_cap"] = s.smoothed_target_cap;
+  json["smoothed_hexes"] = s.smoothed_hexes;
+  json["inverted_before_smoothing"] = s.inverted_before_smoothing;
+  internal::write_file_atomically(path, [&](internal::Atomic_file& file) { file.write(json.dump(2) + "\n"); });
+}
+
+void print_report(std::ostream& out, const Meshed& meshed, bool verbose) {
+  const auto& s = meshed.statistics;
+  out << "case " << meshed.name << ": " << meshed.about << "\n"
+      << to_text(meshed.report) << "linking sides: " << s.folded_side_quads << " folded quads";
+  if (std::isfinite(s.min_side_quad_scaled_jacobian)) out << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
+  out << "\n";
+  if (s.folded_target_quads_before > 0 || s.smoothed_target_cap)
+    out << "target cap: " << s.folded_target_quads_before << " folded quads from the affine map"
+        << (s.smoothed_target_cap ? ", " + std::to_string(s.folded_target_quads) + " after smoothing" : "") << "\n";
+  if (s.smoothed_hexes)
+    out << "hex smoothing: " << s.inverted_before_smoothing << " inverted before, min scaled Jacobian "
+        << s.min_scaled_jacobian_before_smoothing << " before\n";
+  if (meshed.paper_hexes > 0) out << "paper: " << meshed.paper_hexes << " hexes\n";
+  if (verbose) {
+    out << "steps (s): source cap " << meshed.seconds_cap << ", target cap " << s.seconds_target << ", linking sides "
+        << s.seconds_sides << ", layers " << s.seconds_layers << ", hexahedra " << s.seconds_hexes << ", quality "
+        << s.seconds_quality << "\n"
+        << "level maps by the normal-constrained fit: " << s.normal_constrained_fits << "\n";
+    for (const auto& l : meshed.report.layers)
+      out << "layer " << l.layer << ": " << l.hexes << " hexes, scaled Jacobian min " << l.min_scaled_jacobian
+          << ", mean " << l.mean_scaled_jacobian << "\n";
+  }
+}
+
+} // namespace tool
+} // namespace Sweep_mesher_3
