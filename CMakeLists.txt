@@ -15,7 +15,6 @@ option(SWEEP_MESHER_3_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -28,7 +27,7 @@ target_include_directories(Sweep_mesher_3 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(Sweep_mesher_3 INTERFACE cxx_std_17)
-target_link_libraries(Sweep_mesher_3 INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(Sweep_mesher_3 INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
 
 install(DIRECTORY include/Sweep_mesher_3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Sweep_mesher_3 EXPORT Sweep_mesher_3Targets)

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The sweep_mesh tool: application code that uses the library as any program would. A static
 # library holds the case-file readers, the built-in cases and the tool's parts (the tests
-# link it too, so that each is compiled once), main.cpp the program.
+# link it too, so that each is compiled once), main.cpp the program. nlohmann_json is their
+# dependency, not the installed package's.
 find_package(nlohmann_json 3 REQUIRED)
 
 # The built-in cases, in the order --list-cases prints them; the first is the default.
@@ -41,4 +42,5 @@ add_executable(sweep_mesh main.cpp)
 target_link_libraries(sweep_mesh PRIVATE sweep_mesh_app)
 # build/examples/sweep_mesh, where the README and the scripts run it.
 set_target_properties(sweep_mesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
-install(TARGETS sweep_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed when built: `cmake --install` after a plain configure installs the library alone.
+install(TARGETS sweep_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)

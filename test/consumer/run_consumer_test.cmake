@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Installs the package into WORK_DIR/prefix, then configures, builds and runs the consumer.
+# Installs the package into WORK_DIR/prefix, then configures, builds and runs the consumer; checks
+# that the package does not bring nlohmann_json (the tool's dependency, not the library's); and
+# installs as the README says, from a plain configure with nothing built.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc)
@@ -12,3 +14,30 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${WORK_DIR}/build
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
+
+# Neither the installed headers and CMake files nor the consumer's configuration name it.
+file(GLOB_RECURSE installed ${WORK_DIR}/prefix/include/* ${WORK_DIR}/prefix/lib*/cmake/*)
+foreach(file IN LISTS installed)
+  file(STRINGS ${file} lines REGEX "nlohmann")
+  if(lines)
+    message(FATAL_ERROR "${file} names nlohmann_json: ${lines}")
+  endif()
+endforeach()
+file(STRINGS ${WORK_DIR}/build/CMakeCache.txt found REGEX "^nlohmann_json_DIR:")
+if(found)
+  message(FATAL_ERROR "the consumer found nlohmann_json through the package: ${found}")
+endif()
+
+# The README's install: a plain configure, no build. The library is installed, the unbuilt
+# tool is not (and is no error).
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/plain -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --install ${WORK_DIR}/plain --prefix ${WORK_DIR}/plain_prefix)
+file(GLOB_RECURSE config ${WORK_DIR}/plain_prefix/*/Sweep_mesher_3Config.cmake)
+if(NOT config OR NOT EXISTS ${WORK_DIR}/plain_prefix/include/Sweep_mesher_3/sweep.h)
+  message(FATAL_ERROR "the install after a plain configure lacks the headers or the package configuration")
+endif()
+if(EXISTS ${WORK_DIR}/plain_prefix/bin/sweep_mesh)
+  message(FATAL_ERROR "the install after a plain configure installed a sweep_mesh that was not built")
+endif()
+# The built tree installed the tool, which runs from the prefix.
+run(${WORK_DIR}/prefix/bin/sweep_mesh --list-cases)
