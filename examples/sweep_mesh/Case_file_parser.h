@@ -45,6 +45,8 @@ struct Case_file_data {
 // A function of the variables an expression names ("1 - 0.3*cos(2*phi)").
 using Case_function = std::function<double(const double*)>;
 
+// Reads the vocabulary for one source (a file name, which starts every message); the assembly
+// reader keeps one per volume, labelled with the volume's name.
 class Case_file_parser {
 public:
   using json = nlohmann::json;
