@@ -74,6 +74,5 @@ Profile_sweep_3 builtin_profile_sweep(const std::string& name) {
 template Sweep_case<CGAL::Epick> builtin_case<CGAL::Epick>(const std::string&);
 template Sweep_case<CGAL::Epeck> builtin_case<CGAL::Epeck>(const std::string&);
 template Assembly_case<CGAL::Epick> builtin_assembly<CGAL::Epick>(const std::string&);
-template Assembly_case<CGAL::Epeck> builtin_assembly<CGAL::Epeck>(const std::string&);
 
 } // namespace Sweep_mesher_3

@@ -30,7 +30,8 @@ bool is_builtin_assembly(const std::string& name);
 
 // A built-in single-volume case, or a built-in assembly. An unknown name: as builtin_case_json;
 // a case of the other kind: Sweep_error(invalid_argument) that names the function to call.
-// Defined for CGAL::Epick and CGAL::Epeck (Builtin_cases.cpp).
+// builtin_case is defined for CGAL::Epick and CGAL::Epeck, builtin_assembly for CGAL::Epick
+// (Builtin_cases.cpp), as the readers are.
 template <class Kernel>
 Sweep_case<Kernel> builtin_case(const std::string& name);
 template <class Kernel>

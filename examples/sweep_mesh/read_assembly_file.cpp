@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Reads assembly files in three passes (the volumes in the single-volume vocabulary, the
 // interval matching, the loop bindings) and turns an Assembly_case into an Assembly_3 with its
-// source caps meshed; compiled once per kernel.
+// source caps meshed; compiled once, for Epick (the tool's and the tests' kernel).
 #include "read_assembly_file.h"
 
 #include "Case_file_parser.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <array>
@@ -555,7 +554,6 @@ Assembly_3<Kernel> make_assembly(const Assembly_case<Kernel>& a) {
   template Assembly_case<K> read_assembly_file<K>(const std::string&);                                               \
   template Assembly_3<K> internal::make_assembly<K>(const Assembly_case<K>&);
 SWEEP_MESH_INSTANTIATE(CGAL::Epick)
-SWEEP_MESH_INSTANTIATE(CGAL::Epeck)
 #undef SWEEP_MESH_INSTANTIATE
 
 } // namespace Sweep_mesher_3

@@ -52,7 +52,7 @@ inline bool is_assembly(const nlohmann::json& j) { return j.is_object() && j.con
 
 // The assembly described by the JSON value `j`; `source_name` (a file name) starts every
 // error message: Sweep_error(parse_error) "<source>: <JSON pointer> (volume 'NAME'): <what>".
-// The functions of this header but mesh_assembly are defined for CGAL::Epick and CGAL::Epeck
+// The functions of this header but mesh_assembly are defined for CGAL::Epick
 // (read_assembly_file.cpp).
 template <class Kernel>
 Assembly_case<Kernel> parse_assembly(const nlohmann::json& j, const std::string& source_name);
