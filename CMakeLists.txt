@@ -17,19 +17,19 @@ option(SWEEP_MESHER_3_INSTALL_PRECOMPILED
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# Header-only library: an INTERFACE target that carries its dependencies.
+# Header-only library: an INTERFACE target that carries its dependencies. The application
+# code (the tool, its case files, the built-in cases) lives in examples/sweep_mesh.
 add_library(Sweep_mesher_3 INTERFACE)
 add_library(Sweep_mesher_3::Sweep_mesher_3 ALIAS Sweep_mesher_3)
 target_include_directories(Sweep_mesher_3 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(Sweep_mesher_3 INTERFACE cxx_std_17)
-target_link_libraries(Sweep_mesher_3 INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(Sweep_mesher_3 INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
 
 # Exodus II output (IO/write_exodus.h) needs the Exodus library and netCDF (Debian:
 # libexodusii-dev): an optional target, so that the core needs neither. Linking it also lets
@@ -92,8 +92,8 @@ endif()
 if(SWEEP_MESHER_3_BUILD_TESTS)
   enable_testing()
 endif()
-if(SWEEP_MESHER_3_BUILD_EXAMPLES OR SWEEP_MESHER_3_BUILD_TESTS)
-  add_subdirectory(examples)
+if(SWEEP_MESHER_3_BUILD_EXAMPLES OR SWEEP_MESHER_3_BUILD_TESTS OR SWEEP_MESHER_3_BUILD_BENCHMARKS)
+  add_subdirectory(examples)  # the tool: the tests and some benchmarks link its library
 endif()
 if(SWEEP_MESHER_3_BUILD_TESTS)
   add_subdirectory(test)

@@ -5,6 +5,7 @@
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/sweep.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <cmath>
 #include <iostream>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;

@@ -2,8 +2,10 @@
 // Every built-in case of cases.md meshed end to end, and the sweep_mesh tool as a user runs it:
 // its output files, its JSON report and its errors.
 #include <Sweep_mesher_3/IO/Quad_mesh_OFF.h>
-#include <Sweep_mesher_3/mesh_source_cap.h>
 #include <Sweep_mesher_3/sweep.h>
+
+#include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -15,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <regex>
 #include <sstream>
 
 using namespace Sweep_mesher_3;
@@ -59,6 +63,36 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;
+}
+
+// A row of the README's case table (scripts/case-table writes it from the tool's reports).
+struct Table_row {
+  std::size_t hexes, paper_hexes, inverted;
+  double min_sj, mean_sj, below_0_2, worst_condition;  // below_0_2 as a fraction
+  std::size_t paper_inverted;                          // --method paper
+  double paper_min_sj, paper_mean_sj;
+};
+
+std::map<std::string, Table_row> readme_case_table() {
+  std::ifstream in(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const std::size_t begin = readme.find("<!-- case-table:begin -->"), end = readme.find("<!-- case-table:end -->");
+  EXPECT_NE(begin, std::string::npos);
+  EXPECT_NE(end, std::string::npos);
+  std::map<std::string, Table_row> rows;
+  std::istringstream lines(readme.substr(begin, end - begin));
+  const std::regex row("\\| `(\\w+)` \\| (\\d+) \\| (\\d*) \\| (\\d+) \\| ([-\\d.]+) \\| ([-\\d.]+) \\| ([\\d.]+)% \\| "
+                       "([\\d.]+) \\| [\\d.]+ \\| (\\d+), ([-\\d.]+), ([-\\d.]+) \\|");
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (!std::regex_match(line, m, row)) continue;
+    const auto count = [&](int i) { return m[i].length() ? std::size_t(std::stoull(m[i])) : std::size_t(0); };
+    const auto number = [&](int i) { return std::stod(m[i]); };
+    rows[m[1]] = {count(2), count(3), count(4), number(5), number(6), number(7) / 100, number(8), count(9), number(10), number(11)};
+  }
+  return rows;
 }
 
 } // namespace
@@ -166,7 +200,43 @@ TEST(Tool, ListsTheBuiltinCases) {
   EXPECT_EQ(r.status, 0);
   std::string expected;
   for (const auto& name : builtin_case_names()) expected += name + "\n";
-  EXPECT_EQ(r.out, expected + "power_chain\n");
+  EXPECT_EQ(r.out, expected);
+  EXPECT_EQ(expected.substr(0, expected.find('\n')), "twisted_squares");  // the default comes first
+  EXPECT_NE(expected.find("\npower_chain\n"), std::string::npos);       // assemblies too
+}
+
+// What a user of a built-in case relies on: the tool's report, with the figures of the README's
+// case table (to the digits shown there), by the default method and the paper's.
+TEST(Tool, EveryBuiltinCaseMeshesAsTheCaseTableSays) {
+  const auto table = readme_case_table();
+  EXPECT_EQ(table.size(), builtin_case_names().size());
+  const auto report = scratch("table.json");
+  const auto read = [&](const std::string& options) {
+    fs::remove(report);
+    const auto r = run_tool(options + " --quiet --report " + report.string());
+    std::ifstream in(report);
+    const auto json = nlohmann::json::parse(in);
+    // The report is written whether the mesh passes the gate (status 0) or not (1).
+    EXPECT_EQ(r.status, json.at("passes_quality_gate").get<bool>() ? 0 : 1) << options << ": " << r.err;
+    return json;
+  };
+  for (const auto& name : builtin_case_names()) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(table.count(name), 1u);
+    const Table_row& row = table.at(name);
+    const auto corrected = read("--case " + name), paper = read("--case " + name + " --method paper");
+    EXPECT_EQ(corrected.at("hexes").get<std::size_t>(), row.hexes);
+    EXPECT_EQ(corrected.at("paper_hexes").get<std::size_t>(), row.paper_hexes);
+    EXPECT_EQ(corrected.at("inverted").get<std::size_t>(), row.inverted);
+    EXPECT_NEAR(corrected.at("min_scaled_jacobian").get<double>(), row.min_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("mean_scaled_jacobian").get<double>(), row.mean_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("fraction_below_0_2").get<double>(), row.below_0_2, 0.0005 + 1e-9);
+    EXPECT_NEAR(corrected.at("max_condition").get<double>(), row.worst_condition, 0.005 + 1e-9);
+    EXPECT_EQ(paper.at("hexes").get<std::size_t>(), row.hexes);
+    EXPECT_EQ(paper.at("inverted").get<std::size_t>(), row.paper_inverted);
+    EXPECT_NEAR(paper.at("min_scaled_jacobian").get<double>(), row.paper_min_sj, 0.0005 + 1e-9);
+    EXPECT_NEAR(paper.at("mean_scaled_jacobian").get<double>(), row.paper_mean_sj, 0.0005 + 1e-9);
+  }
 }
 
 TEST(Tool, HelpNamesTheOptions) {
@@ -204,7 +274,8 @@ TEST(Tool, ErrorsGoToStderrWithANonZeroStatusAndNoFile) {
   auto r = run_tool("--case no_such_case -o " + mesh.string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("unknown built-in case \"no_such_case\""), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("twisted_squares"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the known cases are twisted_squares, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", power_chain"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(mesh));
 
   const auto wrong = scratch("mesh.stl");
@@ -380,6 +451,13 @@ TEST(Tool, ReadsCaseFiles) {
   const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
   EXPECT_EQ(ja.at("hexes"), jb.at("hexes"));
   EXPECT_EQ(ja.at("min_scaled_jacobian"), jb.at("min_scaled_jacobian"));
+  // Read once, so that it can come from a pipe.
+  const auto piped = scratch("piped.json");
+  const int raw = std::system(("cat " + cases + "twisted_block.json | " + SWEEP_MESHER_3_TOOL +
+                               " --case-file /dev/stdin --quiet --report " + piped.string()).c_str());
+  ASSERT_EQ(WEXITSTATUS(raw), 0);
+  std::ifstream p(piped);
+  EXPECT_EQ(nlohmann::json::parse(p).at("hexes").get<int>(), 2000);
   const auto broken = scratch("broken.json");
   std::ofstream(broken) << "{\"name\": \"x\", \"layers\": 0}";
   const auto r = run_tool(broken.string());
@@ -388,7 +466,7 @@ TEST(Tool, ReadsCaseFiles) {
 }
 
 // The paper's last example through the tool: one conforming mesh of 12 sweep volumes, each
-// volume a physical group of the .msh file.
+// volume a physical group of the .msh file, and its caps, sides and interfaces named groups.
 TEST(Tool, MeshesThePowerChainAssembly) {
   const auto mesh = scratch("chain.msh"), report = scratch("chain.json");
   const auto r = run_tool("--case power_chain -o " + mesh.string() + " --report " + report.string());
@@ -400,6 +478,14 @@ TEST(Tool, MeshesThePowerChainAssembly) {
   EXPECT_LE(json.at("hexes").get<double>(), 1.25 * 33940);
   std::ifstream msh(mesh, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("\"volume_11\""), std::string::npos);
-  EXPECT_EQ(text.find("\"volume_12\""), std::string::npos);
+  // Each volume a physical group under the case file's name, made fit for solvers; the caps
+  // and sides named groups, those two volumes share interfaces.
+  for (const char* name : {"\"plate_1\"", "\"plate_2\"", "\"pin_A_segment_1\"", "\"pin_B_segment_5\""})
+    EXPECT_NE(text.find(name), std::string::npos) << name;
+  EXPECT_EQ(text.find("\"volume_0\""), std::string::npos);
+  const auto& groups = json.at("boundary_groups");
+  EXPECT_GT(groups.size(), 12u);
+  std::size_t faces = 0;
+  for (const auto& g : groups) faces += g.at("faces").get<std::size_t>();
+  EXPECT_GT(faces, json.at("boundary_faces").get<std::size_t>());  // interfaces are groups too
 }
