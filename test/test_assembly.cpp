@@ -4,6 +4,7 @@
 // closed boundary, twelve connected volumes), the interval matching and its conflict messages,
 // and the errors of the assembly layer.
 #include <Sweep_mesher_3/Assembly_3.h>
+#include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 
 #include <sweep_mesh/Builtin_cases.h>
@@ -15,6 +16,8 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <map>
+#include <tuple>
 #include <numeric>
 #include <set>
 
@@ -446,4 +449,59 @@ TEST(Assembly, ALoopBoundInTheWrongDirectionIsNamed) {
     EXPECT_NE(std::string(e.what()).find("cap 'pin bottom'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("wrong loop, start or direction"), std::string::npos) << e.what();
   }
+}
+
+// An assembly with a non-affine volume (the circle blended into concave_target's two-lobed
+// outline) on a plain extrusion of the circle: the default method corrects and smooths it
+// inside the assembly, with the shared cap held fixed; the published method folds it.
+TEST(Assembly, NonAffineVolumeIsValidByDefaultAndFoldsWithThePaperMethod) {
+  const json j = json::parse(R"json({
+    "name": "blend_on_extrusion",
+    "mesher": { "unstructured": { "element_size": 0.0657 } },
+    "volumes": [
+      { "name": "extrusion",
+        "path": { "segment": { "from": [0, 0, -1], "to": [0, 0, 0] } }, "initial_normal": [1, 0, 0],
+        "profile": { "outer": { "circle": { "centre": [0, 0], "radius": 1 } } },
+        "layers": 10,
+        "source_cap": "bottom", "target_cap": "waist",
+        "source_loops": ["rim at -1"], "target_loops": ["rim at 0"] },
+      { "name": "blend",
+        "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1.5] } }, "initial_normal": [1, 0, 0],
+        "profile": { "outer": { "circle": { "centre": [0, 0], "radius": 1 } } },
+        "target_profile": { "outer": { "polar": { "centre": [0, 0], "r": "1 - 0.3*cos(2*phi)" } } },
+        "layers": 22,
+        "source_cap": "waist", "target_cap": "top",
+        "source_loops": ["rim at 0"], "target_loops": ["rim at 1.5"] } ] })json");
+  const auto assembly = parse_assembly<K>(j, "blend_on_extrusion.json");
+  const auto corrected = mesh_assembly<K>(assembly);
+  const auto paper = mesh_assembly<K>(assembly, parameters::method(Sweep_method::paper));
+  std::printf("blend on an extrusion: %zu hexes; corrected: %zu inverted, min scaled Jacobian %.3f; paper: %zu inverted\n",
+              corrected.report.hexes, corrected.report.inverted, corrected.report.min_scaled_jacobian, paper.report.inverted);
+  EXPECT_GT(paper.report.inverted, 100u);
+  EXPECT_EQ(corrected.report.inverted, 0u);
+  EXPECT_GT(corrected.report.min_scaled_jacobian, 0.2);
+  EXPECT_EQ(corrected.boundary.intersecting_pairs, 0u);
+  EXPECT_GT(corrected.volumes[1].statistics.cap_residual, 0.01);
+  EXPECT_EQ(corrected.volumes[0].statistics.cap_residual, 0);  // the extrusion: affine
+  // One conforming mesh: every interior face in two hexes, in opposite orientations.
+  for (const auto& [key, uses] : faces_of(corrected.mesh)) {
+    ASSERT_LE(uses.size(), 2u);
+    if (uses.size() == 2) EXPECT_TRUE(opposite(uses[0].nodes, uses[1].nodes));
+  }
+  // The groups: the caps by name, the shared one an interface, the two sides by their loops.
+  std::map<std::string, const Boundary_group*> groups;
+  for (const auto& g : corrected.mesh.boundary_groups) groups[g.name] = &g;
+  ASSERT_EQ(groups.size(), 5u);
+  ASSERT_TRUE(groups.count("waist") && groups.count("bottom") && groups.count("top"));
+  EXPECT_EQ(groups["waist"]->kind, Boundary_group::Kind::interface);
+  EXPECT_EQ(groups["bottom"]->kind, Boundary_group::Kind::source_cap);
+  EXPECT_EQ(groups["top"]->kind, Boundary_group::Kind::target_cap);
+  ASSERT_TRUE(groups.count("side_rim_at_-1_rim_at_0") && groups.count("side_rim_at_0_rim_at_1_5"));
+  EXPECT_EQ(groups["waist"]->faces.size(), groups["bottom"]->faces.size());
+  std::vector<Hex_face> outside;
+  for (const auto& g : corrected.mesh.boundary_groups)
+    if (g.kind != Boundary_group::Kind::interface) outside.insert(outside.end(), g.faces.begin(), g.faces.end());
+  std::sort(outside.begin(), outside.end(), [](const Hex_face& a, const Hex_face& b) { return std::tie(a.hex, a.face) < std::tie(b.hex, b.face); });
+  EXPECT_TRUE(outside == boundary_faces(corrected.mesh));
+  EXPECT_EQ(corrected.mesh.volume_names, (std::vector<std::string>{"extrusion", "blend"}));
 }

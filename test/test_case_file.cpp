@@ -3,7 +3,9 @@
 // meshes: test_cases.cpp), each feature of the vocabulary has its documented effect, the
 // examples in doc/case_file.md parse, and bad files give exact messages.
 #include <sweep_mesh/Builtin_cases.h>
+#include <sweep_mesh/Sweep_case.h>
 #include <sweep_mesh/read_case_file.h>
+#include <Sweep_mesher_3/sweep.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -167,6 +169,27 @@ TEST(Case_file, a_chain_of_segments_and_arcs_makes_one_loop) {
   ASSERT_EQ(c.volume.source.loops[0].size(), 16u);
   EXPECT_LE(distance(c.volume.source.loops[0][6], K::Point_2(2, 0)), 1e-15);
   EXPECT_LE(distance(c.volume.source.loops[0][14], K::Point_2(-2, 0)), 1e-15);
+}
+
+// Loops given clockwise (the outer) and counter-clockwise (the hole) are the same volume as
+// loops given the other way round: the reader orients them, the sweep meets the same caps.
+TEST(Case_file, a_profile_given_the_other_way_round_is_the_same_volume) {
+  const auto twisted_frame = [](const std::string& outer, const std::string& hole) {
+    return parse(R"({ "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 2] } },
+      "profile": { "outer": { "polygon": { "vertices": )" + outer + R"(, "segments": 6 } },
+                   "holes": [ { "polygon": { "vertices": )" + hole + R"(, "segments": 2 } } ] },
+      "twist": { "degrees": 60 }, "layers": 6, "mesher": { "unstructured": { "element_size": 0.2 } } })");
+  };
+  const auto usual = twisted_frame("[[-1, -1], [1, -1], [1, 1], [-1, 1]]", "[[-0.3, -0.3], [-0.3, 0.3], [0.3, 0.3], [0.3, -0.3]]");
+  const auto other = twisted_frame("[[-1, -1], [-1, 1], [1, 1], [1, -1]]", "[[-0.3, -0.3], [0.3, -0.3], [0.3, 0.3], [-0.3, 0.3]]");
+  const auto a = sweep<K>(usual.volume, mesh_source_cap(usual));
+  const auto b = sweep<K>(other.volume, mesh_source_cap(other));
+  EXPECT_EQ(b.statistics.folded_target_quads_before, 0u);
+  EXPECT_EQ(b.report.inverted, 0u);
+  ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  ASSERT_EQ(a.mesh.hexes.size(), b.mesh.hexes.size());
+  EXPECT_NEAR(a.report.min_scaled_jacobian, b.report.min_scaled_jacobian, 1e-12);
+  EXPECT_NEAR(a.report.mean_scaled_jacobian, b.report.mean_scaled_jacobian, 1e-12);
 }
 
 // Every ```json block of the manual goes through the reader: a whole case as it is, a path,

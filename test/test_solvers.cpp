@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,27 +68,29 @@ Beam make_beam(double b, double h, double L, std::size_t nb, std::size_t nh, int
   Mesh& mesh = beam.mesh;
   EXPECT_EQ(mesh.hexes.size(), nb * nh * std::size_t(layers));
 
-  using Kind = SM::Boundary_group::Kind;
-  mesh.boundary_groups = {{"source", Kind::source_cap, {}}, {"target", Kind::target_cap, {}}};
-  for (int k = 0; k < 4; ++k) mesh.boundary_groups.push_back({"side_0_" + std::to_string(k), Kind::linking_side, {}});
+  // The sweep's own groups against the geometry: the caps are the first and last layers'
+  // bottoms and tops, and side k holds the faces whose centre, in the twisted frame of its
+  // height, reaches furthest across edge k of the rectangle.
+  EXPECT_EQ(mesh.boundary_groups.size(), 6u);
+  if (mesh.boundary_groups.size() != 6) return beam;
+  const std::vector<std::string> names{"source", "target", "side_0_0", "side_0_1", "side_0_2", "side_0_3"};
+  for (std::size_t g = 0; g < 6; ++g) EXPECT_EQ(mesh.boundary_groups[g].name, names[g]);
   const int last = *std::max_element(mesh.hex_layer.begin(), mesh.hex_layer.end());
-  for (std::uint32_t hex = 0; hex < mesh.hexes.size(); ++hex) {
-    if (mesh.hex_layer[hex] == 0) mesh.boundary_groups[0].faces.push_back({hex, 0});
-    if (mesh.hex_layer[hex] == last) mesh.boundary_groups[1].faces.push_back({hex, 1});
-  }
-  for (const SM::Hex_face& f : SM::boundary_faces(mesh)) {
-    if ((f.face == 0 && mesh.hex_layer[f.hex] == 0) || (f.face == 1 && mesh.hex_layer[f.hex] == last)) continue;
-    double x = 0, y = 0, z = 0;
-    for (int k = 0; k < 4; ++k) {
-      const auto& p = mesh.points[mesh.hexes[f.hex][std::size_t(SM::outward_hex_faces[f.face][k])]];
-      x += p.x() / 4, y += p.y() / 4, z += p.z() / 4;
+  for (const SM::Hex_face& f : mesh.boundary_groups[0].faces) EXPECT_TRUE(f.face == 0 && mesh.hex_layer[f.hex] == 0);
+  for (const SM::Hex_face& f : mesh.boundary_groups[1].faces) EXPECT_TRUE(f.face == 1 && mesh.hex_layer[f.hex] == last);
+  for (std::size_t side = 0; side < 4; ++side)
+    for (const SM::Hex_face& f : mesh.boundary_groups[2 + side].faces) {
+      double x = 0, y = 0, z = 0;
+      for (int k = 0; k < 4; ++k) {
+        const auto& p = mesh.points[mesh.hexes[f.hex][std::size_t(SM::outward_hex_faces[f.face][k])]];
+        x += p.x() / 4, y += p.y() / 4, z += p.z() / 4;
+      }
+      const double theta = twist * z / L, c = std::cos(theta), s = std::sin(theta);
+      const double p = x * c + y * s, q = -x * s + y * c;
+      const std::array<double, 4> reach = {-q / (h / 2), p / (b / 2), q / (h / 2), -p / (b / 2)};
+      EXPECT_EQ(std::size_t(std::max_element(reach.begin(), reach.end()) - reach.begin()), side)
+          << "hex " << f.hex << " face " << int(f.face);
     }
-    const double theta = twist * z / L, c = std::cos(theta), s = std::sin(theta);
-    const double p = x * c + y * s, q = -x * s + y * c;
-    const std::array<double, 4> reach = {-q / (h / 2), p / (b / 2), q / (h / 2), -p / (b / 2)};
-    const std::size_t side = std::size_t(std::max_element(reach.begin(), reach.end()) - reach.begin());
-    mesh.boundary_groups[2 + side].faces.push_back(f);
-  }
   // The groups cover the boundary once: the caps are boundary faces, and the faces count.
   const std::size_t boundary = SM::boundary_faces(mesh).size();
   EXPECT_EQ(boundary, 2 * nb * nh + 2 * (nb + nh) * std::size_t(layers));
@@ -194,11 +197,8 @@ std::vector<double> foam_scalars(const std::string& path) {
   return values;
 }
 
-// gmshToFoam on an ASCII .msh (it reads no binary files) makes one patch per group with its
-// faces' count and no defaultFaces; checkMesh passes it.
-void expect_openfoam_mesh(const Beam& beam, const std::string& dir) {
-  ASSERT_TRUE(found(SWEEP_MESHER_3_GMSHTOFOAM) && found(SWEEP_MESHER_3_OPENFOAM_DIR))
-      << "OpenFOAM (gmshToFoam, etc/controlDict) is not installed: run scripts/install-dependencies";
+// The system/ dictionaries of a steady laplacianFoam case.
+void write_foam_case(const std::string& dir) {
   write_foam_file(dir + "/system/controlDict", "controlDict",
                   "application laplacianFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\nendTime 1;\n"
                   "deltaT 1;\nwriteControl timeStep;\nwriteInterval 1;\nwriteFormat ascii;\nwritePrecision 17;\n");
@@ -209,6 +209,14 @@ void expect_openfoam_mesh(const Beam& beam, const std::string& dir) {
   write_foam_file(dir + "/system/fvSolution", "fvSolution",
                   "solvers { T { solver PCG; preconditioner DIC; tolerance 1e-14; relTol 0; } }\n"
                   "SIMPLE { nNonOrthogonalCorrectors 0; }\n");
+}
+
+// gmshToFoam on an ASCII .msh (it reads no binary files) makes one patch per group with its
+// faces' count and no defaultFaces; checkMesh passes it.
+void expect_openfoam_mesh(const Beam& beam, const std::string& dir) {
+  ASSERT_TRUE(found(SWEEP_MESHER_3_GMSHTOFOAM) && found(SWEEP_MESHER_3_OPENFOAM_DIR))
+      << "OpenFOAM (gmshToFoam, etc/controlDict) is not installed: run scripts/install-dependencies";
+  write_foam_case(dir);
   SM::write_hex_mesh(dir + "/beam.msh", beam.mesh, {}, SM::Msh_encoding::ascii);
   ASSERT_EQ(run_openfoam(dir, "gmshToFoam", shell_quote(dir + "/beam.msh")), 0) << read_file(dir + "/log.gmshToFoam");
   std::map<std::string, std::size_t> expected;
@@ -431,3 +439,53 @@ TEST_F(Solvers, exodus_file_of_a_twisted_beam_has_its_block_and_named_side_sets_
 }
 
 } // namespace
+
+// --- The tool ------------------------------------------------------------------------------
+
+// sweep_mesh writes the sweep's own groups in every solver format: gmshToFoam makes a patch per
+// group of the ASCII .msh, CalculiX reads the .inp unchanged and solves with it, the Exodus file
+// names a side set per group.
+TEST_F(Solvers, the_tool_writes_the_sweeps_groups_for_every_solver) {
+  const std::string tool = SWEEP_MESHER_3_TOOL;
+  const std::string report = file("report.json");
+  ASSERT_EQ(run(dir_, shell_quote(tool) + " --case twisted_block --msh-ascii -o beam.msh --report " + shell_quote(report),
+                file("log.tool")),
+            0)
+      << read_file(file("log.tool"));
+  std::map<std::string, std::size_t> groups;
+  const auto written = nlohmann::json::parse(read_file(report));
+  for (const auto& g : written.at("boundary_groups"))
+    groups[g.at("name").get<std::string>()] = g.at("faces").get<std::size_t>();
+  EXPECT_EQ(groups, (std::map<std::string, std::size_t>{{"source", 100}, {"target", 100}, {"side_0_0", 200},
+                                                         {"side_0_1", 200}, {"side_0_2", 200}, {"side_0_3", 200}}));
+  ASSERT_TRUE(found(SWEEP_MESHER_3_GMSHTOFOAM) && found(SWEEP_MESHER_3_OPENFOAM_DIR));
+  write_foam_case(dir_);
+  ASSERT_EQ(run_openfoam(dir_, "gmshToFoam", "beam.msh"), 0) << read_file(dir_ + "/log.gmshToFoam");
+  EXPECT_EQ(foam_patches(dir_), groups) << read_file(dir_ + "/constant/polyMesh/boundary");
+  ASSERT_EQ(run_openfoam(dir_, "checkMesh"), 0);
+  EXPECT_NE(read_file(dir_ + "/log.checkMesh").find("\nMesh OK."), std::string::npos) << read_file(dir_ + "/log.checkMesh");
+
+  // The .inp: a CalculiX static step clamped on the source set and pulled on the target set.
+  ASSERT_EQ(run(dir_, shell_quote(tool) + " --case twisted_block --quiet -o beam.inp", file("log.tool")), 0)
+      << read_file(file("log.tool"));
+  const std::string inp = read_file(file("beam.inp"));
+  for (const auto& [name, faces] : groups) {
+    EXPECT_NE(inp.find("*NSET, NSET=" + name), std::string::npos) << name;
+    EXPECT_NE(inp.find("*SURFACE, NAME=" + name), std::string::npos) << name;
+  }
+  ASSERT_TRUE(found(SWEEP_MESHER_3_CCX));
+  std::ofstream(file("pull.inp")) << "*INCLUDE, INPUT=beam.inp\n*MATERIAL, NAME=STEEL\n*ELASTIC\n210000., 0.3\n"
+                                  << "*SOLID SECTION, ELSET=volume_0, MATERIAL=STEEL\n*STEP\n*STATIC\n"
+                                  << "*BOUNDARY\nsource, 1, 3\n*CLOAD\ntarget, 3, 1.\n*NODE PRINT, NSET=target\nU\n*END STEP\n";
+  ASSERT_EQ(run(dir_, shell_quote(SWEEP_MESHER_3_CCX) + " pull", file("log.ccx")), 0) << read_file(file("log.ccx"));
+  EXPECT_EQ(read_file(file("log.ccx")).find("*ERROR"), std::string::npos) << read_file(file("log.ccx"));
+
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+  ASSERT_EQ(run(dir_, shell_quote(tool) + " --case twisted_block --quiet -o beam.exo", file("log.tool")), 0)
+      << read_file(file("log.tool"));
+  const auto sets = exodus_sets(file("beam.exo"));
+  EXPECT_EQ(sets.count("names_sidesets source,target,side_0_0,side_0_1,side_0_2,side_0_3"), 1u);
+#else
+  ADD_FAILURE() << "built without the Exodus II library (Debian: libexodusii-dev)";
+#endif
+}

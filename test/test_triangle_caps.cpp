@@ -438,3 +438,30 @@ TEST(Cap_to_cap, AlongACurvedPath) {
     EXPECT_NEAR(std::hypot(rho - 3, p.y()), 0.8, 0.01);
   }
 }
+
+// Triangle-mesh caps whose triangles run either way: Triangle_mesh_surface_3 parameterizes
+// each with its outer loop counter-clockwise in (u,v) (mirroring where needed), so the sweep
+// meets the same caps, and nothing folds.
+TEST(Cap_to_cap, CapsMeshedEitherWayRoundGiveTheSameVolume) {
+  const auto flipped = [](Soup soup) {
+    for (auto& f : soup.faces) std::swap(f[1], f[2]);
+    return soup;
+  };
+  const Soup source = ring_disk(1.0, 0.4, 6, 48, 0.0, plane(0));
+  const Soup target = ring_disk(1.0, 0.4, 6, 48, 0.0, sphere(2.0, 1.0, 1.2));
+  const auto plain = sweep_caps(Surface(to_mesh(source)), Surface(to_mesh(target)), 8, parameters::element_size(0.12),
+                                "annulus to spherical annulus");
+  const auto both = sweep_caps(Surface(to_mesh(flipped(source))), Surface(to_mesh(flipped(target))), 8,
+                               parameters::element_size(0.12), "the same, both caps' triangles reversed");
+  for (const auto* s : {&plain, &both}) {
+    EXPECT_EQ(s->result.report.inverted, 0u);
+    EXPECT_EQ(s->result.statistics.folded_target_quads_before, 0u);
+    EXPECT_FALSE(s->result.statistics.smoothed_target_cap);
+    EXPECT_GT(s->result.report.min_scaled_jacobian, 0.3);
+    EXPECT_EQ(uv_orientation<K>(s->result.target_mesh), CGAL::LEFT_TURN);
+  }
+  // The same loops; the cap meshes differ (the mesher meets mirrored (u,v)), their quality
+  // not by much.
+  EXPECT_EQ(both.result.level_loops.points[0].size(), plain.result.level_loops.points[0].size());
+  EXPECT_NEAR(both.result.report.mean_scaled_jacobian, plain.result.report.mean_scaled_jacobian, 0.02);
+}

@@ -38,6 +38,10 @@ add_library(sweep_mesh_app STATIC
 target_include_directories(sweep_mesh_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json)
 sweep_mesher_3_program(sweep_mesh_app)
+# .exo and .e when the Exodus II library is there (scripts/install-dependencies installs it).
+if(TARGET Sweep_mesher_3::Exodus)
+  target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Exodus)
+endif()
 
 add_executable(sweep_mesh main.cpp)
 sweep_mesher_3_program(sweep_mesh)

@@ -34,8 +34,10 @@ const char* const usage =
     "  --source-mesh FILE   a quad mesh of the source cap (OFF or STOFF with (u,v)) instead of\n"
     "                       the generated one; its boundary must pass through the cap's loop nodes\n"
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
-    "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit)\n"
-    "  --msh-ascii          write .msh as ASCII instead of binary\n"
+    "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit),\n"
+    "                       .inp (Abaqus, CalculiX), .exo or .e (Exodus II); each with the named\n"
+    "                       boundary groups (VTK: in FILE_boundary.vtu or .vtk beside it)\n"
+    "  --msh-ascii          write every .msh as ASCII instead of binary (gmshToFoam reads ASCII only)\n"
     "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
     "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
     "  --report FILE.json   write the quality report as JSON\n"
@@ -148,9 +150,18 @@ Request parse_command_line(int argc, char** argv, Options& o) {
   if (!o.output.empty()) {
     const std::string extension = internal::lower_case_extension(o.output);
     const bool surface = o.layer >= 0;
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+    const bool volume_format = extension == ".inp" || extension == ".exo" || extension == ".e";
+#else
+    if (extension == ".exo" || extension == ".e")
+      usage_error("this sweep_mesh was built without the Exodus II library (Debian: libexodusii-dev): it cannot write '" +
+                  o.output + "'");
+    const bool volume_format = extension == ".inp";
+#endif
     if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
-        !(surface && extension == ".off"))
-      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh");
+        !(surface && extension == ".off") && !(!surface && volume_format))
+      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off"
+                                                    : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
   }
   if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
   return Request::mesh;

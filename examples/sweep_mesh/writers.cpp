@@ -16,12 +16,12 @@ namespace tool {
 void write_outputs(const Options& o, const Meshed& meshed, const std::vector<double>& scaled_jacobian) {
   if (o.output.empty()) return;
   const auto& mesh = meshed.mesh;
+  const Msh_encoding encoding = o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary;
   if (o.layer >= 0) {
     const auto level = level_surface(mesh, o.layer);
-    write_quad_surface(o.output, level.points, level.quads);
+    write_quad_surface(o.output, level.points, level.quads, {{"node_id", level.node_id}}, encoding);
   } else {
-    write_hex_mesh(o.output, mesh, {{"scaled_jacobian", scaled_jacobian}},
-                   o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary);
+    write_hex_mesh(o.output, mesh, {{"scaled_jacobian", scaled_jacobian}}, encoding);
   }
   if (!o.quiet) std::cout << "wrote " << o.output << "\n";
   if (o.level_surfaces) {
@@ -33,7 +33,7 @@ void write_outputs(const Options& o, const Meshed& meshed, const std::vector<dou
       std::snprintf(suffix, sizeof suffix, "_level_%03d", k);
       auto file = path;
       file.replace_filename(path.stem().string() + suffix + path.extension().string());
-      write_quad_surface(file.string(), level.points, level.quads);
+      write_quad_surface(file.string(), level.points, level.quads, {{"node_id", level.node_id}}, encoding);
     }
     if (!o.quiet) std::cout << "wrote " << levels << " level surfaces beside " << o.output << "\n";
   }
