@@ -25,12 +25,17 @@
 
 namespace Sweep_mesher_3 {
 
-// Node counts on edges that must agree (Tam & Armstrong's interval assignment, reduced to its
-// equality constraints): edges joined by match() form a group that gets one count, the count
-// fixed on one of its edges, or its mean length over the element size, made even where a
-// group edge bounds an unstructured all-quad cap.
+/// \ingroup PkgSweepMesher3Sweep
+/// Node counts on edges that must agree (Tam & Armstrong's interval assignment, reduced to its
+/// equality constraints): edges joined by match() form a group that gets one count, the count
+/// fixed on one of its edges, or its mean length over the element size, made even where a
+/// group edge bounds an unstructured all-quad cap, and at least the largest minimum of the
+/// group. The assembly case files choose their loops' node counts with it.
 class Interval_matching {
 public:
+  /// Adds the edge `name` of length `length` (the user's units); returns its index.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when the length is not positive and
+  /// finite or the name is taken.
   std::size_t add_edge(const std::string& name, double length) {
     if (!(length > 0) || !std::isfinite(length))
       throw Sweep_error(Error_code::invalid_argument,
@@ -41,15 +46,20 @@ public:
     links_.emplace_back();
     return edges_.size() - 1;
   }
+  /// Fixes the count of `edge` to `count` intervals.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when `count` is 0 or there is no such edge.
   void fix(std::size_t edge, std::size_t count) {
     if (count == 0)
       throw Sweep_error(Error_code::invalid_argument,
                         "interval matching: edge '" + at(edge).name + "' cannot be fixed to 0 intervals");
     at(edge).fixed = count;
   }
+  /// `edge` bounds an unstructured all-quad cap: its group's count must be even.
   void require_even(std::size_t edge) { at(edge).even = true; }
+  /// `edge` needs at least `count` intervals (at least 1).
   void set_minimum(std::size_t edge, std::size_t count) { at(edge).minimum = std::max<std::size_t>(count, 1); }
-  // Edges a and b must get the same count; `reason` says why (it appears in conflict messages).
+  /// Edges a and b must get the same count; `reason` says why (it appears in conflict messages).
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when there is no such edge.
   void match(std::size_t a, std::size_t b, const std::string& reason) {
     at(a);
     at(b);
@@ -57,13 +67,16 @@ public:
     links_[b].push_back({a, reason});
   }
 
+  /// What find() returns for a name it does not know.
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  /// The index of the edge named `name`, or npos.
   std::size_t find(const std::string& name) const {
     for (std::size_t e = 0; e < edges_.size(); ++e)
       if (edges_[e].name == name) return e;
     return npos;
   }
-  // The edge named `name`; Sweep_error listing the names when there is none.
+  /// The index of the edge named `name`.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) listing the names when there is none.
   std::size_t edge(const std::string& name) const {
     const std::size_t e = find(name);
     if (e != npos) return e;
@@ -72,11 +85,16 @@ public:
     throw Sweep_error(Error_code::invalid_argument,
                       "interval matching: no edge is named '" + name + "'; the edges are " + known);
   }
-  const std::string& name(std::size_t edge) const { return edges_.at(edge).name; }
-  std::size_t size() const { return edges_.size(); }
+  const std::string& name(std::size_t edge) const { return edges_.at(edge).name; }  ///< the name of `edge`
+  std::size_t size() const { return edges_.size(); }  ///< the number of edges
 
-  // One count per edge. Throws Sweep_error naming the edges and the chain of constraints
-  // between them when two fixed counts disagree or a fixed count is odd in an even group.
+  /// One count per edge, in the order they were added: per group, the count fixed on one of its
+  /// edges, or its mean length over `element_size` rounded (made even where required, at least
+  /// the group's minimum).
+  /// \throws Sweep_error (`Error_code::invalid_argument`) naming the edges and the chain of
+  /// constraints between them when two fixed counts disagree, a fixed count is odd in an even
+  /// group or below the group's minimum, or a group has no fixed count and `element_size` is
+  /// not a positive number.
   std::vector<std::size_t> solve(double element_size) const {
     std::vector<std::size_t> group(edges_.size(), npos), result(edges_.size(), 0);
     for (std::size_t seed = 0; seed < edges_.size(); ++seed) {
@@ -172,58 +190,80 @@ private:
   std::vector<std::vector<Link>> links_;
 };
 
+/// \ingroup PkgSweepMesher3Sweep
 /// What the pipeline did to one volume of an assembly.
 struct Assembly_volume_statistics {
-  std::string name;
+  std::string name;  ///< the volume's name
+  /** @{ */
+  /// The volume's hexes and the quads of its source cap.
   std::size_t hexes = 0, cap_quads = 0;
-  int layers = 0;
-  std::size_t shared_sides = 0;  // linking sides taken from a volume meshed before
-  Sweep_statistics statistics;   // the volume's steps, as sweep() reports them
+  /** @} */
+  int layers = 0;  ///< r, its layers
+  std::size_t shared_sides = 0;  ///< linking sides taken from a volume meshed before
+  Sweep_statistics statistics;   ///< the volume's steps, as sweep() reports them
 };
 
+/// \ingroup PkgSweepMesher3Sweep
+/// What Assembly_3::mesh() returns: one conforming hex mesh of every volume, its quality
+/// report and boundary test, and what was done to each volume.
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 struct Assembly_result {
-  // hex_volume[h]: the index of h's volume in `volumes`; hex_layer[h]: its layer in that volume;
-  // node_level[v]: v's level in the first volume that placed it.
+  /// The hexes of every volume, with global node numbers: hex_volume[h], the index of h's volume
+  /// in `volumes`; hex_layer[h], its layer in that volume; node_level[v], v's level in the first
+  /// volume that placed it. The boundary groups: each cap by its name, each linking side as
+  /// "side_<loop>_<loop>" (the assembly loops it runs between; "_<c>" after it for chain c of a
+  /// loop of several chains), a group two volumes meet as an interface; volume_names the
+  /// volumes' names (solver_name()).
   Hex_mesh<typename Kernel::Point_3> mesh;
-  Quality_report report;  // left empty with compute_quality(false)
-  std::vector<Assembly_volume_statistics> volumes;
-  // Interval counts chosen per named edge (filled by callers that run an Interval_matching).
+  Quality_report report;  ///< left empty with compute_quality(false)
+  std::vector<Assembly_volume_statistics> volumes;  ///< per volume, in the order they were added
+  /// Interval counts chosen per named edge (filled by callers that run an Interval_matching).
   std::vector<std::pair<std::string, std::size_t>> intervals;
-  Boundary_check boundary;  // not computed with compute_quality(false)
-  bool smoothed_hexes = false;  // corrected method: the hexes were smoothed, every volume's boundary fixed
-  std::size_t inverted_before_smoothing = 0;
+  Boundary_check boundary;  ///< not computed with compute_quality(false)
+  bool smoothed_hexes = false;  ///< corrected method: the hexes were smoothed, every volume's boundary fixed
+  std::size_t inverted_before_smoothing = 0;  ///< when the hexes were smoothed: the inverted hexes before
+  /// When the hexes were smoothed: the minimum scaled Jacobian before.
   double min_scaled_jacobian_before_smoothing = std::numeric_limits<double>::quiet_NaN();
-  double seconds_meshing = 0;      // Assembly_3::mesh: projections, sides, layers, hexes, smoothing
-  double seconds_cap_meshing = 0;  // the caps a caller meshed before
+  double seconds_meshing = 0;      ///< Assembly_3::mesh: projections, sides, layers, hexes, smoothing
+  double seconds_cap_meshing = 0;  ///< the caps a caller meshed before (filled by the caller)
 };
 
-// Sweep volumes with shared faces. Loops are closed chains of nodes that caps share (a hole of
-// a plate and the rim of the pin in it); caps are quad meshes meshed once, each of their
-// boundary loops bound to an assembly loop; a volume sweeps its source cap onto its target cap.
-// Two volumes whose loop l runs between the same two assembly loops share that linking side.
+/// \ingroup PkgSweepMesher3Sweep
+/// Sweep volumes with shared faces, meshed into one conforming hex mesh. Loops are closed chains
+/// of nodes that caps share (a hole of a plate and the rim of the pin in it); caps are quad
+/// meshes meshed once, each of their boundary loops bound to an assembly loop; a volume sweeps
+/// its source cap onto its target cap. Two volumes whose loop l runs between the same two
+/// assembly loops share that linking side. Each volume goes through the pipeline of sweep(),
+/// with the same named parameters.
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 class Assembly_3 {
 public:
-  using FT = typename Kernel::FT;
-  using Point_2 = typename Kernel::Point_2;
-  using Point_3 = typename Kernel::Point_3;
-  using Mesh = Quad_mesh<Kernel>;
-  using Index = typename Hex_mesh<Point_3>::Index;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_2 = typename Kernel::Point_2;  ///< a point in (u,v)
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  using Mesh = Quad_mesh<Kernel>;  ///< a cap mesh
+  using Index = typename Hex_mesh<Point_3>::Index;  ///< a global node index
 
-  // Cap loop node i is assembly loop node i, or node (n - i) mod n when `reversed` (a hole
-  // runs clockwise, the rim of the disk that fills it counter-clockwise).
+  /// The binding of a cap's loop to an assembly loop: cap loop node i is assembly loop node i,
+  /// or node (n - i) mod n when `reversed` (a hole runs clockwise, the rim of the disk that fills
+  /// it counter-clockwise).
   struct Loop_use {
-    std::size_t loop;
-    bool reversed = false;
+    std::size_t loop;  ///< the assembly loop, as add_loop() numbered it
+    bool reversed = false;  ///< whether the cap walks the loop the other way
   };
 
+  /// Adds the loop `name`; returns its index. Its nodes are those of the first cap that binds it.
   std::size_t add_loop(const std::string& name) {
     loops_.push_back({name});
     return loops_.size() - 1;
   }
-  // A cap meshed by the caller: `mesh` (with "v:uv") whose boundary runs through `uv_loops`
-  // (outer loop first, as in Cap_3), each bound to an assembly loop by `uses`.
+  /// Adds a cap meshed by the caller: `mesh` (with "v:uv") whose boundary runs through
+  /// `uv_loops` (outer loop first, as in Cap_3), each bound to an assembly loop by `uses`;
+  /// returns its index.
+  /// \throws Sweep_error when `uses` is empty, names a loop that does not exist, or does not
+  /// have one binding per loop, or the mesh is not all quads.
   std::size_t add_cap(const std::string& name, Mesh mesh, std::vector<std::vector<Point_2>> uv_loops,
                       std::vector<Loop_use> uses) {
     check_uses(name, uses);
@@ -235,13 +275,19 @@ public:
     caps_.push_back({name, std::make_shared<const Mesh>(std::move(mesh)), std::move(uv_loops), std::move(uses)});
     return caps_.size() - 1;
   }
-  // A cap meshed by projection (step 2) from the first volume that has it as target.
+  /// Adds a cap meshed by projection (step 2) from the first volume that has it as target, its
+  /// loops bound by `uses`; returns its index.
+  /// \throws Sweep_error when `uses` is empty or names a loop that does not exist.
   std::size_t add_cap(const std::string& name, std::vector<Loop_use> uses) {
     check_uses(name, uses);
     caps_.push_back({name, nullptr, {}, std::move(uses)});
     return caps_.size() - 1;
   }
-  // Volumes are meshed in the order they are added.
+  /// Adds the volume `name`, `volume` swept from the cap `source_cap` to the cap `target_cap`
+  /// (loop l of the volume's caps is loop l of those caps); returns its index. Volumes are meshed
+  /// in the order they are added, so a volume whose source cap is projected comes after the one
+  /// that projects it.
+  /// \throws Sweep_error when the caps do not exist or are the same.
   std::size_t add_volume(const std::string& name, Sweep_volume_3<Kernel> volume, std::size_t source_cap,
                          std::size_t target_cap) {
     if (source_cap >= caps_.size() || target_cap >= caps_.size() || source_cap == target_cap)
@@ -251,14 +297,97 @@ public:
     return volumes_.size() - 1;
   }
 
-  const std::string& loop_name(std::size_t l) const { return loops_.at(l).name; }
-  const std::string& cap_name(std::size_t c) const { return caps_.at(c).name; }
-  std::size_t number_of_volumes() const { return volumes_.size(); }
+  const std::string& loop_name(std::size_t l) const { return loops_.at(l).name; }  ///< the name of loop `l`
+  const std::string& cap_name(std::size_t c) const { return caps_.at(c).name; }  ///< the name of cap `c`
+  std::size_t number_of_volumes() const { return volumes_.size(); }  ///< the volumes added
 
   /// One Hex_mesh with global node numbers: each volume through the pipeline of sweep(), its
   /// caps and the sides it shares with a volume meshed before held as they are; with the
   /// corrected method, the hexes smoothed where needed with every volume's boundary fixed, so
-  /// that shared interfaces stay conforming. Named parameters: those of sweep().
+  /// that shared interfaces stay conforming. The named parameters are those of sweep(), with the
+  /// same meaning and defaults.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{method}
+  ///     \cgalParamDescription{the published method alone, or with our corrections}
+  ///     \cgalParamType{`Sweep_method`}
+  ///     \cgalParamDefault{`Sweep_method::corrected`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{cap_projection}
+  ///     \cgalParamDescription{step 2: how the projected caps' interior nodes are placed}
+  ///     \cgalParamType{`Cap_projection`}
+  ///     \cgalParamDefault{`Cap_projection::least_squares_uv`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{edge_nodes}
+  ///     \cgalParamDescription{step 3: the nodes of the linking sides' edges along the sweep}
+  ///     \cgalParamType{`Edge_nodes`}
+  ///     \cgalParamDefault{`Edge_nodes::follow`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{layer_fit}
+  ///     \cgalParamDescription{step 4: the levels' least-squares fit}
+  ///     \cgalParamType{`Layer_fit`}
+  ///     \cgalParamDefault{`Layer_fit::centred`; `Layer_fit::knupp` with `Sweep_method::paper`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{blend_weight}
+  ///     \cgalParamDescription{step 4: the weight of eq. (26)}
+  ///     \cgalParamType{`Blend_weight`}
+  ///     \cgalParamDefault{`Blend_weight::level_ratio`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{threads}
+  ///     \cgalParamDescription{threads for the levels of each volume (exact kernels use one)}
+  ///     \cgalParamType{an integer >= 0}
+  ///     \cgalParamDefault{`0`: every core}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{compute_quality}
+  ///     \cgalParamDescription{whether to compute the quality report, the boundary test and the
+  ///       linking sides' statistics}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{progress}
+  ///     \cgalParamDescription{told the name of each step of each volume as it starts, and the
+  ///       levels' progress}
+  ///     \cgalParamType{a callable `void(const std::string& step, double fraction)`}
+  ///     \cgalParamDefault{none}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{cap_smoothing_threshold}
+  ///     \cgalParamDescription{corrected method: a projected cap is smoothed when a quad folds in
+  ///       (u,v) or its scaled Jacobian is below this}
+  ///     \cgalParamType{a number}
+  ///     \cgalParamDefault{`0.3`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{hex_smoothing_threshold}
+  ///     \cgalParamDescription{corrected method: the hexes are smoothed, every volume's boundary
+  ///       fixed, when one is inverted or its scaled Jacobian is below this}
+  ///     \cgalParamType{a number}
+  ///     \cgalParamDefault{`0.2`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{newton_tolerance}
+  ///     \cgalParamDescription{`Cap_projection::closest_point`: the relative step at which the
+  ///       search stops}
+  ///     \cgalParamType{a number > 0}
+  ///     \cgalParamDefault{`1e-12`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{newton_max_iterations}
+  ///     \cgalParamDescription{`Cap_projection::closest_point`: the iteration limit}
+  ///     \cgalParamType{an integer >= 1}
+  ///     \cgalParamDefault{`50`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{sparse_linear_solver}
+  ///     \cgalParamDescription{the sparse solver of the residual correction's harmonic extension}
+  ///     \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`}
+  ///     \cgalParamDefault{`Default_sparse_solver`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{the traits object}
+  ///     \cgalParamType{`Kernel`}
+  ///     \cgalParamDefault{`Kernel()`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// \throws Sweep_error naming the volume, cap or loop: no volume, a cap no volume uses, a
+  /// source cap that has no mesh yet, caps whose loops do not fit their bindings or the volume's
+  /// loops, a target cap without the source cap's connectivity, shared sides swept the other
+  /// way round or with other layer counts, and everything sweep() throws for a volume.
   template <class NamedParameters = No_parameters>
   Assembly_result<Kernel> mesh(const NamedParameters& np = {}) const {
     check_sweep_traits_3<Kernel>();
@@ -268,7 +397,8 @@ public:
                              internal::get_parameter<internal_np::sparse_linear_solver_t>(np, Solver()));
   }
 
-  /// mesh() with its options read: what a compiled library instantiates once per kernel.
+  /// mesh() with its options read: what a compiled library instantiates once per kernel. Not
+  /// for users: call mesh().
   template <class SolverTraits>
   Assembly_result<Kernel> mesh_with(const internal::Sweep_settings& settings, const Kernel& traits,
                                     const SolverTraits& solver) const;

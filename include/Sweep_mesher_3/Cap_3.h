@@ -13,14 +13,22 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Volumes
+/// A cap of a sweep volume, a trimmed parametric surface (Section 2, Fig. 2a): the surface and
+/// its boundary loops of nodes in (u,v), loop 0 the outer boundary, the others the holes, which
+/// run the other way round. The loops' nodes are the cap mesh's boundary nodes.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
 template <class Kernel, class Surface>
 struct Cap_3 {
-  using Point_2 = typename Kernel::Point_2;
-  Surface surface;
-  std::vector<std::vector<Point_2>> loops;  // loops[0]: outer boundary; then the holes
+  using Point_2 = typename Kernel::Point_2;  ///< a point in (u,v)
+  Surface surface;  ///< the surface phi(u,v)
+  std::vector<std::vector<Point_2>> loops;  ///< loops[0]: outer boundary; then the holes
 };
 
-// Twice the signed area of a closed polygon (shoelace formula); exact for an exact FT.
+/// \ingroup PkgSweepMesher3Volumes
+/// Twice the signed area of the closed polygon `loop` (shoelace formula): positive when it runs
+/// counter-clockwise. Exact for an exact FT.
 template <class Kernel>
 typename Kernel::FT twice_signed_area(const std::vector<typename Kernel::Point_2>& loop) {
   using FT = typename Kernel::FT;
@@ -33,9 +41,12 @@ typename Kernel::FT twice_signed_area(const std::vector<typename Kernel::Point_2
   return sum;
 }
 
-// Checks every property the projection of Section 2 relies on: the same number of loops, the
-// same node count per loop, at least three nodes, finite co-ordinates, no degenerate loop, and
-// the same orientation of corresponding loops. Throws Sweep_error naming the offending loop.
+/// \ingroup PkgSweepMesher3Volumes
+/// Checks every property the projection of Section 2 relies on: the same number of loops, the
+/// same node count per loop, at least three nodes, finite co-ordinates, no loop that encloses
+/// no area, the same orientation of corresponding loops, and holes that run against the outer
+/// loop. The outer loop may run either way in (u,v). Exact for an exact FT.
+/// \throws Sweep_error (`Error_code::loop_mismatch`) naming the offending loop and cap.
 template <class Kernel>
 void check_loop_correspondence(const std::vector<std::vector<typename Kernel::Point_2>>& source,
                                const std::vector<std::vector<typename Kernel::Point_2>>& target)

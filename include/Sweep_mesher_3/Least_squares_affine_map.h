@@ -18,27 +18,41 @@
 
 namespace Sweep_mesher_3 {
 
-// x -> A (x - from) + to, the form of eq. (14) and (24).
+/// \ingroup PkgSweepMesher3Steps
+/// An affine map of the plane, x -> A (x - from) + to: the form of psi0 in eq. (14), with `from`
+/// and `to` the centroids of the source and target loops.
 template <class Kernel>
 struct Affine_map_2 {
-  using FT = typename Kernel::FT;
-  using Point_2 = typename Kernel::Point_2;
-  std::array<std::array<FT, 2>, 2> A;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_2 = typename Kernel::Point_2;  ///< a point in (u,v)
+  std::array<std::array<FT, 2>, 2> A;  ///< the linear part, A[row][column]
+  /** @{ */
+  /// The point mapped to `to`, and its image.
   Point_2 from, to;
+  /** @} */
 
+  /// A (p - from) + to, exact for an exact FT.
   Point_2 operator()(const Point_2& p) const {
     const FT x = p.x() - from.x(), y = p.y() - from.y();
     return Point_2(A[0][0] * x + A[0][1] * y + to.x(), A[1][0] * x + A[1][1] * y + to.y());
   }
 };
 
+/// \ingroup PkgSweepMesher3Steps
+/// An affine map of space, x -> A (x - from) + to: the form of the level maps of eq. (24) and
+/// (25). With Knupp's fit `from` is 2 x_0^c - x_k^c and `to` x_0^c (the shifted co-ordinates of
+/// eq. (18)); with the centred fits, the two loops' centroids.
 template <class Kernel>
 struct Affine_map_3 {
-  using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  std::array<std::array<FT, 3>, 3> A;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  std::array<std::array<FT, 3>, 3> A;  ///< the linear part, A[row][column]
+  /** @{ */
+  /// The point mapped to `to`, and its image.
   Point_3 from, to;
+  /** @} */
 
+  /// A (p - from) + to, exact for an exact FT.
   Point_3 operator()(const Point_3& p) const {
     const FT x = p.x() - from.x(), y = p.y() - from.y(), z = p.z() - from.z();
     return Point_3(A[0][0] * x + A[0][1] * y + A[0][2] * z + to.x(),
@@ -47,6 +61,9 @@ struct Affine_map_3 {
   }
 };
 
+/// \ingroup PkgSweepMesher3Steps
+/// The centroid of `points`, 2D or 3D kernel points, in their kernel's FT (the u^c and x^c of
+/// eq. (6) and (18)); exact for an exact FT.
 template <class Point>
 Point centroid_of(const std::vector<Point>& points) {
   using FT = typename CGAL::Kernel_traits<Point>::Kernel::FT;
@@ -62,9 +79,13 @@ Point centroid_of(const std::vector<Point>& points) {
   }
 }
 
-// Eq. (5)-(14): the affine map that fits source[i] -> target[i] best in the least-squares sense.
-// N of (13) in the basis (11) is built and solved as it stands. Throws degenerate_loops when N
-// is singular, i.e. all source points lie on one line.
+/// \ingroup PkgSweepMesher3Steps
+/// Eq. (5)-(14): psi0, the affine map that fits source[i] -> target[i] best in the
+/// least-squares sense, A^0 (u - u_S^c) + u_T^c. N of (13) in the basis (11) is built and solved
+/// as it stands, by Gaussian elimination over FT: exact for an exact FT.
+/// \throws Sweep_error `Error_code::loop_mismatch` when the point counts differ,
+/// `Error_code::degenerate_loops` when there are fewer than 3 points or N is singular (all
+/// source points lie on one line).
 template <class Kernel>
 Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2>& source,
                                       const std::vector<typename Kernel::Point_2>& target)
@@ -108,10 +129,13 @@ Affine_map_2<Kernel> fit_affine_map_2(const std::vector<typename Kernel::Point_2
 }
 
 
+/// \ingroup PkgSweepMesher3Steps
+/// What fit_affine_map_3() returns: the map and whether it fell back to the normal-constrained
+/// fit.
 template <class Kernel>
 struct Affine_fit_3_result {
-  Affine_map_3<Kernel> map;
-  bool used_normal_constrained_fit = false;  // true when Knupp's N of (23) was (nearly) singular
+  Affine_map_3<Kernel> map;  ///< the fitted map
+  bool used_normal_constrained_fit = false;  ///< true when the chosen fit's system was (nearly) singular
 };
 
 namespace internal {
@@ -213,11 +237,16 @@ bool well_conditioned(const Matrix& G) {
 
 } // namespace internal
 
-// The map from the loops `from` (level 0 or r) to the loops `to` (level k), both the
-// concatenation of the same loops with sizes `loop_sizes`. With Layer_fit::knupp, eq. (18)-(24)
-// in the basis (22), N of (23) solved as a 9x9 system; with Layer_fit::centred the centred
-// 3x3 normal equations. When the system is singular (exact FT) or its 3x3 block has a
-// condition number above 1e10 (inexact FT), the normal-constrained fit instead.
+/// \ingroup PkgSweepMesher3Steps
+/// The least-squares affine map from the loops `from` (level 0 or r) to the loops `to`
+/// (level k), both the concatenation of the same loops with sizes `loop_sizes` (the points
+/// x_0^i -> x_k^i of eq. (16)). With Layer_fit::knupp, eq. (18)-(24) in the basis (22), N of (23)
+/// solved as a 9x9 system; with Layer_fit::centred the centred 3x3 normal equations. When the
+/// system is singular (exact FT) or its 3x3 block has a condition number above 1e10 (inexact
+/// FT), or with Layer_fit::normal_constrained, the normal-constrained fit: the centred fit with
+/// the loops' area vectors mapped onto each other as an extra condition.
+/// \throws Sweep_error `Error_code::loop_mismatch` when the point counts differ or are below 3,
+/// `Error_code::degenerate_loops` when the loops enclose no area or lie on one line.
 template <class Kernel>
 Affine_fit_3_result<Kernel> fit_affine_map_3(const std::vector<typename Kernel::Point_3>& from,
                                              const std::vector<typename Kernel::Point_3>& to,

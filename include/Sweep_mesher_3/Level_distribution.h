@@ -11,18 +11,31 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Volumes
+/// Where the r + 1 levels of a sweep sit along the sweep, as fractions
+/// 0 = t_0 < ... < t_r = 1 (the level k of eq. (16)-(26)); r is the number of layers of hexes.
+/// Step 3 places the nodes of the edges along the sweep at these fractions of their length
+/// (or of the followed edge's, or of t: see Edge_nodes).
 class Level_distribution {
 public:
+  /// How the levels were given: uniform(), geometric() or given().
   enum class Kind { uniform, geometric, given };
 
+  /// `layers` equal layers: t_k = k / r, exactly in FT.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when `layers` < 1.
   static Level_distribution uniform(int layers) { return Level_distribution(Kind::uniform, layers, 1.0, {}); }
+  /// `layers` layers, each `ratio` times as thick as the one before (ratio > 1 refines towards
+  /// the source): t_k = (ratio^k - 1) / (ratio^r - 1).
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when `layers` < 1 or `ratio` is not
+  /// a positive finite number.
   static Level_distribution geometric(int layers, double ratio) {
     if (!(ratio > 0) || !std::isfinite(ratio))
       throw Sweep_error(Error_code::invalid_argument,
                         "geometric level distribution: the ratio must be a positive number");
     return Level_distribution(Kind::geometric, layers, ratio, {});
   }
-  // `levels`: r+1 increasing values from 0 to 1.
+  /// The levels `levels`: r + 1 increasing values, the first 0 and the last 1.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) naming the level that does not fit.
   static Level_distribution given(std::vector<double> levels) {
     if (levels.size() < 2)
       throw Sweep_error(Error_code::invalid_argument, "given level distribution: at least 2 levels (0 and 1) are needed");
@@ -36,11 +49,12 @@ public:
     return Level_distribution(Kind::given, layers, 1.0, std::move(levels));
   }
 
-  int layers() const { return layers_; }
-  Kind kind() const { return kind_; }
-  double ratio() const { return ratio_; }
+  int layers() const { return layers_; }  ///< r, the number of layers
+  Kind kind() const { return kind_; }  ///< how the levels were given
+  double ratio() const { return ratio_; }  ///< the geometric ratio (1 for the other kinds)
 
-  // t_0..t_r in FT; exact k/r for the uniform kind.
+  /// t_0..t_r in FT; exactly k/r for the uniform kind (and a geometric ratio of 1), exactly 0
+  /// and 1 at the ends.
   template <class FT>
   std::vector<FT> levels() const {
     std::vector<FT> t(layers_ + 1);

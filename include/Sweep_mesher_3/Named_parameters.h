@@ -18,8 +18,11 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3NamedParameters
 /// The progress callback of `parameters::progress()`: told the step's name and the fraction
-/// of it done, from 0 to 1.
+/// of it done, from 0 to 1. sweep() and Assembly_3::mesh() name the steps "target cap",
+/// "linking sides", "layers" (with the fraction of the inner levels done), "hexahedra",
+/// "quality" and "hex smoothing".
 using Progress_callback = std::function<void(const std::string& step, double fraction)>;
 
 namespace internal_np {
@@ -137,8 +140,12 @@ SWEEP_MESHER_3_TAG(path, Object, "a std::vector<Sweep_mesher_3::Path_kernel::Poi
 template <class Tag, class T, class Base>
 struct Named_parameters;
 
-// The members that extend a pack: the same names as the free functions of `parameters`. A
-// value is kept with its own type, decayed (a string literal as a pointer).
+/// \ingroup PkgSweepMesher3NamedParameters
+/// The members that extend a pack, `np.threads(2)`: one for each free function of
+/// `Sweep_mesher_3::parameters`, with the same name and meaning, returning the pack with the
+/// value prepended. A value is kept with its own type, decayed (a string literal as a pointer);
+/// the function that reads it checks the type and the range.
+/// \tparam Self the pack that derives from it (CRTP)
 template <class Self>
 struct Parameter_setters {
 #define SWEEP_MESHER_3_SETTER(tag)                                                                  \
@@ -180,85 +187,124 @@ struct Parameter_setters {
 #undef SWEEP_MESHER_3_SETTER
 };
 
-/// The empty pack: every parameter takes its default.
+/// \ingroup PkgSweepMesher3NamedParameters
+/// The empty pack: every parameter takes its default. The type of the `np` default argument
+/// of every function that takes named parameters.
 struct No_parameters : Parameter_setters<No_parameters> {};
 
+/// \ingroup PkgSweepMesher3NamedParameters
 /// A pack of named parameters: the value for `Tag`, of the caller's type `T`, before `Base`.
+/// Built by the functions of `Sweep_mesher_3::parameters` and the members of
+/// `Parameter_setters`, never named by a user. When a tag appears twice, the value given last
+/// (the first in the pack) wins.
 template <class Tag, class T, class Base>
 struct Named_parameters : Parameter_setters<Named_parameters<Tag, T, Base>> {
+  /// The pack `b` with `v` for `Tag` before it.
   Named_parameters(const T& v, const Base& b) : value(v), base(b) {}
-  T value;
-  Base base;
+  T value;  ///< the value given for `Tag`
+  Base base;  ///< the rest of the pack
 };
 
+/// \ingroup PkgSweepMesher3NamedParameters
 /// The free functions that start a pack of named parameters. Each function's reference lists
 /// the parameters it reads, with their types and defaults; a parameter it does not read is
-/// ignored, as in CGAL.
+/// ignored, as in CGAL. A value of the wrong type stops the compilation with one static
+/// assertion that names the parameter ("Sweep_mesher_3: parameters::threads() takes an integer
+/// count (0: every core)"); a count out of range or a number that is not finite throws
+/// Sweep_error (`Error_code::invalid_argument`) naming the parameter.
 namespace parameters {
-/// The empty pack.
+/// The empty pack: every parameter takes its default.
 inline No_parameters default_values() { return {}; }
-/// The geometric traits object (a model of `SweepTraits_3`, any CGAL kernel); default: `GeomTraits()`.
+/// The geometric traits object, a model of `SweepTraits_3` (any CGAL kernel) of the function's
+/// `Kernel` type; default `Kernel()`. Read by sweep(), Assembly_3::mesh(), mesh_linking_sides(),
+/// quality_report() and smooth_hex_mesh().
 template <class V> auto geom_traits(const V& v) { return No_parameters().geom_traits(v); }
-/// Step 2: the target cap's projection, a `Cap_projection`.
+/// Step 2: how the target cap's interior nodes are placed, a `Cap_projection`; default
+/// `Cap_projection::least_squares_uv`, eq. (14)-(15).
 template <class V> auto cap_projection(const V& v) { return No_parameters().cap_projection(v); }
-/// Step 3: the nodes of the linking sides' edges along the sweep, an `Edge_nodes`.
+/// Step 3: the nodes of the linking sides' edges along the sweep, an `Edge_nodes`; default
+/// `Edge_nodes::follow`, the edge mesher of Section 3.
 template <class V> auto edge_nodes(const V& v) { return No_parameters().edge_nodes(v); }
-/// Step 4: the inner levels' least-squares fit, a `Layer_fit`.
+/// Step 4: the levels' least-squares affine fit, a `Layer_fit`; default `Layer_fit::centred`
+/// (`Layer_fit::knupp`, eq. (18)-(24), with `Sweep_method::paper`).
 template <class V> auto layer_fit(const V& v) { return No_parameters().layer_fit(v); }
-/// Step 4: the weight of eq. (26), a `Blend_weight`.
+/// Step 4: the weight w_k of eq. (26), a `Blend_weight`; default `Blend_weight::level_ratio`, k/r.
 template <class V> auto blend_weight(const V& v) { return No_parameters().blend_weight(v); }
-/// The published method or ours, a `Sweep_method`.
+/// The published method alone or with the corrections, a `Sweep_method`; default
+/// `Sweep_method::corrected`.
 template <class V> auto method(const V& v) { return No_parameters().method(v); }
-/// Whether to compute the quality report, a `bool`.
+/// Whether sweep() and Assembly_3::mesh() compute the quality report and the boundary test,
+/// a `bool`; default `true`.
 template <class V> auto compute_quality(const V& v) { return No_parameters().compute_quality(v); }
-/// Threads for the layers, an integer; 0: every core.
+/// Threads for the inner levels, an integer count; default 0, every core. Exact kernels and
+/// small meshes run on one.
 template <class V> auto threads(const V& v) { return No_parameters().threads(v); }
-/// A callable `void(const std::string& step, double fraction)` told of each step.
+/// A callable `void(const std::string& step, double fraction)` told of each step (see
+/// `Progress_callback`); default none.
 template <class V> auto progress(const V& v) { return No_parameters().progress(v); }
-/// The target cap is smoothed when a quad folds in (u,v) or its scaled Jacobian is below this.
+/// Corrected method: the target cap is smoothed in (u,v) when a quad folds or its scaled
+/// Jacobian is below this number; default 0.3.
 template <class V> auto cap_smoothing_threshold(const V& v) { return No_parameters().cap_smoothing_threshold(v); }
-/// The hexes are smoothed when one is inverted or its scaled Jacobian is below this.
+/// Corrected method: the hexes are smoothed, boundary fixed, when one is inverted or its
+/// scaled Jacobian is below this number; default 0.2.
 template <class V> auto hex_smoothing_threshold(const V& v) { return No_parameters().hex_smoothing_threshold(v); }
-/// The closest-point projection's relative step tolerance, a number.
+/// `Cap_projection::closest_point`: the relative step at which the Gauss-Newton search stops,
+/// a number > 0; default 1e-12.
 template <class V> auto newton_tolerance(const V& v) { return No_parameters().newton_tolerance(v); }
-/// The closest-point projection's iteration limit, an integer.
+/// `Cap_projection::closest_point`: the Gauss-Newton search's iteration limit, an integer >= 1;
+/// default 50.
 template <class V> auto newton_max_iterations(const V& v) { return No_parameters().newton_max_iterations(v); }
-/// The sparse solver of the residual correction, a model of CGAL's
-/// `SparseLinearAlgebraWithFactorTraits_d` such as `CGAL::Eigen_solver_traits<...>`.
+/// The sparse solver of the residual correction's harmonic extension, a model of CGAL's
+/// `SparseLinearAlgebraWithFactorTraits_d` such as `CGAL::Eigen_solver_traits<...>`; default
+/// `Default_sparse_solver`. The caller's type is kept: it chooses the solver.
 template <class V> auto sparse_linear_solver(const V& v) { return No_parameters().sparse_linear_solver(v); }
-/// How many of the worst hexes a quality report lists, an integer.
+/// quality_report(): how many of the worst hexes the report lists, an integer; default 10.
 template <class V> auto worst_count(const V& v) { return No_parameters().worst_count(v); }
-/// Smoothing: remove folds first with the regularized energy, a `bool`.
+/// Smoothing: whether to remove folds first with the regularized energy, a `bool`; default `true`.
 template <class V> auto untangle(const V& v) { return No_parameters().untangle(v); }
-/// Smoothing: the most sweeps of untangling, an integer.
+/// Smoothing: the most sweeps of untangling, an integer; default 300.
 template <class V> auto max_untangle_sweeps(const V& v) { return No_parameters().max_untangle_sweeps(v); }
-/// Smoothing: Gauss-Seidel sweeps of the barrier energy (0: untangle only), an integer.
+/// Smoothing: the most Gauss-Seidel sweeps of the barrier energy (0: untangle only), an integer;
+/// default 30 for hexes, 100 for caps.
 template <class V> auto number_of_iterations(const V& v) { return No_parameters().number_of_iterations(v); }
-/// Smoothing: the weight of the volume term against the shape term, a number >= 0.
+/// Smoothing: the weight of the volume term against the shape term, a number >= 0; larger
+/// keeps element sizes closer to the initial ones (a grading). Default 0.1.
 template <class V> auto size_weight(const V& v) { return No_parameters().size_weight(v); }
-/// Smoothing: how far a step may lower the worst quality around a node, a number <= 1.
+/// Smoothing: a step may lower the worst scaled Jacobian around a node only down to
+/// min(its old value, max(quality_guard, the mesh's worst at the start)), a number <= 1;
+/// default 0.5.
 template <class V> auto quality_guard(const V& v) { return No_parameters().quality_guard(v); }
-/// Smoothing: a node rests once it moves less than this times its edges, a number >= 0.
+/// Smoothing: a node rests once it moves less than this times its element size, a number >= 0;
+/// default 1e-3.
 template <class V> auto tolerance(const V& v) { return No_parameters().tolerance(v); }
-/// Smoothing: the quality below which an element's rings of nodes move, a number.
+/// Smoothing: the scaled Jacobian below which an element's rings of nodes move (above 1: every
+/// free node), a number; default 0.5 for hexes, 2 for caps.
 template <class V> auto region_quality(const V& v) { return No_parameters().region_quality(v); }
-/// Smoothing: how many element rings around poor elements move, an integer.
+/// Smoothing: how many element rings around the poor (or, untangling, inverted) elements move,
+/// an integer; default 2 for hexes, every ring for caps.
 template <class V> auto region_rings(const V& v) { return No_parameters().region_rings(v); }
-/// Cap smoothing: measure in the surface's first fundamental form, not in (u,v), a `bool`.
+/// Cap smoothing: measure in the surface's first fundamental form, not in (u,v), a `bool`;
+/// default `true`.
 template <class V> auto use_surface_metric(const V& v) { return No_parameters().use_surface_metric(v); }
-/// Cap smoothing: smoothing passes against the present sizes once nothing folds, an integer.
+/// Cap smoothing: passes against the present sizes once nothing folds, while the worst quad is
+/// below `target_quality`, an integer; default 3.
 template <class V> auto refinement_passes(const V& v) { return No_parameters().refinement_passes(v); }
-/// Cap smoothing: sweeps of the pattern search that raises the worst quad, an integer.
+/// Cap smoothing: sweeps of the pattern search that raises the worst quad, an integer;
+/// default 20.
 template <class V> auto max_min_sweeps(const V& v) { return No_parameters().max_min_sweeps(v); }
-/// Cap smoothing: the worst quad's scaled Jacobian the refinement aims at, a number.
+/// Cap smoothing: the worst quad's scaled Jacobian the refinement aims at, a number; default 0.3.
 template <class V> auto target_quality(const V& v) { return No_parameters().target_quality(v); }
-/// Cap smoothing: per vertex index, the (u,v) of a valid mesh whose shapes are the references.
+/// Cap smoothing: per vertex index, the (u,v) of a valid mesh with the same quads whose shapes
+/// are the references, a `std::vector<Kernel::Point_2>`; default none (the initial sizes).
 template <class V> auto reference_uv(const V& v) { return No_parameters().reference_uv(v); }
-/// Cap-to-cap volumes: the boundary node spacing, a number > 0.
+/// make_cap_to_cap_volume(): the boundary node spacing, a number > 0 (the user's length unit);
+/// needed unless `loop_nodes` is given.
 template <class V> auto element_size(const V& v) { return No_parameters().element_size(v); }
-/// Cap-to-cap volumes: nodes per loop, a `std::vector<std::size_t>`.
+/// make_cap_to_cap_volume(): the node count of each loop, even and at least 4, a
+/// `std::vector<std::size_t>`; default: from `element_size`.
 template <class V> auto loop_nodes(const V& v) { return No_parameters().loop_nodes(v); }
-/// Cap-to-cap volumes: a polyline from cap to cap, a `std::vector<Path_kernel::Point_3>`.
+/// make_cap_to_cap_volume(): a polyline from cap to cap, interpolated by a natural cubic spline,
+/// a `std::vector<Path_kernel::Point_3>`; default: the segment between the outer loops' centroids.
 template <class V> auto path(const V& v) { return No_parameters().path(v); }
 } // namespace parameters
 

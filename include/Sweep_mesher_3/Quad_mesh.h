@@ -13,20 +13,31 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Meshes
+/// A quad mesh of a cap: a `CGAL::Surface_mesh` whose vertices carry their parametric
+/// co-ordinates in the property "v:uv" (the pre-images of eq. (15)). Meshes made by the package
+/// have quadrilateral faces only; the steps check it (check_all_quads()).
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 using Quad_mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
 
+/// \ingroup PkgSweepMesher3Meshes
+/// The property map "v:uv" of a Quad_mesh: the (u,v) of each vertex.
 template <class Kernel>
 using Uv_map = typename Quad_mesh<Kernel>::template Property_map<
     typename Quad_mesh<Kernel>::Vertex_index, typename Kernel::Point_2>;
 
-// The "v:uv" map of `mesh`, added (at the origin) if absent.
+/// \ingroup PkgSweepMesher3Meshes
+/// The "v:uv" map of `mesh`, added (every vertex at the origin) if absent.
 template <class Kernel>
 Uv_map<Kernel> uv_map(Quad_mesh<Kernel>& mesh) {
   return mesh.template add_property_map<typename Quad_mesh<Kernel>::Vertex_index,
                                         typename Kernel::Point_2>("v:uv", CGAL::ORIGIN).first;
 }
 
+/// \ingroup PkgSweepMesher3Meshes
+/// The "v:uv" map of `mesh`.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) when the mesh has none.
 template <class Kernel>
 Uv_map<Kernel> uv_map(const Quad_mesh<Kernel>& mesh) {
   auto found = mesh.template property_map<typename Quad_mesh<Kernel>::Vertex_index,
@@ -36,7 +47,10 @@ Uv_map<Kernel> uv_map(const Quad_mesh<Kernel>& mesh) {
   return found.first;
 }
 
-// Throws unless every face is a quadrilateral.
+/// \ingroup PkgSweepMesher3Meshes
+/// Checks that `mesh` has faces and that every one is a quadrilateral.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) naming the face, the message starting
+/// with `what`.
 template <class Kernel>
 void check_all_quads(const Quad_mesh<Kernel>& mesh, const std::string& what = "the quad mesh") {
   if (mesh.number_of_faces() == 0)
@@ -50,9 +64,11 @@ void check_all_quads(const Quad_mesh<Kernel>& mesh, const std::string& what = "t
   }
 }
 
-// The boundary loops of `mesh`, each an ordered sequence of vertices that walks the boundary
-// with the mesh on its left (counter-clockwise for the outer loop of a mesh whose faces are
-// counter-clockwise in (u,v)).
+/// \ingroup PkgSweepMesher3Meshes
+/// The boundary loops of `mesh`, each an ordered sequence of vertices that walks the boundary
+/// with the mesh on its left (counter-clockwise for the outer loop of a mesh whose faces are
+/// counter-clockwise in (u,v)), in no particular order of loops.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) on a non-manifold boundary.
 template <class Kernel>
 std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>>
 boundary_loops(const Quad_mesh<Kernel>& mesh) {
@@ -77,6 +93,7 @@ boundary_loops(const Quad_mesh<Kernel>& mesh) {
   return loops;
 }
 
+/// \ingroup PkgSweepMesher3Meshes
 /// One past the largest vertex index of `mesh`: the size of a vector indexed by vertex index
 /// (a Surface_mesh with removed vertices has indices beyond number_of_vertices()).
 template <class Kernel>
@@ -84,7 +101,8 @@ std::size_t vertex_index_bound(const Quad_mesh<Kernel>& mesh) {
   return mesh.number_of_vertices() + mesh.number_of_removed_vertices();
 }
 
-/// The four (u,v) corners of face `f`, from its halfedge.
+/// \ingroup PkgSweepMesher3Meshes
+/// The four (u,v) corners of the quad `f`, from its halfedge.
 template <class Kernel>
 std::array<typename Kernel::Point_2, 4> face_uv(const Quad_mesh<Kernel>& mesh, const Uv_map<Kernel>& uv,
                                                 typename Quad_mesh<Kernel>::Face_index f) {
@@ -94,9 +112,12 @@ std::array<typename Kernel::Point_2, 4> face_uv(const Quad_mesh<Kernel>& mesh, c
   return q;
 }
 
+/// \ingroup PkgSweepMesher3Meshes
 /// How the faces of `mesh` turn in (u,v): CGAL::LEFT_TURN when their total signed area is
 /// positive (counter-clockwise), CGAL::RIGHT_TURN when negative. The total is the area enclosed
-/// by the boundary loops, so folds inside do not change it. Throws when it is zero.
+/// by the boundary loops, so folds inside do not change it. Exact for an exact FT.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) when the total is zero or the mesh has no
+/// "v:uv" map.
 template <class Kernel>
 CGAL::Orientation uv_orientation(const Quad_mesh<Kernel>& mesh) {
   const auto uv = uv_map<Kernel>(mesh);
@@ -112,8 +133,11 @@ CGAL::Orientation uv_orientation(const Quad_mesh<Kernel>& mesh) {
   return sign == CGAL::POSITIVE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
 }
 
-/// The faces of `mesh` folded in (u,v): a corner that does not turn as `expected` (the way a
-/// valid mesh of the same loops turns; see uv_orientation), decided by the kernel's predicate.
+/// \ingroup PkgSweepMesher3Meshes
+/// The number of faces of `mesh` folded in (u,v): quads with a corner that does not turn as
+/// `expected` (CGAL::LEFT_TURN or CGAL::RIGHT_TURN, the way a valid mesh of the same loops
+/// turns: see uv_orientation()), decided by the traits' `Orientation_2`. The one fold rule of
+/// the package, so clockwise (u,v) meshes count alike.
 template <class Kernel>
 std::size_t count_folded_quads_uv(const Quad_mesh<Kernel>& mesh, CGAL::Orientation expected,
                                   const Kernel& traits = Kernel()) {
@@ -124,9 +148,12 @@ std::size_t count_folded_quads_uv(const Quad_mesh<Kernel>& mesh, CGAL::Orientati
   return folded;
 }
 
-// For each loop of (u,v) nodes, the mesh vertices at those nodes in the same order (found by
-// equal (u,v), to `tolerance` times the loops' extent for inexact numbers, exactly for exact
-// ones). Throws, naming the loop and node, when a mesh boundary loop does not match.
+/// \ingroup PkgSweepMesher3Meshes
+/// For each loop of (u,v) nodes, the mesh vertices at those nodes in the same order (found by
+/// equal (u,v), to `tolerance` times the loops' extent (at least 1) for inexact numbers,
+/// exactly for exact ones): how a cap mesh's boundary is tied to its cap's loops.
+/// \throws Sweep_error (`Error_code::loop_mismatch`), naming the loop and node, when a mesh
+/// boundary loop does not pass through a cap loop's nodes in order, or the loop counts differ.
 template <class Kernel>
 std::vector<std::vector<typename Quad_mesh<Kernel>::Vertex_index>>
 match_boundary_loops(const Quad_mesh<Kernel>& mesh,

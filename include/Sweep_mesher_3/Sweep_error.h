@@ -9,21 +9,29 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Sweep
+/// The category of a Sweep_error, for a program to switch on; the message says the rest.
 enum class Error_code {
-  invalid_argument,     // a parameter out of range (layers < 1, NaN, ...)
-  loop_mismatch,        // source and target loops do not correspond
-  degenerate_loops,     // least-squares normal equations singular (all points on a line)
-  invalid_mesh,         // a quad mesh that is not what a step needs
-  invalid_surface,      // a surface that folds or leaves its domain
-  inverted_output,      // the result would hold inverted elements
-  io_error,             // a file that cannot be read or written
-  parse_error           // a file whose content is malformed
+  invalid_argument,     ///< a parameter out of range (layers < 1, NaN, a negative count, ...)
+  loop_mismatch,        ///< source and target loops do not correspond
+  degenerate_loops,     ///< least-squares normal equations singular (all points on a line)
+  invalid_mesh,         ///< a quad or hex mesh that is not what a step needs
+  invalid_surface,      ///< a surface that folds or leaves its domain
+  inverted_output,      ///< the result would hold inverted elements
+  io_error,             ///< a file that cannot be read or written
+  parse_error           ///< a file whose content is malformed
 };
 
+/// \ingroup PkgSweepMesher3Sweep
+/// The exception every step throws on bad input: an Error_code and a message (`what()`) that
+/// names what is wrong and where (the loop, the node, the face, the file). A writer that
+/// throws leaves no file behind.
 class Sweep_error : public std::runtime_error {
 public:
+  /// An error of category `code` with `message`.
   Sweep_error(Error_code code, const std::string& message)
     : std::runtime_error(message), code_(code) {}
+  /// The category.
   Error_code code() const { return code_; }
 private:
   Error_code code_;

@@ -5,7 +5,8 @@
 
 namespace Sweep_mesher_3 {
 
-/// Step 4: how a level's least-squares affine map is fitted. `knupp` and `centred` fall back
+/// \ingroup PkgSweepMesher3Sweep
+/// Step 4: how a level's least-squares affine map is fitted (`parameters::layer_fit()`). `knupp` and `centred` fall back
 /// to `normal_constrained` where their system is singular or nearly so (planar loops).
 enum class Layer_fit {
   /// The paper's fit in Knupp's co-ordinates, eq. (18)-(24): a linear map between shifted
@@ -19,7 +20,8 @@ enum class Layer_fit {
   normal_constrained
 };
 
-/// Step 2: how the target cap's interior nodes are placed.
+/// \ingroup PkgSweepMesher3Sweep
+/// Step 2: how the target cap's interior nodes are placed (`parameters::cap_projection()`).
 enum class Cap_projection {
   /// The paper's least-squares affine map in (u,v), eq. (14), lifted by the target's
   /// parameterization, eq. (15): no root finding.
@@ -29,11 +31,14 @@ enum class Cap_projection {
   closest_point
 };
 
-/// Step 3: how the nodes of the linking sides' edges along the sweep are placed.
+/// \ingroup PkgSweepMesher3Sweep
+/// Step 3: how the nodes of the linking sides' edges along the sweep are placed
+/// (`parameters::edge_nodes()`). The edges along the sweep are side(0, t) of each linking side.
 enum class Edge_nodes {
   /// The edge mesher of Section 3: node k of an edge is where it crosses the plane through
   /// node k of the followed edge (the volume's spine, or its first edge), normal to that edge,
-  /// found by bisection between samples; an edge that crosses no such plane ahead takes
+  /// found by bisection between samples; the followed edge's own nodes lie by the level
+  /// distribution over its arc length. An edge that crosses no such plane ahead takes
   /// equidistant nodes.
   follow,
   /// The level distribution over each edge's own arc length.
@@ -42,7 +47,9 @@ enum class Edge_nodes {
   parameter
 };
 
-/// Step 4: the weight w_k of the map from the target in eq. (26).
+/// \ingroup PkgSweepMesher3Sweep
+/// Step 4: the weight w_k of the map from the target in eq. (26) (`parameters::blend_weight()`):
+/// level k is (1 - w_k) phi_k^0(p) + w_k phi_k^r(psi~0(p)).
 enum class Blend_weight {
   /// The paper's k / r.
   level_ratio,
@@ -51,7 +58,8 @@ enum class Blend_weight {
   arc_length
 };
 
-/// What runs around the paper's steps.
+/// \ingroup PkgSweepMesher3Sweep
+/// What runs around the paper's steps (`parameters::method()`; the tool's `--method`).
 enum class Sweep_method {
   /// Exactly as published: eq. (14)-(15) for the target cap, eq. (24)-(26) for the levels,
   /// Knupp's fit, nothing else.

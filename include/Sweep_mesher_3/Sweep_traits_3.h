@@ -43,7 +43,10 @@ SWEEP_MESHER_3_DETECT_FUNCTION(orientation_3_object)
 
 } // namespace internal
 
-/// Whether `GeomTraits` has every member `SweepTraits_3` requires.
+/// \ingroup PkgSweepMesher3Concepts
+/// Whether `GeomTraits` has every type and function `SweepTraits_3` requires: `FT`, `Point_2`,
+/// `Point_3`, `Vector_2`, `Vector_3`, `Orientation_2`, `Orientation_3`, `orientation_2_object()`
+/// and `orientation_3_object()`. True for every CGAL kernel.
 template <class GeomTraits>
 inline constexpr bool is_sweep_traits_3 =
     internal::has_type_FT<GeomTraits>::value && internal::has_type_Point_2<GeomTraits>::value &&
@@ -58,9 +61,13 @@ template <class T>
 inline constexpr bool dependent_false = false;
 }
 
+/// \ingroup PkgSweepMesher3Concepts
 /// Checks at compile time that `GeomTraits` models `SweepTraits_3`: the first missing member
-/// stops the compilation with one message that names it. Returns is_sweep_traits_3, so that an
-/// entry point can skip its body (and the errors it would add) with `if constexpr`.
+/// stops the compilation with one static assertion that names it ("SweepTraits_3: the traits
+/// class has no functor type Orientation_3"). Returns is_sweep_traits_3, so that an entry point
+/// can skip its body (and the errors it would add) with `if constexpr`. sweep(),
+/// Assembly_3::mesh(), project_cap_mesh(), mesh_linking_sides(), quality_report(), the
+/// smoothers and make_cap_to_cap_volume() call it.
 template <class GeomTraits>
 constexpr bool check_sweep_traits_3() {
   using namespace internal;

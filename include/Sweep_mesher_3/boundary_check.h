@@ -20,16 +20,22 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Quality
+/// What check_boundary() finds: the boundary faces and the pairs of them that intersect.
 struct Boundary_check {
-  static constexpr std::size_t max_listed = 100;
-  std::size_t faces = 0;
-  // Pairs of boundary faces that share no node but intersect; the first max_listed, ascending.
+  static constexpr std::size_t max_listed = 100;  ///< the most pairs `intersections` lists
+  std::size_t faces = 0;  ///< the boundary faces tested
+  /// Pairs of boundary faces that share no node but intersect: the volume overlaps itself.
   std::size_t intersecting_pairs = 0;
+  /// The first max_listed of those pairs, ascending.
   std::vector<std::pair<Hex_face, Hex_face>> intersections;
 };
 
-// The faces that lie in one hex only. Faces are bucketed by their smallest node (a counting
-// sort, O(h) for h hexes), and compared within a bucket, which holds a dozen faces or so.
+/// \ingroup PkgSweepMesher3Quality
+/// The faces of `mesh` that lie in one hex only, ordered by hex and face. Faces are bucketed
+/// by their smallest node (a counting sort, O(h) for h hexes), and compared within a bucket,
+/// which holds a dozen faces or so.
+/// \throws Sweep_error on a hex that refers to a missing node or more than 2^32 hexes.
 template <class Point_3>
 std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
   const std::size_t n = mesh.points.size();
@@ -80,12 +86,17 @@ std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
   return boundary;
 }
 
-// Whether the boundary `faces` of `mesh` intersects itself away from where faces meet: pairs
-// of faces that share a node are left out, since a fold between neighbours inverts a hex,
-// which the quality report counts. Each face is split into two triangles along the diagonal
-// from its first node; candidate pairs come from a box intersection (O(n log n + pairs) for
-// n faces; on a smooth boundary a face's box meets only those of faces that share its nodes)
-// and are decided by exact predicates on the double co-ordinates.
+/// \ingroup PkgSweepMesher3Quality
+/// Whether the boundary `faces` of `mesh` intersects itself away from where faces meet: a
+/// swept volume that overlaps itself (a path that comes back on itself, a profile too large for
+/// it) can consist of valid hexes only, so the inversion test alone does not see it. Pairs of
+/// faces that share a node are left out, since a fold between neighbours inverts a hex, which
+/// the quality report counts. Each face is split into two triangles along the diagonal from its
+/// first node; candidate pairs come from a box intersection (O(n log n + pairs) for n faces; on
+/// a smooth boundary a face's box meets only those of faces that share its nodes) and are
+/// decided by exact predicates on the double co-ordinates. sweep() passes the faces of its
+/// boundary groups.
+/// \throws Sweep_error on a face or node that is not in the mesh.
 template <class Point_3>
 Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<Hex_face>& faces) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -136,12 +147,16 @@ Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<H
   return check;
 }
 
+/// \ingroup PkgSweepMesher3Quality
+/// check_boundary() of the faces boundary_faces() finds.
 template <class Point_3>
 Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh) {
   return check_boundary(mesh, boundary_faces(mesh));
 }
 
-/// The boundary test's fields of the tool's JSON report, without the enclosing braces.
+/// \ingroup PkgSweepMesher3Quality
+/// The boundary test's fields of the tool's JSON report, without the enclosing braces:
+/// "boundary_faces", "boundary_intersections" and "intersecting_boundary_faces".
 inline std::string to_json_fields(const Boundary_check& b) {
   std::string o = "\"boundary_faces\": " + std::to_string(b.faces) +
                   ",\n  \"boundary_intersections\": " + std::to_string(b.intersecting_pairs) +
@@ -154,6 +169,7 @@ inline std::string to_json_fields(const Boundary_check& b) {
   return o + "]";
 }
 
+/// \ingroup PkgSweepMesher3Quality
 /// One line: the boundary's faces and its intersecting pairs.
 inline std::string to_text(const Boundary_check& b) {
   std::string o = "boundary: " + std::to_string(b.faces) + " faces, " + std::to_string(b.intersecting_pairs) +

@@ -16,19 +16,32 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Meshes
+/// A quad surface cut out of a hex mesh, with each node's index in the hex mesh; what
+/// level_surface() returns and write_quad_surface() writes.
 template <class Point_3>
 struct Quad_surface {
-  std::vector<Point_3> points;
-  std::vector<std::array<std::uint32_t, 4>> quads;  // counter-clockwise seen along the sweep
-  std::vector<std::int32_t> node_id;                 // per point: its index in the hex mesh
+  std::vector<Point_3> points;  ///< the surface's nodes
+  std::vector<std::array<std::uint32_t, 4>> quads;  ///< indices into `points`, counter-clockwise seen along the sweep
+  std::vector<std::int32_t> node_id;                 ///< per point: its index in the hex mesh
 };
 
+/// \ingroup PkgSweepMesher3Meshes
+/// The number of levels of `mesh`, one more than its largest `node_level` (0 without levels).
 template <class Point_3>
 int number_of_levels(const Hex_mesh<Point_3>& mesh) {
   if (mesh.node_level.empty()) return 0;
   return *std::max_element(mesh.node_level.begin(), mesh.node_level.end()) + 1;
 }
 
+/// \ingroup PkgSweepMesher3Meshes
+/// Level `level` of `mesh` as a quad surface, the view the paper judges its inner layers by
+/// (Figs. 4c, 6b-c, 7b, 8b; the tool's `--layer`): the bottom faces of the hexes of layer
+/// `level`, or, for a volume's last level, the top faces of its last layer, with their nodes
+/// renumbered in order of first use. In an assembly, every volume that has that level
+/// contributes.
+/// \throws Sweep_error (`Error_code::invalid_argument`) when the mesh carries no levels and
+/// layers, the level does not exist, or the mesh has more than 2^31 - 1 nodes.
 template <class Point_3>
 Quad_surface<Point_3> level_surface(const Hex_mesh<Point_3>& mesh, int level) {
   if (mesh.hex_layer.size() != mesh.hexes.size() || mesh.node_level.size() != mesh.points.size())

@@ -22,18 +22,23 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Steps
+/// What step 3 gives: the boundary loops X_0..X_r of the levels (Fig. 2b), rows of the linking
+/// sides' structured meshes, and those meshes' quads. X_0 and X_r are the cap meshes' boundary
+/// nodes exactly.
 template <class Kernel>
 struct Level_loops {
-  using Point_3 = typename Kernel::Point_3;
-  std::vector<std::size_t> loop_sizes;          // nodes per loop, loops concatenated below
-  std::vector<std::vector<Point_3>> points;     // points[k][i]: node i of the loops of level k
-  std::vector<std::vector<double>> edge_t;      // per edge along the sweep (a chain's first node): t_k
-  std::vector<double> arc_length_fraction;      // per level: mean arc-length fraction along those edges
-  std::size_t folded_side_quads = 0;            // grid quads not positively oriented in (s,t)
-  // The linking sides' quads, each as four (level, loop node) pairs, counter-clockwise seen from
-  // outside for the outer loop: side after side, row after row.
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  std::vector<std::size_t> loop_sizes;          ///< nodes per loop, loops concatenated below
+  std::vector<std::vector<Point_3>> points;     ///< points[k][i]: node i of the loops of level k
+  std::vector<std::vector<double>> edge_t;      ///< per edge along the sweep (a chain's first node): t_k
+  std::vector<double> arc_length_fraction;      ///< per level: mean arc-length fraction along those edges
+  std::size_t folded_side_quads = 0;            ///< grid quads not positively oriented in (s,t)
+  /// The linking sides' quads, each as four (level, loop node) pairs, counter-clockwise seen from
+  /// outside for the outer loop: side after side, row after row.
   std::vector<std::array<std::pair<int, std::size_t>, 4>> side_quads;
 
+  /// The point of a (level, loop node) pair of `side_quads`.
   const Point_3& node(const std::pair<int, std::size_t>& n) const { return points[n.first][n.second]; }
 };
 
@@ -292,8 +297,12 @@ Level_loops<Kernel> mesh_linking_sides_impl(const Sweep_volume_3<Kernel>& volume
 /// Step 3: the level loops X_0..X_r of `volume`, rows of the structured meshes of its linking
 /// sides (transfinite interpolation in each side's (s,t)). `source_points` and `target_points`
 /// are the 3D nodes of the cap meshes' boundaries, loops concatenated in the order of the caps'
-/// loops: levels 0 and r are these exactly, so that the hexes conform to the caps.
+/// loops: levels 0 and r are these exactly, so that the hexes conform to the caps. The nodes of
+/// the edges along the sweep (side(0, t) of each side) lie at the levels of `volume.levels`, as
+/// `edge_nodes` says; the rows between them by transfinite interpolation of the sides' `source_s`
+/// and `target_s`. Exact for an exact FT with `Edge_nodes::parameter` and polynomial sides.
 ///
+/// \tparam Kernel a model of `SweepTraits_3`
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{edge_nodes}
 ///     \cgalParamDescription{how the nodes of the edges along the sweep are placed}
@@ -306,8 +315,9 @@ Level_loops<Kernel> mesh_linking_sides_impl(const Sweep_volume_3<Kernel>& volume
 ///     \cgalParamDefault{`Kernel()`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \throws Sweep_error when the volume's chains, sides and loops disagree, or the nodes on an
-/// edge along the sweep do not advance.
+/// \throws Sweep_error (`Error_code::invalid_argument`) when the volume's chains, sides and
+/// loops disagree, an s sequence does not run from 0 to 1 increasing, an edge along the sweep
+/// has zero length, or the nodes on it do not advance; the message names the loop and side.
 template <class Kernel, class NamedParameters = No_parameters>
 Level_loops<Kernel> mesh_linking_sides(const Sweep_volume_3<Kernel>& volume,
                                        const std::vector<typename Kernel::Point_3>& source_points,

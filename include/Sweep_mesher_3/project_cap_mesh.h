@@ -74,14 +74,19 @@ typename Kernel::Point_2 closest_point_uv(const Surface& surface, const typename
 
 } // namespace internal
 
-// Throws Error_code::invalid_surface when `surface` folds over under `mesh` (phi not one to
-// one). Across a fold du x dv passes through zero and reverses; a steep but regular surface
-// only turns it. So an edge whose end normals point in opposite directions is bisected in
-// (u,v), 6 times, down each half whose ends still disagree: a fold keeps a reversal at every
-// depth, a turn spreads over the halves. Unlike a test of the quads' orientation, this looks at
-// the surface alone, so a mesh that folds in (u,v) on a good surface (the projection's
-// failure, which smoothing mends) passes. Nodes where du x dv vanishes (a patch's collapsed
-// edge) are skipped. `cap` names the cap in the message.
+/// \ingroup PkgSweepMesher3Steps
+/// Checks that `surface` does not fold over under `mesh` (phi one to one, the paper's
+/// homeomorphism argument of Section 2). Across a fold du x dv passes through zero and
+/// reverses; a steep but regular surface only turns it. So an edge whose end normals point in
+/// opposite directions is bisected in (u,v), 6 times, down each half whose ends still disagree:
+/// a fold keeps a reversal at every depth, a turn spreads over the halves. Unlike a test of the
+/// quads' orientation, this looks at the surface alone, so a mesh that folds in (u,v) on a good
+/// surface (the projection's failure, which smoothing mends) passes. Nodes where du x dv
+/// vanishes (a patch's collapsed edge) are skipped.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
+/// \throws Sweep_error (`Error_code::invalid_surface`) naming the (u,v) of the edge where it
+/// folds and `cap`, the cap's name ("source", "target").
 template <class Kernel, class Surface>
 void check_surface_does_not_fold(const Quad_mesh<Kernel>& mesh, const Surface& surface, const std::string& cap) {
   using Point_2 = typename Kernel::Point_2;
@@ -201,7 +206,9 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
 /// Step 2: the target cap mesh with the connectivity of `source_mesh` (whose boundary runs
 /// through `source_loops`, matched node by node), its vertices in (u,v) (`"v:uv"`) and on
 /// `target_surface`, which must not fold over under it (check_surface_does_not_fold). Interior
-/// nodes are phi_T(psi0(u_S)), eq. (15); boundary nodes are the target loop nodes.
+/// nodes are phi_T(psi0(u_S)), eq. (15), with psi0 fitted to the loops by eq. (14) (no root
+/// finding); boundary nodes are the target loop nodes. This is the paper's step alone, without
+/// the corrections sweep() adds by default. Exact for an exact FT and a polynomial surface.
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
 /// \tparam Surface a model of `ParametricSurface_3`
@@ -212,18 +219,21 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
 ///     \cgalParamDefault{`Cap_projection::least_squares_uv`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{newton_tolerance}
-///     \cgalParamDescription{relative step at which the closest-point search stops}
-///     \cgalParamType{a number}
+///     \cgalParamDescription{`Cap_projection::closest_point`: the relative step at which the
+///       Gauss-Newton search stops}
+///     \cgalParamType{a number > 0}
 ///     \cgalParamDefault{`1e-12`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{newton_max_iterations}
-///     \cgalParamDescription{the closest-point search's iteration limit}
-///     \cgalParamType{an integer}
+///     \cgalParamDescription{`Cap_projection::closest_point`: the Gauss-Newton search's
+///       iteration limit}
+///     \cgalParamType{an integer >= 1}
 ///     \cgalParamDefault{`50`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \throws Sweep_error on loops that do not correspond, a mesh that is not all quads or does
-/// not run through the loops, or a folding target surface.
+/// not run through the loops, collinear source loops, a folding target surface, or Newton
+/// parameters out of range.
 template <class Kernel, class Surface, class NamedParameters = No_parameters>
 Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
                                    const std::vector<std::vector<typename Kernel::Point_2>>& source_loops,

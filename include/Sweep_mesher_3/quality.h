@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Element quality after Verdict (doc: shared quality_metrics.md): hexahedron scaled Jacobian,
+// Element quality after Verdict (doc/quality.md): hexahedron scaled Jacobian,
 // Jacobian, condition, skew, taper, edge ratio; quadrilateral scaled Jacobian and aspect ratio;
 // exact inversion tests; and a one-pass quality report of a Hex_mesh with JSON and text output.
 #ifndef SWEEP_MESHER_3_QUALITY_H
@@ -28,41 +28,71 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Quality
+/// The Verdict measures of a hexahedron (doc/quality.md gives the formulas), in double.
 struct Hex_quality {
+  /** @{ */
+  /// The minimum over the 8 corners and the centre of alpha_i / (|a| |b| |c|), signed (1 for a
+  /// box, negative at an inverted corner); the corner Jacobian min(alpha_0..alpha_7, alpha_8/64);
+  /// the worst corner condition number (1 for a cube, +infinity at a corner with alpha <= 0);
+  /// the skew (0 for a box); the taper; the longest over the shortest of the 12 edges.
   double scaled_jacobian, jacobian, condition, skew, taper, edge_ratio;
+  /** @} */
 };
 
+/// \ingroup PkgSweepMesher3Quality
+/// The Verdict measures of a quadrilateral, in double, signed against its own centre normal.
 struct Quad_quality {
+  /** @{ */
+  /// The minimum corner scaled Jacobian (0 when the centre normal vanishes), and the aspect
+  /// ratio L_max (|L_0| + ... + |L_3|) / (4 A) (+infinity when the area A is not positive).
   double scaled_jacobian, aspect_ratio;
+  /** @} */
 };
 
+/// \ingroup PkgSweepMesher3Quality
+/// The scaled Jacobian statistics of one layer of hexes (between levels k and k + 1).
 struct Layer_quality {
-  std::int32_t layer;
-  std::size_t hexes;
+  std::int32_t layer;  ///< k
+  std::size_t hexes;  ///< the hexes of the layer (of every volume of an assembly)
+  /** @{ */
+  /// The worst and the mean scaled Jacobian of the layer's hexes.
   double min_scaled_jacobian, mean_scaled_jacobian;
+  /** @} */
 };
 
+/// \ingroup PkgSweepMesher3Quality
+/// One of the worst hexes of a quality report.
 struct Worst_hex {
-  std::size_t index;
-  std::int32_t layer;   // mesh.hex_layer[index], -1 when the mesh carries no layers
-  std::int32_t volume;  // mesh.hex_volume[index], 0 when the mesh carries no volumes
-  std::array<double, 3> centroid;
-  double scaled_jacobian;
+  std::size_t index;  ///< the hex's index in the mesh
+  std::int32_t layer;   ///< mesh.hex_layer[index], -1 when the mesh carries no layers
+  std::int32_t volume;  ///< mesh.hex_volume[index], 0 when the mesh carries no volumes
+  std::array<double, 3> centroid;  ///< the mean of its 8 nodes
+  double scaled_jacobian;  ///< its scaled Jacobian
 };
 
-// Undefined statistics (no hexes, no hex that is not inverted) are NaN; to_json writes null.
+/// \ingroup PkgSweepMesher3Quality
+/// The quality of the hexes of a Hex_mesh, from quality_report(); to_json() and to_text() write
+/// it. Undefined statistics (no hexes, no hex that is not inverted) are NaN; to_json writes null.
 struct Quality_report {
+  /// The most hexes `inverted_hexes` lists.
   static constexpr std::size_t max_listed_inverted = 1000;
 
+  /** @{ */
+  /// The counts of hexes and nodes, and of inverted hexes: those with a corner tetrahedron
+  /// that is not positively oriented, decided exactly.
   std::size_t hexes = 0, nodes = 0, inverted = 0;
-  double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
-  double mean_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
-  double max_condition = std::numeric_limits<double>::quiet_NaN();  // over non-inverted hexes
-  double fraction_below_0_2 = std::numeric_limits<double>::quiet_NaN();
-  double seconds = 0;                                                // filled by the caller
-  std::vector<Layer_quality> layers;        // ascending layer; empty without mesh.hex_layer
-  std::vector<Worst_hex> worst;             // ascending scaled Jacobian, then index
-  std::vector<std::size_t> inverted_hexes;  // the first max_listed_inverted, ascending
+  /** @} */
+  double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();  ///< over all hexes
+  double mean_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();  ///< over all hexes
+  double max_condition = std::numeric_limits<double>::quiet_NaN();  ///< over non-inverted hexes
+  double fraction_below_0_2 = std::numeric_limits<double>::quiet_NaN();  ///< hexes of scaled Jacobian below 0.2
+  /// Filled by the caller: sweep() and Assembly_3::mesh() put the meshing time there (seconds,
+  /// without the quality report); quality_report() leaves 0.
+  double seconds = 0;
+  std::vector<Layer_quality> layers;        ///< ascending layer; empty without mesh.hex_layer
+  std::vector<Worst_hex> worst;             ///< ascending scaled Jacobian, then index
+  std::vector<std::size_t> inverted_hexes;  ///< the first max_listed_inverted, ascending
 };
 
 namespace internal {
@@ -274,8 +304,10 @@ inline std::string text_number(double x) {
 
 } // namespace internal
 
-// Hexahedron measures in double, points in VTK order. Condition is +infinity when a corner
-// has alpha <= 0 (Verdict returns DBL_MAX).
+/// \ingroup PkgSweepMesher3Quality
+/// The Verdict measures of the hex `points` in VTK order, in double (the points converted with
+/// `CGAL::to_double`). Condition is +infinity when a corner has alpha <= 0 (Verdict returns
+/// DBL_MAX); the edge ratio takes all 12 edges (Verdict 1.4.5 six).
 template <class Point_3>
 Hex_quality hex_quality(const std::array<Point_3, 8>& points) {
   using namespace internal;
@@ -322,15 +354,18 @@ Hex_quality hex_quality(const std::array<Point_3, 8>& points) {
   return q;
 }
 
-// The scaled Jacobian alone, for hot loops.
+/// \ingroup PkgSweepMesher3Quality
+/// The scaled Jacobian of the hex `points` (VTK order) alone, for hot loops: as in hex_quality().
 template <class Point_3>
 double hex_scaled_jacobian(const std::array<Point_3, 8>& points) {
   const std::array<internal::Vec3, 8> p = internal::to_vec3(points);
   return internal::hex_scaled_jacobian(p.data());
 }
 
-// Quadrilateral measures, signed against the quad's own centre normal. A quad whose centre
-// normal vanishes gets scaled Jacobian 0 and aspect ratio +infinity.
+/// \ingroup PkgSweepMesher3Quality
+/// The Verdict measures of the quad `points`, signed against the quad's own centre normal (so a
+/// planar quad listed clockwise still gives +1). A quad whose centre normal vanishes gets scaled
+/// Jacobian 0 and aspect ratio +infinity.
 template <class Point_3>
 Quad_quality quad_quality(const std::array<Point_3, 4>& points) {
   using namespace internal;
@@ -355,7 +390,10 @@ Quad_quality quad_quality(const std::array<Point_3, 4>& points) {
   return {sj, area > 0 ? longest * perimeter / (4 * area) : infinity};
 }
 
-// True unless all eight corner tetrahedra are positively oriented (exact with exact predicates).
+/// \ingroup PkgSweepMesher3Quality
+/// True unless all eight corner tetrahedra of the hex `p` (VTK order) are positively oriented by
+/// `Kernel().orientation_3_object()`: exact with exact predicates (Epick and Epeck alike).
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 bool is_inverted(const std::array<typename Kernel::Point_3, 8>& p) {
   const auto orientation = Kernel().orientation_3_object();
@@ -364,7 +402,10 @@ bool is_inverted(const std::array<typename Kernel::Point_3, 8>& p) {
   return false;
 }
 
-// The scaled Jacobian of every hex, in mesh order.
+/// \ingroup PkgSweepMesher3Quality
+/// The scaled Jacobian of every hex of `mesh`, in mesh order: the "scaled_jacobian" cell data
+/// the tool writes.
+/// \throws Sweep_error on a hex that refers to a missing node or a non-finite point.
 template <class Point_3>
 std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
   const internal::Point_coordinates<Point_3> xyz(mesh.points);
@@ -397,7 +438,9 @@ std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
 ///     \cgalParamDefault{`Kernel()`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \throws Sweep_error on a hex that refers to a missing node or a non-finite point.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \throws Sweep_error on a hex that refers to a missing node, a non-finite point, or
+/// `hex_layer` or `hex_volume` arrays whose size is neither 0 nor the number of hexes.
 template <class Kernel, class NamedParameters = No_parameters>
 Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh, const NamedParameters& np = {}) {
   if constexpr (!check_sweep_traits_3<Kernel>()) return {};
@@ -500,6 +543,9 @@ Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh, co
   }
 }
 
+/// \ingroup PkgSweepMesher3Quality
+/// The report as a JSON object (the fields of Quality_report; numbers as the shortest text
+/// that reads back as the same double, NaN as null).
 inline std::string to_json(const Quality_report& r) {
   using internal::json_number;
   std::ostringstream o;
@@ -531,6 +577,9 @@ inline std::string to_json(const Quality_report& r) {
   return o.str();
 }
 
+/// \ingroup PkgSweepMesher3Quality
+/// The report as the few lines the tool prints: counts, the first inverted hexes, the scaled
+/// Jacobian statistics, the worst condition, the worst hex and the time.
 inline std::string to_text(const Quality_report& r) {
   using internal::text_number;
   std::ostringstream o;

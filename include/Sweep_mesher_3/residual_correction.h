@@ -21,26 +21,36 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Steps
 /// A node that lies on no boundary loop (the `loop_slot` of an interior node).
 inline constexpr std::size_t not_on_a_loop = std::numeric_limits<std::size_t>::max();
 
-/// The default sparse solver of the harmonic extension: Eigen's supernodal LU with COLAMD
+/// \ingroup PkgSweepMesher3Steps
+/// The default sparse solver of the harmonic extension (`parameters::sparse_linear_solver()`): Eigen's supernodal LU with COLAMD
 /// ordering (the system is not symmetric: mean-value weights are not).
 using Default_sparse_solver =
     CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int>>>;
 
-/// The harmonic extension of values at the loop nodes of a source cap mesh to all its nodes.
-/// Nodes are numbered by their position among `source_mesh.vertices()`; loop slots by the
-/// concatenation of `loops`. The object keeps what it needs of the mesh, not the mesh. The
-/// system is factored by `factor()`, which a caller runs only when a residual needs extending
-/// (affine volumes never pay for it). `SolverTraits`: a model of CGAL's
-/// `SparseLinearAlgebraWithFactorTraits_d`.
+/// \ingroup PkgSweepMesher3Steps
+/// The harmonic extension of values at the loop nodes of a source cap mesh to all its nodes:
+/// the residual correction of Sweep_method::corrected, which carries the misfit of psi0
+/// (eq. (14)) at the target loop nodes and of the blend (eq. (26)) at each level's loop nodes
+/// into the interior. Mean-value weights (Floater) in the source cap's (u,v) give linear
+/// precision: an affine misfit extends to the same affine field, so affine volumes are
+/// untouched. Nodes are numbered by their position among `source_mesh.vertices()`; loop slots
+/// by the concatenation of `loops`. The object keeps what it needs of the mesh, not the mesh.
+/// The system is factored by `factor()`, once, which a caller runs only when a residual needs
+/// extending (affine volumes never pay for it); every extension reuses the factorization.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam SolverTraits a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d`
 template <class Kernel, class SolverTraits = Default_sparse_solver>
 class Residual_correction {
 public:
   using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
 
   /// `loops`: the boundary loops of `source_mesh` as vertices, as match_boundary_loops returns them.
+  /// \throws Sweep_error when the mesh is not all quads or has no "v:uv", a loop vertex is not
+  /// in the mesh or on two slots, or a border vertex is on no loop.
   Residual_correction(const Quad_mesh<Kernel>& source_mesh, const std::vector<std::vector<Vertex>>& loops,
                       const SolverTraits& solver = SolverTraits())
     : solver_(solver)
@@ -103,13 +113,16 @@ public:
   Residual_correction(const Residual_correction&) = delete;
   Residual_correction& operator=(const Residual_correction&) = delete;
 
-  std::size_t number_of_nodes() const { return loop_slot_.size(); }
-  std::size_t number_of_loop_nodes() const { return slots_; }
+  std::size_t number_of_nodes() const { return loop_slot_.size(); }  ///< the mesh's vertices
+  std::size_t number_of_loop_nodes() const { return slots_; }  ///< the loop slots
   /// Per node: its loop slot, or not_on_a_loop.
   const std::vector<std::size_t>& loop_slot() const { return loop_slot_; }
+  /// Whether extend() can run without factoring (true too when there are no interior nodes).
   bool is_factored() const { return factored_ || interior_count_ == 0; }
 
-  /// Builds and factors the mean-value system of the interior nodes.
+  /// Builds and factors the mean-value system of the interior nodes, once.
+  /// \throws Sweep_error (`Error_code::invalid_mesh`) when the source mesh is degenerate or
+  /// folded in (u,v) around a vertex, or the solver cannot factor the system.
   void factor() {
     if (is_factored()) return;
     // Row i: sum_j w_ij (r_j - r_i) = 0, w_ij the mean-value weights of Floater; the tangent of
@@ -155,8 +168,9 @@ public:
     factored_ = true;
   }
 
-  /// The harmonic extension of per-slot values to every node; loop nodes keep theirs exactly.
-  /// Factors the system first when needed.
+  /// The harmonic extension of per-slot values (D co-ordinates each) to every node, in node
+  /// order; loop nodes keep theirs exactly. Factors the system first when needed.
+  /// \throws Sweep_error when `loop_values` does not have one value per slot, or the solver fails.
   template <std::size_t D>
   std::vector<std::array<double, D>> extend(const std::vector<std::array<double, D>>& loop_values) {
     if (loop_values.size() != slots_)

@@ -24,21 +24,34 @@
 
 namespace Sweep_mesher_3 {
 
-/// What smooth_cap_mesh did.
+/// \ingroup PkgSweepMesher3Steps
+/// What smooth_cap_mesh() did.
 struct Cap_smoothing_result {
-  std::size_t folded_before = 0, folded_after = 0;  // quads folded in (u,v), count_folded_quads_uv's rule
-  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();  // quads, 3D
+  /** @{ */
+  /// Quads folded in (u,v) before and after, by count_folded_quads_uv()'s rule.
+  std::size_t folded_before = 0, folded_after = 0;
+  /** @} */
+  /// The worst quad's scaled Jacobian in 3D before.
+  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();
+  /// The worst quad's scaled Jacobian in 3D after.
   double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  /** @{ */
+  /// The sweeps of untangling and of smoothing that ran.
   int untangle_sweeps = 0, smoothing_sweeps = 0;
-  std::size_t moved_nodes = 0;
+  /** @} */
+  std::size_t moved_nodes = 0;  ///< the vertices whose (u,v) changed
 };
 
-/// What smooth_hex_mesh did: `after` is the quality report of the smoothed mesh (the caller
+/// \ingroup PkgSweepMesher3Steps
+/// What smooth_hex_mesh() did: `after` is the quality report of the smoothed mesh (the caller
 /// gave the one before).
 struct Hex_smoothing_result {
-  Quality_report after;
+  Quality_report after;  ///< quality_report() of the smoothed mesh, with the caller's named parameters
+  /** @{ */
+  /// The sweeps of untangling and of smoothing that ran.
   int untangle_sweeps = 0, smoothing_sweeps = 0;
-  std::size_t moved_nodes = 0;
+  /** @} */
+  std::size_t moved_nodes = 0;  ///< the nodes that moved
 };
 
 namespace internal {
@@ -257,7 +270,10 @@ inline int hex_edge_axis(int i, int j) {
 
 } // namespace internal
 
-// The nodes on the boundary of a hex mesh: those of faces that belong to one hex only.
+/// \ingroup PkgSweepMesher3Steps
+/// Per point of `mesh`: whether it lies on the boundary, on a face that belongs to one hex only
+/// (boundary_faces()): the `fixed` nodes smooth_hex_mesh() typically keeps.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) on a hex that refers to a missing node.
 template <class Point_3>
 std::vector<bool> boundary_nodes(const Hex_mesh<Point_3>& mesh) {
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h) internal::check_hex_nodes(mesh, h);
@@ -267,7 +283,9 @@ std::vector<bool> boundary_nodes(const Hex_mesh<Point_3>& mesh) {
   return on_boundary;
 }
 
-// Per vertex index: true on the mesh's border.
+/// \ingroup PkgSweepMesher3Steps
+/// Per vertex index of `mesh` (removed vertices included): whether the vertex is on the mesh's
+/// border; the `fixed` vertices smooth_cap_mesh() typically keeps.
 template <class Kernel>
 std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
   std::vector<bool> border(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), false);
@@ -275,14 +293,102 @@ std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
   return border;
 }
 
-// Untangles, then smooths, the quad mesh `mesh` of `surface` by moving its free vertices in
-// (u,v) ("v:uv"), each then lifted by `surface`: nodes never leave the surface. `fixed[i]` is
-// true for the vertex of index i that must stay (the boundary, typically). Distortion is
-// measured in the surface's first fundamental form at each quad's centre, against references:
-// by default each quad's initial size along its two directions; with `reference_uv` (per vertex
-// index, the (u,v) of a valid mesh with the same quads, such as the source cap mapped by the
-// loops' affine map), each corner's shape there, which a folded start cannot spoil. The result
-// never has more folded quads than the start. Only moved vertices are rewritten (as FT(double)).
+/// \ingroup PkgSweepMesher3Steps
+/// Untangles, then smooths, the quad mesh `mesh` of `surface` by moving its free vertices in
+/// (u,v) ("v:uv"), each then lifted by `surface`: nodes never leave the surface. `fixed[i]` is
+/// true for the vertex of index i that must stay (the boundary, typically: border_vertices()).
+/// The energy is the regularized one of Garanzha et al. 2021 with eps decreasing until no quad
+/// folds, then the barrier energy, one node at a time (Gauss-Seidel). Distortion is measured in
+/// the surface's first fundamental form at each quad's centre, against references: by default
+/// each quad's initial size along its two directions; with `reference_uv`, each corner's shape
+/// there, which a folded start cannot spoil. Then, while the worst quad is below
+/// `target_quality`, refinement passes and a pattern search on the worst quads. The result never
+/// has more folded quads than the start. Only moved vertices are rewritten (as FT(double)).
+/// sweep() runs it on a folded or poor target cap with the corrected method, with
+/// `reference_uv` the source cap's (u,v) under psi0, eq. (14).
+///
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{untangle}
+///     \cgalParamDescription{whether to remove folds first with the regularized energy}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_untangle_sweeps}
+///     \cgalParamDescription{the most sweeps of untangling}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`300`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the most Gauss-Seidel sweeps of the barrier energy (0: untangle only)}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`100`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{size_weight}
+///     \cgalParamDescription{the weight of the area term against the shape term: larger keeps
+///       the quads' sizes closer to the references}
+///     \cgalParamType{a finite number >= 0}
+///     \cgalParamDefault{`0.1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{quality_guard}
+///     \cgalParamDescription{a step may lower the worst scaled Jacobian around a node only down
+///       to min(its old value, max(quality_guard, the mesh's worst at the start))}
+///     \cgalParamType{a number <= 1}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{tolerance}
+///     \cgalParamDescription{a node rests once it moves less than this times its quads' (u,v)
+///       size}
+///     \cgalParamType{a number >= 0}
+///     \cgalParamDefault{`1e-3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{region_quality}
+///     \cgalParamDescription{smoothing moves the nodes within `region_rings` rings of the quads
+///       whose scaled Jacobian is below this (above 1: every free node)}
+///     \cgalParamType{a number}
+///     \cgalParamDefault{`2`: every free node}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{region_rings}
+///     \cgalParamDescription{how many element rings around the poor (smoothing) or folded
+///       (untangling) quads move}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`std::numeric_limits<int>::max()`: every ring}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_surface_metric}
+///     \cgalParamDescription{measure in the surface's first fundamental form, not in (u,v)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_passes}
+///     \cgalParamDescription{once nothing folds and while the worst quad is below
+///       `target_quality`: smoothing passes against the present sizes, each kept only if the
+///       worst quad improves}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_min_sweeps}
+///     \cgalParamDescription{then sweeps of a pattern search that raises the worst quality
+///       around each poor node}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`20`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{target_quality}
+///     \cgalParamDescription{the worst quad's scaled Jacobian the refinement aims at}
+///     \cgalParamType{a number}
+///     \cgalParamDefault{`0.3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{reference_uv}
+///     \cgalParamDescription{per vertex index, the (u,v) of a valid mesh with the same quads
+///       (such as the source cap mapped by the loops' affine map), whose corner shapes are the
+///       references; a mirrored reference has the same shapes}
+///     \cgalParamType{`std::vector<Kernel::Point_2>`, at least one past the largest vertex index}
+///     \cgalParamDefault{empty: each quad's initial sizes}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error on options out of range, a mesh that is not all quads or has no "v:uv",
+/// a `fixed` or `reference_uv` too short, a non-finite (u,v), a mesh that encloses no area in
+/// (u,v), a quad collapsed to a point, or a reference that folds.
 template <class Kernel, class Surface, class NamedParameters = No_parameters>
 Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& surface,
                                      const std::vector<bool>& fixed, const NamedParameters& np = {})
@@ -553,11 +659,78 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
   return result;
 }
 
-// Untangles, then smooths, the hexes of `mesh` in 3D by moving the nodes i with !fixed[i]
-// (fixed: the boundary, typically, from boundary_nodes(mesh); nodes do not slide on it). The
-// elements are the 8 corner tetrahedra and the centre of each hex, measured against a box with
-// the hex's initial edge lengths. Once no hex is inverted, the smallest scaled Jacobian never
-// decreases. Only moved nodes are rewritten (as FT(double)).
+/// \ingroup PkgSweepMesher3Steps
+/// Untangles, then smooths, the hexes of `mesh` in 3D by moving the nodes i with !fixed[i]
+/// (fixed: the boundary, typically, from boundary_nodes(mesh); nodes do not slide on it). The
+/// elements are the 8 corners and the centre of each hex, measured against a box with the
+/// hex's initial edge lengths, by the energies of smooth_cap_mesh() (Garanzha et al. 2021).
+/// Once no hex is inverted, the smallest scaled Jacobian never decreases. Only moved nodes are
+/// rewritten (as FT(double)). `before` is the caller's quality_report() of `mesh`, so that no
+/// pass runs twice; the result holds the report after. sweep() and Assembly_3::mesh() run it,
+/// boundary fixed, with the corrected method when a hex is inverted or poor.
+///
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{untangle}
+///     \cgalParamDescription{whether to remove inversions first with the regularized energy}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_untangle_sweeps}
+///     \cgalParamDescription{the most sweeps of untangling}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`300`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the most Gauss-Seidel sweeps of the barrier energy (0: untangle only)}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`30`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{size_weight}
+///     \cgalParamDescription{the weight of the volume term against the shape term: larger keeps
+///       element sizes closer to the initial ones, which is what keeps a grading}
+///     \cgalParamType{a finite number >= 0}
+///     \cgalParamDefault{`0.1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{quality_guard}
+///     \cgalParamDescription{a step may lower the worst scaled Jacobian around a node only down
+///       to min(its old value, max(quality_guard, the mesh's worst at the start)): the worst
+///       element never gets worse}
+///     \cgalParamType{a number <= 1}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{tolerance}
+///     \cgalParamDescription{a node rests once it moves less than this times the smallest
+///       mean edge length (per axis) of its hexes}
+///     \cgalParamType{a number >= 0}
+///     \cgalParamDefault{`1e-3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{region_quality}
+///     \cgalParamDescription{smoothing moves the nodes within `region_rings` element rings of the
+///       elements whose scaled Jacobian is below this (above 1: every free node)}
+///     \cgalParamType{a number}
+///     \cgalParamDefault{`0.5`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{region_rings}
+///     \cgalParamDescription{how many element rings around the poor (smoothing) or inverted
+///       (untangling) elements move}
+///     \cgalParamType{an integer >= 0}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{worst_count}
+///     \cgalParamDescription{passed on to the quality report after}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{`10`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the traits object of the quality report after}
+///     \cgalParamType{`Kernel`}
+///     \cgalParamDefault{`Kernel()`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error on options out of range, a `fixed` whose size is not the number of
+/// points, a `before` that is not this mesh's (other counts), a hex collapsed to a point, or a
+/// non-finite point.
 template <class Kernel, class NamedParameters = No_parameters>
 Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, const std::vector<bool>& fixed,
                                      const Quality_report& before, const NamedParameters& np = {})

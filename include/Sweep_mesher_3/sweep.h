@@ -19,10 +19,13 @@
 namespace Sweep_mesher_3 {
 
 /// \ingroup PkgSweepMesher3Sweep
-/// What sweep() returns.
+/// What sweep() returns: the hex mesh with its boundary groups, the intermediate results of
+/// steps 2 and 3, the quality report, the boundary test and what each step did.
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 struct Sweep_result {
-  /// The hexahedra in VTK order, positively oriented, with per-node levels and per-hex layers.
+  /// The hexahedra in VTK order, positively oriented, with per-node levels and per-hex layers,
+  /// and the boundary groups: the two caps, then each linking side (Sweep_volume_3's names).
   Hex_mesh<typename Kernel::Point_3> mesh;
   /// The target cap mesh (step 2), with the source mesh's connectivity and `"v:uv"`.
   Quad_mesh<Kernel> target_mesh;
@@ -49,8 +52,12 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
 
 /// \ingroup PkgSweepMesher3Sweep
 /// Sweeps `source_mesh`, a quad mesh of `volume.source` whose boundary runs through the
-/// source loops' nodes, through `volume`: steps 2 to 5 of the paper, with the corrections of
-/// Sweep_method::corrected unless `method(Sweep_method::paper)` is given.
+/// source loops' nodes (from mesh_cap_unstructured(), mesh_cap_structured() or the user), through
+/// `volume`: steps 2 to 5 of the paper, with the corrections of Sweep_method::corrected unless
+/// `method(Sweep_method::paper)` is given. Step 2 places the target cap by eq. (14)-(15), step 3
+/// meshes the linking sides (Section 3), step 4 the inner levels by eq. (24)-(26), step 5 makes
+/// the hexes, positively oriented by exact orientation predicates, and measures them. Lengths are
+/// in the volume's units.
 ///
 /// \tparam Kernel a model of `SweepTraits_3` (any CGAL kernel)
 /// \cgalNamedParamsBegin
@@ -131,7 +138,8 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
 /// \cgalNamedParamsEnd
 /// \throws Sweep_error naming the problem: loops that do not correspond, a source mesh that is
 /// not all quads or does not run through the loops, a cap surface that folds, linking sides that
-/// do not fit the loops, an edge mesher that cannot advance, more than 2^32 nodes.
+/// do not fit the loops, an edge mesher that cannot advance, more than 2^32 nodes, a named
+/// parameter out of range.
 template <class Kernel, class NamedParameters = No_parameters>
 Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,
                            const NamedParameters& np = {})
