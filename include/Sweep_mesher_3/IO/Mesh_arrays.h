@@ -22,8 +22,9 @@
 
 namespace Sweep_mesher_3 {
 
-// Where the VTK writers put the boundary groups of a mesh written to `path`: beside it, named
-// after it, mesh.vtu -> mesh_boundary.vtu (VTK files hold one kind of cell).
+/// \ingroup PkgSweepMesher3IO
+/// Where the VTK writers put the boundary groups of a mesh written to `path`: beside it, named
+/// after it, mesh.vtu -> mesh_boundary.vtu (VTK files hold one kind of cell).
 inline std::string boundary_file_path(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::size_t dot = path.find_last_of('.');
@@ -31,9 +32,12 @@ inline std::string boundary_file_path(const std::string& path) {
   return has_extension ? path.substr(0, dot) + "_boundary" + path.substr(dot) : path + "_boundary";
 }
 
-// Extra per-cell values written next to the mesh, e.g. {"scaled_jacobian", values}.
+/// \ingroup PkgSweepMesher3IO
+/// Extra per-cell values written next to the mesh, e.g. {"scaled_jacobian", values}: one finite
+/// value per hex, names of letters, digits, '_', '-' and '.', distinct.
 using Cell_data = std::vector<std::pair<std::string, std::vector<double>>>;
-// Per-point integer values of a surface, e.g. {"level", values}.
+/// \ingroup PkgSweepMesher3IO
+/// Per-point integer values of a surface, e.g. {"level", values}: one value per point.
 using Point_data = std::vector<std::pair<std::string, std::vector<std::int32_t>>>;
 
 namespace internal {

@@ -19,6 +19,12 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as STOFF ("x y z u v" per vertex) when it has a "v:uv" map, else as
+/// OFF; vertices numbered in the order of mesh.vertices(), co-ordinates as the shortest text
+/// that reads back as the same double. read_quad_mesh_off() reads it back.
+/// \throws Sweep_error (`Error_code::io_error`) on a NaN co-ordinate or a file that cannot be
+/// written; nothing is left on disk then.
 template <class Kernel>
 void write_quad_mesh_off(const std::string& path, const Quad_mesh<Kernel>& mesh) {
   const auto uv = mesh.template property_map<typename Quad_mesh<Kernel>::Vertex_index, typename Kernel::Point_2>("v:uv");
@@ -54,8 +60,13 @@ void write_quad_mesh_off(const std::string& path, const Quad_mesh<Kernel>& mesh)
   });
 }
 
-// Reads an OFF or STOFF quad mesh. With STOFF the (u,v) go to "v:uv"; with plain OFF the
-// mesh has no "v:uv" map (has_uv tells).
+/// \ingroup PkgSweepMesher3IO
+/// Reads an OFF or STOFF quad mesh. With STOFF the (u,v) go to "v:uv"; with plain OFF the
+/// mesh has no "v:uv" map (`*has_uv` tells, when given). read_source_mesh() gives a plain OFF
+/// mesh its (u,v).
+/// \throws Sweep_error `Error_code::io_error` when the file cannot be read, `parse_error`,
+/// the message starting with the path, on a malformed file, a face that is not a quad or repeats
+/// a vertex, a non-manifold or inconsistently oriented mesh, or an isolated vertex.
 template <class Kernel>
 Quad_mesh<Kernel> read_quad_mesh_off(const std::string& path, bool* has_uv = nullptr) {
   using FT = typename Kernel::FT;

@@ -15,6 +15,15 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3IO
+/// A user's quad mesh of `volume`'s source cap, read from the OFF or STOFF file `path`, with
+/// the (u,v) the projection of eq. (15) needs. STOFF files carry them, and the boundary must
+/// match the cap's loops; for plain OFF, boundary vertices take the (u,v) of the cap loop node
+/// they sit on (and that node's exact position), and interior vertices the closest point of the
+/// cap surface, found by Gauss-Newton from a harmonic interpolation of the boundary's (u,v).
+/// \throws Sweep_error as read_quad_mesh_off() does; `Error_code::loop_mismatch` when a
+/// boundary vertex lies on no loop node or the boundary does not run through the loops in
+/// order; `Error_code::invalid_mesh` when an interior vertex lies off the cap's surface.
 template <class Kernel>
 Quad_mesh<Kernel> read_source_mesh(const std::string& path, const Sweep_volume_3<Kernel>& volume) {
   using FT = typename Kernel::FT;

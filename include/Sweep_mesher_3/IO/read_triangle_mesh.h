@@ -43,8 +43,13 @@ inline std::string lower_extension(const std::string& path) {
 
 } // namespace internal
 
-// The triangle mesh of `points` and `faces` (indices into points), checked by
-// check_triangle_disk_mesh; every error names `what` (e.g. the file) and the problem.
+/// \ingroup PkgSweepMesher3IO
+/// The triangle mesh of `points` and `faces` (indices into points), checked by
+/// check_triangle_disk_mesh(): a cap for Triangle_mesh_surface_3.
+/// \throws Sweep_error (`Error_code::invalid_mesh`), the message starting with `what` (e.g. the
+/// file), on no vertices or faces, a NaN vertex, a face that is not a triangle, refers to a
+/// missing vertex or repeats one, a non-manifold or inconsistently oriented mesh, an isolated
+/// vertex, or a mesh that is not a disk with holes.
 template <class Kernel>
 CGAL::Surface_mesh<typename Kernel::Point_3>
 triangle_mesh_from_soup(const std::vector<internal::Soup_point>& points,
@@ -84,10 +89,14 @@ triangle_mesh_from_soup(const std::vector<internal::Soup_point>& points,
   return mesh;
 }
 
-// Reads `path` (.off, .stl, .ply, .obj) as a triangulated disk with holes. Errors:
-// Sweep_error with io_error (cannot open), parse_error (not the format, truncated, NaN) or
-// invalid_mesh (not triangles, non-manifold, isolated vertices, closed, several pieces,
-// handles), the message starting with the path.
+/// \ingroup PkgSweepMesher3IO
+/// Reads `path` (.off, .stl, .ply, .obj) as a triangulated disk with holes: OFF by the
+/// package's own parser, an error for every way the file can be wrong; STL, PLY and OBJ by
+/// CGAL's polygon soup readers.
+/// \throws Sweep_error with `Error_code::io_error` (cannot open), `parse_error` (not the format,
+/// truncated, NaN), `invalid_argument` (an unknown extension) or `invalid_mesh` (not triangles,
+/// non-manifold, isolated vertices, closed, several pieces, handles), the message starting with
+/// the path.
 template <class Kernel>
 CGAL::Surface_mesh<typename Kernel::Point_3> read_triangle_mesh(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

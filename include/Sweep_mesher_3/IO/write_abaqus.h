@@ -18,9 +18,10 @@
 
 namespace Sweep_mesher_3 {
 
-// Abaqus's face label of each row of outward_hex_faces, for C3D8 and C3D20 alike (the CalculiX
-// manual, *DLOAD: face 1: 1-2-3-4, 2: 5-8-7-6, 3: 1-5-6-2, 4: 2-6-7-3, 5: 3-7-8-4, 6: 4-8-5-1,
-// 1-based nodes in Abaqus's order, which is VTK's): the rows are in the same order.
+/// \ingroup PkgSweepMesher3IO
+/// Abaqus's face label of each row of outward_hex_faces, for C3D8 and C3D20 alike (the CalculiX
+/// manual, *DLOAD: face 1: 1-2-3-4, 2: 5-8-7-6, 3: 1-5-6-2, 4: 2-6-7-3, 5: 3-7-8-4, 6: 4-8-5-1,
+/// 1-based nodes in Abaqus's order, which is VTK's): the rows are in the same order.
 inline constexpr int abaqus_face_label[6] = {1, 2, 3, 4, 5, 6};
 
 namespace internal {
@@ -172,14 +173,20 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
 
 } // namespace internal
 
-// Writes `mesh` to `path` as an Abaqus input file for CalculiX or Abaqus: nodes 1..N (index
-// + 1; coordinates exact where CalculiX's 20-character fields allow, else to 14 or more
-// significant digits), elements of `element_type` (empty: C3D8; C3D8I, C3D8R ... must fit the
-// hexes' node count) numbered hex index + 1, in one *ELEMENT block a volume with an ELSET of
-// the volume's name, an NSET per volume, and per boundary group an NSET (its faces' nodes) and
-// a *SURFACE (TYPE=ELEMENT, face labels abaqus_face_label) of its name and an ELSET (the hexes
-// it bounds) named <name>_elements. No material, section or step: the deck that includes the
-// file gives those.
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as an Abaqus input file for CalculiX or Abaqus: nodes 1..N (index
+/// + 1; coordinates exact where CalculiX's 20-character fields allow, else to 14 or more
+/// significant digits), elements of `element_type` (empty: C3D8; C3D8I, C3D8R ... must fit the
+/// hexes' node count) numbered hex index + 1, in one *ELEMENT block a volume with an ELSET of
+/// the volume's name, an NSET per volume, and per boundary group an NSET (its faces' nodes) and
+/// a *SURFACE (TYPE=ELEMENT, face labels abaqus_face_label) of its name and an ELSET (the hexes
+/// it bounds) named `<name>_elements`. No material, section or step: the deck that includes the
+/// file gives those.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
+/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
+/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. An element type that does not fit 8-node hexahedra, or element sets
+/// whose names would clash ignoring case, are refused (`invalid_argument`).
 template <class Point>
 void write_abaqus(const std::string& path, const Hex_mesh<Point>& mesh, const std::string& element_type = "") {
   internal::write_abaqus_arrays(path, internal::hex_mesh_arrays(mesh, {}), element_type);

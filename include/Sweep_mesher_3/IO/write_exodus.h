@@ -19,9 +19,10 @@
 
 namespace Sweep_mesher_3 {
 
-// Exodus's side number of each row of outward_hex_faces (Exodus II element types, HEX: side 1:
-// 1-2-6-5, 2: 2-3-7-6, 3: 3-4-8-7, 4: 1-5-8-4, 5: 1-4-3-2, 6: 5-6-7-8, 1-based in VTK's
-// order): the bottom is side 5, the top side 6, the sides over edges 0-1 ... 3-0 sides 1 to 4.
+/// \ingroup PkgSweepMesher3IO
+/// Exodus's side number of each row of outward_hex_faces (Exodus II element types, HEX: side 1:
+/// 1-2-6-5, 2: 2-3-7-6, 3: 3-4-8-7, 4: 1-5-8-4, 5: 1-4-3-2, 6: 5-6-7-8, 1-based in VTK's
+/// order): the bottom is side 5, the top side 6, the sides over edges 0-1 ... 3-0 sides 1 to 4.
 inline constexpr int exodus_hex_side[6] = {5, 6, 1, 2, 3, 4};
 
 namespace internal {
@@ -213,11 +214,17 @@ inline void write_exodus_arrays(const std::string& path, const Mesh_arrays& m) {
 
 } // namespace internal
 
-// Writes `mesh` to `path` as Exodus II (64-bit offsets, coordinates as doubles): element
-// block v + 1 (HEX8) per volume v, named after it, holding its hexes in the mesh's order (the
-// element number map gives each element's hex index + 1); per boundary group g, side set and
-// node set g + 1 of the group's name (sides numbered by exodus_hex_side); "level" as a nodal
-// variable and "layer" and `cell_data` as element variables at one time step, t = 0.
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as Exodus II (64-bit offsets, coordinates as doubles), through the
+/// Exodus II library (link the CMake target Sweep_mesher_3::Exodus): element block v + 1 (HEX8)
+/// per volume v, named after it, holding its hexes in the mesh's order (the element number map
+/// gives each element's hex index + 1); per boundary group g, side set and node set g + 1 of the
+/// group's name (sides numbered by exodus_hex_side); "level" as a nodal variable and "layer" and
+/// `cell_data` as element variables at one time step, t = 0.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
+/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
+/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. Exodus calls that fail throw `io_error` naming the call.
 template <class Point>
 void write_exodus(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_exodus_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));

@@ -44,10 +44,17 @@ inline std::string lower_case_extension(const std::string& path) {
 
 } // namespace internal
 
-// Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
-// extension names, with its boundary groups (the VTK formats put them in a second file,
-// boundary_file_path(path)). Medit has no slot for cell data: there only levels and volumes
-// survive; Abaqus gets C3D8 elements and no data (write_abaqus() chooses the element type).
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
+/// extension names, case-insensitively: .vtu (write_vtu()), .vtk (write_vtk()), .msh
+/// (write_msh(), binary unless `encoding` says ASCII), .mesh (write_medit()), .inp
+/// (write_abaqus()) and, with the CMake target Sweep_mesher_3::Exodus, .exo and .e
+/// (write_exodus()). With its boundary groups (the VTK formats put them in a second file,
+/// boundary_file_path(path)). Medit has no slot for cell data: there only levels and volumes
+/// survive; Abaqus gets C3D8 elements and no data (write_abaqus() chooses the element type).
+/// The file is written to a temporary and renamed when complete.
+/// \throws Sweep_error (`Error_code::invalid_argument`) on an unknown extension or .exo without
+/// the Exodus library, and as the format's writer does.
 template <class Point>
 void write_hex_mesh(const std::string& path, const Hex_mesh<Point>& mesh,
                     const Cell_data& cell_data = {}, Msh_encoding encoding = Msh_encoding::binary) {

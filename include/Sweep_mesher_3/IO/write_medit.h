@@ -83,8 +83,15 @@ inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
 
 } // namespace internal
 
-// Writes `mesh` to `path` as Medit .mesh. The format has no slot for "layer", extra cell data
-// or names; those are dropped, the groups' and volumes' names kept in comments only.
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as Medit .mesh (ASCII, MeshVersionFormatted 2): vertices with
+/// reference = level, hexahedra with reference = volume + 1, the boundary groups' faces as
+/// quadrilaterals with reference = group + 1. The format has no slot for "layer", extra cell
+/// data or names; those are dropped, the groups' and volumes' names kept in comments only.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
+/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
+/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then.
 template <class Point>
 void write_medit(const std::string& path, const Hex_mesh<Point>& mesh) {
   internal::write_medit_arrays(path, internal::hex_mesh_arrays(mesh, {}));

@@ -19,6 +19,9 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3IO
+/// How write_msh() encodes the file: native binary (data-size 8) or ASCII (gmshToFoam reads
+/// ASCII only).
 enum class Msh_encoding { binary, ascii };
 
 namespace internal {
@@ -251,15 +254,20 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
 
 } // namespace internal
 
-// Writes `mesh` to `path` as Gmsh MSH 4.1 (binary unless `encoding` says ASCII). Hexes are
-// elements of type 5 grouped into one volume entity and physical group per hex volume, named
-// after it, in increasing volume and, within one, in the mesh's order; element tags 1..M
-// follow that file order (hex index + 1 when hex_volume is sorted). Boundary group g is surface
-// entity and physical group V + 1 + g (V: the number of volumes, counting named ones), of the
-// group's name, holding its faces as quads (type 3, element tags after the hexes, counter-
-// clockwise seen from outside their hex): gmshToFoam makes one patch of each (it reads ASCII
-// files only) and one cellZone of each volume. "level", "layer", "volume" and `cell_data` become
-// views; a quad carries the value of its hex.
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as Gmsh MSH 4.1 (binary unless `encoding` says ASCII). Hexes are
+/// elements of type 5 grouped into one volume entity and physical group per hex volume, named
+/// after it, in increasing volume and, within one, in the mesh's order; element tags 1..M
+/// follow that file order (hex index + 1 when hex_volume is sorted). Boundary group g is surface
+/// entity and physical group V + 1 + g (V: the number of volumes, counting named ones), of the
+/// group's name, holding its faces as quads (type 3, element tags after the hexes, counter-
+/// clockwise seen from outside their hex): gmshToFoam makes one patch of each (it reads ASCII
+/// files only) and one cellZone of each volume. "level", "layer", "volume" and `cell_data` become
+/// views; a quad carries the value of its hex.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
+/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
+/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then.
 template <class Point>
 void write_msh(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {},
                Msh_encoding encoding = Msh_encoding::binary) {

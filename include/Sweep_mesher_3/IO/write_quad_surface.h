@@ -51,10 +51,16 @@ inline void write_off_arrays(const std::string& path, const Mesh_arrays& m) {
 
 } // namespace internal
 
-// Writes the quads (corner indices into `points`, counter-clockwise seen from the side the
-// normal points to) with integer `point_data` (e.g. {"level", ...}). Medit stores the first
-// point array as the vertex reference; OFF stores no data. MSH puts all quads in one surface
-// entity and physical group "surface_0".
+/// \ingroup PkgSweepMesher3IO
+/// Writes the quad surface of `points` and `quads` (corner indices into `points`,
+/// counter-clockwise seen from the side the normal points to; e.g. a level_surface()) with
+/// integer `point_data` (e.g. {"level", ...}) in the format the extension names: .vtu, .vtk,
+/// .msh (quads of type 3), .mesh or .off. Medit stores the first point array as the vertex
+/// reference; OFF stores no data. MSH puts all quads in one surface entity and physical group
+/// "surface_0".
+/// \throws Sweep_error (`Error_code::invalid_argument`) on an unknown extension, a non-finite
+/// point or a data array of the wrong size or name; `invalid_mesh` on a corner index out of
+/// range; `io_error` when the file cannot be written.
 template <class Points>
 void write_quad_surface(const std::string& path, const Points& points,
                         const std::vector<std::array<std::uint32_t, 4>>& quads,
@@ -72,8 +78,11 @@ void write_quad_surface(const std::string& path, const Points& points,
   else internal::write_off_arrays(path, arrays);
 }
 
-// Writes a quad CGAL::Surface_mesh (e.g. a Quad_mesh cap) through write_quad_surface(); the
-// point data is indexed in the order of mesh.vertices(). Throws invalid_mesh on a non-quad face.
+/// \ingroup PkgSweepMesher3IO
+/// Writes a quad CGAL::Surface_mesh (e.g. a Quad_mesh cap) through write_quad_surface(); the
+/// point data is indexed in the order of mesh.vertices().
+/// \throws Sweep_error (`Error_code::invalid_mesh`) on a face that is not a quad, and as
+/// write_quad_surface() does.
 template <class Point>
 void write_quad_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
                      const Point_data& point_data = {},

@@ -100,12 +100,17 @@ inline void write_vtu_arrays(const std::string& path, const Mesh_arrays& m) {
 
 } // namespace internal
 
-// Writes `mesh` to `path` as .vtu, with point data "level" and cell data "layer", "volume"
-// (those present) and `cell_data`. When the mesh has boundary groups, their faces go to a quad
-// surface beside it, boundary_file_path(path) (mesh.vtu -> mesh_boundary.vtu), with cell data
-// "group" (the index in boundary_groups) and "hex", point data "node_id" (the node's index in
-// the hex mesh) and field data naming the groups (array "<name>" = index). Throws Sweep_error
-// (io_error) when a file cannot be written; then neither is.
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` to `path` as VTK XML (.vtu, raw appended binary), with point data "level" and
+/// cell data "layer", "volume" (those present) and `cell_data`. When the mesh has boundary
+/// groups, their faces go to a quad surface beside it, boundary_file_path(path) (mesh.vtu ->
+/// mesh_boundary.vtu), with cell data "group" (the index in boundary_groups) and "hex", point
+/// data "node_id" (the node's index in the hex mesh) and field data naming the groups (array
+/// "<name>" = index). Both files appear only once both are complete.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
+/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
+/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then.
 template <class Point>
 void write_vtu(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_vtu_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));
