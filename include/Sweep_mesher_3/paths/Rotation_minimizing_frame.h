@@ -10,16 +10,28 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// The rotation-minimising frame (T, N, B) along a Sweep_path, the frame that turns least about
+/// the tangent (no twist), by the double-reflection method (Wang, Juttler, Zheng, Liu, ACM TOG
+/// 2008) on `samples` uniform steps in t; between samples, one more double-reflection step from
+/// the sample before, so the frame is continuous in t. In double precision.
 class Rotation_minimizing_frame {
 public:
-  using Point_3 = Path_kernel::Point_3;
-  using Vector_3 = Path_kernel::Vector_3;
+  using Point_3 = Path_kernel::Point_3;  ///< a point of the path
+  using Vector_3 = Path_kernel::Vector_3;  ///< a vector of the frame
+  /// The frame at one t.
   struct Frame {
+    /** @{ */
+    /// The unit tangent, normal and binormal: orthonormal, right-handed, B = T x N.
     Vector_3 T, N, B;  // orthonormal, right-handed: B = T x N
+    /** @} */
   };
 
-  // `initial_normal`: N at t = 0, projected orthogonal to T(0); without it, the co-ordinate
-  // axis least aligned with T(0), projected.
+  /// The frame of `path`. `initial_normal`: N at t = 0, projected orthogonal to T(0); without
+  /// it, the co-ordinate axis least aligned with T(0), projected. `samples` (at least 1): the
+  /// uniform steps in t of the double reflection.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when the path is not finite or the
+  /// initial normal is not finite or is parallel to T(0).
   explicit Rotation_minimizing_frame(Sweep_path path, std::optional<Vector_3> initial_normal = std::nullopt,
                                      std::size_t samples = 2048)
     : path_(std::move(path)), samples_(std::max<std::size_t>(samples, 1))
@@ -57,7 +69,7 @@ public:
     }
   }
 
-  // The frame at t (beyond [0,1], continued from the end samples).
+  /// The frame at t (beyond [0,1], continued from the end samples).
   Frame operator()(double t) const {
     const double scaled = t * double(samples_);
     const std::size_t i = scaled <= 0 ? 0 : std::min(std::size_t(scaled), samples_);
@@ -68,8 +80,8 @@ public:
     return Frame{T, N, CGAL::cross_product(T, N)};
   }
 
-  const Sweep_path& path() const { return path_; }
-  std::size_t samples() const { return samples_; }
+  const Sweep_path& path() const { return path_; }  ///< the path
+  std::size_t samples() const { return samples_; }  ///< the uniform steps in t
 
 private:
   // One double-reflection step: the reference vector r0 at (x0, t0) carried to (x1, t1).

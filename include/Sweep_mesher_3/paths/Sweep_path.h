@@ -15,7 +15,8 @@
 
 namespace Sweep_mesher_3 {
 
-// The double-precision kernel of paths, frames and profiles; sweep volumes convert to FT.
+/// \ingroup PkgSweepMesher3Surfaces
+/// The double-precision kernel of paths, frames and profiles; sweep volumes convert to FT.
 using Path_kernel = CGAL::Simple_cartesian<double>;
 
 namespace internal {
@@ -182,29 +183,35 @@ private:
 
 } // namespace internal
 
-// A path curve c(t), t in [0,1], with |c'(t)| = length() for every t: equal steps in t are
-// equal steps in arc length. A value type; copies share the (immutable) curve.
+/// \ingroup PkgSweepMesher3Surfaces
+/// A path curve c(t), t in [0,1], with |c'(t)| = length() for every t: equal steps in t are
+/// equal steps in arc length. Segments, circular arcs, helices, natural cubic splines through
+/// points, and composites of these, in double precision and in the user's units; angles in
+/// radians. A value type; copies share the (immutable) curve. Every function but empty() throws
+/// Sweep_error on an empty path.
 class Sweep_path {
 public:
-  using Point_3 = Path_kernel::Point_3;
-  using Vector_3 = Path_kernel::Vector_3;
+  using Point_3 = Path_kernel::Point_3;  ///< a point of the path
+  using Vector_3 = Path_kernel::Vector_3;  ///< a vector
 
+  /// The empty path.
   Sweep_path() = default;
 
-  bool empty() const { return !impl_; }
-  Point_3 point(double t) const { return impl().point(t); }
-  // The unit tangent c'(t) / |c'(t)|.
+  bool empty() const { return !impl_; }  ///< whether the path is empty
+  Point_3 point(double t) const { return impl().point(t); }  ///< c(t)
+  /// The unit tangent c'(t) / |c'(t)|.
   Vector_3 tangent(double t) const {
     const Vector_3 d = impl().derivative(t);
     return d / internal::norm(d);
   }
-  // c'(t) itself, of length length().
+  /// c'(t) itself, of length length().
   Vector_3 derivative(double t) const { return impl().derivative(t); }
-  double length() const { return impl().length(); }
-  // The t of the joints between the pieces of a composite path (none for a single piece).
+  double length() const { return impl().length(); }  ///< the arc length
+  /// The t of the joints between the pieces of a composite path (none for a single piece).
   std::vector<double> joints() const { return impl().joints(); }
 
-  // The segment from `from` to `to`.
+  /// The segment from `from` to `to`: exactly `from` at t = 0 and `to` at t = 1.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on a NaN end or zero length.
   static Sweep_path segment(const Point_3& from, const Point_3& to) {
     if (!internal::finite(from) || !internal::finite(to)) internal::path_error("segment path: a NaN or infinite end point");
     auto s = std::make_shared<internal::Segment_path>(from, to);
@@ -212,8 +219,10 @@ public:
     return Sweep_path(s);
   }
 
-  // The arc from `start` turning by `angle` (radians, counter-clockwise about `axis` by the
-  // right-hand rule) around `centre`; start - centre must be orthogonal to the axis.
+  /// The arc from `start` turning by `angle` (radians, counter-clockwise about `axis` by the
+  /// right-hand rule) around `centre`; start - centre must be orthogonal to the axis.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on a NaN input, a zero axis or angle,
+  /// a start on the axis, or a start - centre that is not orthogonal to the axis.
   static Sweep_path arc(const Point_3& centre, const Point_3& start, const Vector_3& axis, double angle) {
     auto h = helix_impl("arc path", centre, axis, start, angle);
     const Vector_3 d = start - centre;
@@ -223,9 +232,11 @@ public:
     return Sweep_path(h);
   }
 
-  // The helix about the axis through `axis_point` along `axis`, starting at `start` (which
-  // fixes the radius), turning by `angle` (radians, right-hand rule about `axis`; 2 pi per
-  // turn) and rising along `axis` by `pitch` per turn.
+  /// The helix about the axis through `axis_point` along `axis`, starting at `start` (which
+  /// fixes the radius), turning by `angle` (radians, right-hand rule about `axis`; 2 pi per
+  /// turn) and rising along `axis` by `pitch` per turn.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on a NaN input, a zero axis or angle,
+  /// or a start on the axis.
   static Sweep_path helix(const Point_3& axis_point, const Vector_3& axis, const Point_3& start,
                           double pitch, double angle) {
     auto h = helix_impl("helix path", axis_point, axis, start, angle);
@@ -234,7 +245,10 @@ public:
     return Sweep_path(h);
   }
 
-  // The natural cubic spline through `points` (at least 2, consecutive ones distinct).
+  /// The natural cubic spline through `points` (at least 2, consecutive ones distinct) at
+  /// chord-length knots, re-parameterized by arc length.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on fewer than 2 points, a NaN point,
+  /// or two consecutive points that coincide.
   static Sweep_path spline(const std::vector<Point_3>& points) {
     if (points.size() < 2)
       internal::path_error("spline path: needs at least 2 points, got " + std::to_string(points.size()));
@@ -243,8 +257,10 @@ public:
     return Sweep_path(std::make_shared<internal::Spline_path>(points));
   }
 
-  // The pieces joined end to end: each must start where the one before ends, within
-  // `tolerance` times the total length. A tangent jump at a joint is allowed (see joints()).
+  /// The pieces joined end to end: each must start where the one before ends, within
+  /// `tolerance` times the total length. A tangent jump at a joint is allowed (see joints()).
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on no pieces, an empty piece, or a
+  /// gap between pieces.
   static Sweep_path composite(const std::vector<Sweep_path>& pieces, double tolerance = 1e-9) {
     if (pieces.empty()) internal::path_error("composite path: no pieces");
     for (std::size_t i = 0; i < pieces.size(); ++i)

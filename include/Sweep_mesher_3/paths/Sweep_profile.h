@@ -10,32 +10,46 @@
 
 namespace Sweep_mesher_3 {
 
-// How a piece's nodes are spread: equal steps of arc length, or of the piece's parameter s;
-// `as_source` (target pieces of a blend only): at the s of the corresponding source nodes.
+/// \ingroup PkgSweepMesher3Surfaces
+/// How a piece's nodes are spread: equal steps of arc length, or of the piece's parameter s;
+/// `as_source` (target pieces of a blend only): at the s of the corresponding source nodes.
 enum class Node_spacing { arc_length, parameter, as_source };
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// The nodes of one profile piece: how many segments, graded how, spaced by what.
 struct Node_distribution {
-  std::size_t segments = 0;  // 0: from the sweep's element size
-  double ratio = 1.0;        // each segment `ratio` times the one before it, from s = 0
-  Node_spacing spacing = Node_spacing::arc_length;
+  std::size_t segments = 0;  ///< 0: from the sweep's element size
+  double ratio = 1.0;        ///< each segment `ratio` times the one before it, from s = 0
+  Node_spacing spacing = Node_spacing::arc_length;  ///< by arc length or by s
 
+  /// `segments` equal steps of arc length (0: from the sweep's element size).
   static Node_distribution uniform(std::size_t segments = 0) { return {segments, 1.0, Node_spacing::arc_length}; }
-  // Geometric in arc length: ratio > 1 refines towards s = 0, ratio < 1 towards s = 1.
+  /// Geometric in arc length: ratio > 1 refines towards s = 0, ratio < 1 towards s = 1.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when `ratio` is not a positive finite
+  /// number.
   static Node_distribution graded(std::size_t segments, double ratio) {
     if (!(ratio > 0) || !std::isfinite(ratio))
       throw Sweep_error(Error_code::invalid_argument, "graded node distribution: the ratio must be a positive number");
     return {segments, ratio, Node_spacing::arc_length};
   }
+  /// `segments` equal steps of the piece's parameter s.
   static Node_distribution by_parameter(std::size_t segments = 0) { return {segments, 1.0, Node_spacing::parameter}; }
+  /// For a blend target's piece: the s of the corresponding source nodes.
   static Node_distribution as_source() { return {0, 1.0, Node_spacing::as_source}; }
 };
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// A piece of a profile loop: a planar curve P(s), s in [0,1], in the profile's (p, q) and in
+/// double precision, with its node distribution. Arc length comes from a table of 2048 chords.
 class Profile_piece {
 public:
-  using Point_2 = Path_kernel::Point_2;
-  using Curve = std::function<Point_2(double)>;
+  using Point_2 = Path_kernel::Point_2;  ///< a point in (p, q)
+  using Curve = std::function<Point_2(double)>;  ///< s -> P(s)
 
-  // `constant_speed`: s is proportional to arc length (segments, circular arcs).
+  /// The piece `curve`. `constant_speed`: s is proportional to arc length (segments, circular
+  /// arcs), which spares the chord table's inverse.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on an empty function, a NaN point or
+  /// zero length.
   explicit Profile_piece(Curve curve, Node_distribution nodes = {}, bool constant_speed = false)
     : nodes(nodes), curve_(std::move(curve)), constant_speed_(constant_speed)
   {
@@ -55,25 +69,27 @@ public:
     if (!(cumulative_.back() > 0)) throw Sweep_error(Error_code::invalid_argument, "profile piece: zero length");
   }
 
+  /// The segment from `from` to `to`.
   static Profile_piece segment(const Point_2& from, const Point_2& to, Node_distribution nodes = {}) {
     return Profile_piece([from, to](double s) {
       return Point_2((1 - s) * from.x() + s * to.x(), (1 - s) * from.y() + s * to.y());
     }, nodes, true);
   }
-  // The arc of the circle (centre, radius) from angle `from` to angle `to` (radians; to > from
-  // runs counter-clockwise).
+  /// The arc of the circle (centre, radius) from angle `from` to angle `to` (radians; to > from
+  /// runs counter-clockwise).
   static Profile_piece arc(const Point_2& centre, double radius, double from, double to, Node_distribution nodes = {}) {
     return Profile_piece([=](double s) {
       const double a = from + (to - from) * s;
       return Point_2(centre.x() + radius * std::cos(a), centre.y() + radius * std::sin(a));
     }, nodes, true);
   }
-  // Closed pieces, counter-clockwise from angle `start` (radians).
+  /// The whole circle, a closed piece, counter-clockwise from angle `start` (radians).
   static Profile_piece circle(const Point_2& centre, double radius, Node_distribution nodes = {}, double start = 0) {
     return arc(centre, radius, start, start + two_pi(), nodes);
   }
-  // Semi-axes a along the direction `rotation`, b across; s proportional to the angle phi of
-  // (a cos phi, b sin phi).
+  /// The whole ellipse, a closed piece, counter-clockwise: semi-axes a along the direction
+  /// `rotation` (radians), b across; s proportional to the angle phi of (a cos phi, b sin phi),
+  /// from phi = `start`.
   static Profile_piece ellipse(const Point_2& centre, double a, double b, Node_distribution nodes = {},
                                double rotation = 0, double start = 0) {
     const double c = std::cos(rotation), sn = std::sin(rotation);
@@ -82,7 +98,8 @@ public:
       return Point_2(centre.x() + c * x - sn * y, centre.y() + sn * x + c * y);
     }, nodes);
   }
-  // centre + r(phi) (cos phi, sin phi), phi = start + 2 pi s.
+  /// The closed polar curve centre + r(phi) (cos phi, sin phi), phi = start + 2 pi s (radians).
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on an empty radius function.
   static Profile_piece polar(const Point_2& centre, std::function<double(double)> r, Node_distribution nodes = {},
                              double start = 0) {
     if (!r) throw Sweep_error(Error_code::invalid_argument, "polar profile piece: empty radius function");
@@ -92,17 +109,17 @@ public:
     }, nodes);
   }
 
-  // P(s); exactly start() at s = 0 and end() at s = 1, so that joined pieces meet exactly.
+  /// P(s); exactly start() at s = 0 and end() at s = 1, so that joined pieces meet exactly.
   Point_2 operator()(double s) const {
     if (s == 0) return start_;
     if (s == 1) return end_;
     return curve_(s);
   }
-  const Point_2& start() const { return start_; }
-  const Point_2& end() const { return end_; }
-  double length() const { return cumulative_.back(); }
+  const Point_2& start() const { return start_; }  ///< P(0)
+  const Point_2& end() const { return end_; }  ///< P(1)
+  double length() const { return cumulative_.back(); }  ///< the arc length (of the chord table)
 
-  // The same curve run backwards, its grading mirrored.
+  /// The same curve run backwards, its grading mirrored.
   Profile_piece reversed() const {
     const Curve c = curve_;
     Node_distribution n = nodes;
@@ -113,7 +130,8 @@ public:
     return r;
   }
 
-  // The s of the `segments` + 1 nodes, from 0 to 1, spread as `nodes` says.
+  /// The s of the `segments` + 1 nodes, from 0 to 1, spread as `nodes` says.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on 0 segments or Node_spacing::as_source.
   std::vector<double> node_parameters(std::size_t segments) const {
     if (segments == 0) throw Sweep_error(Error_code::invalid_argument, "profile piece: zero segments");
     if (nodes.spacing == Node_spacing::as_source)
@@ -131,7 +149,7 @@ public:
     return s;
   }
 
-  Node_distribution nodes;
+  Node_distribution nodes;  ///< the piece's node distribution
 
 private:
   friend class Profile_loop;
@@ -159,12 +177,16 @@ private:
   std::vector<double> cumulative_;  // arc length of the chords up to s = j / table_size
 };
 
-// A closed chain of pieces: each starts where the one before ends (the last, where the first
-// starts), within `tolerance` times the loop's length; the joints are then made exact.
+/// \ingroup PkgSweepMesher3Surfaces
+/// A closed chain of profile pieces: each starts where the one before ends (the last, where the
+/// first starts), within `tolerance` times the loop's length; the joints are then made exact.
+/// Each piece becomes one linking side of the sweep.
 class Profile_loop {
 public:
-  using Point_2 = Path_kernel::Point_2;
+  using Point_2 = Path_kernel::Point_2;  ///< a point in (p, q)
 
+  /// The loop of `pieces`.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on no pieces or a gap between two.
   explicit Profile_loop(std::vector<Profile_piece> pieces, double tolerance = 1e-9) : pieces_(std::move(pieces)) {
     if (pieces_.empty()) throw Sweep_error(Error_code::invalid_argument, "profile loop: no pieces");
     double length = 0;
@@ -181,10 +203,16 @@ public:
     }
   }
 
-  // One segment per edge, from vertices[i] to vertices[i+1] (the last edge back to the first).
+  /// One segment per edge, from vertices[i] to vertices[i+1] (the last edge back to the first),
+  /// each with the node distribution `nodes`.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on fewer than 3 vertices, a NaN
+  /// vertex, or two consecutive vertices that coincide.
   static Profile_loop polygon(const std::vector<Point_2>& vertices, Node_distribution nodes = {}) {
     return polygon(vertices, std::vector<Node_distribution>(vertices.size(), nodes));
   }
+  /// One segment per edge as above, edge i with the node distribution `edge_nodes[i]`.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) as above, or when `edge_nodes` does
+  /// not have one distribution per edge.
   static Profile_loop polygon(const std::vector<Point_2>& vertices, const std::vector<Node_distribution>& edge_nodes) {
     if (vertices.size() < 3)
       throw Sweep_error(Error_code::invalid_argument,
@@ -208,17 +236,18 @@ public:
     return Profile_loop(std::move(pieces));
   }
 
-  const std::vector<Profile_piece>& pieces() const { return pieces_; }
-  std::size_t size() const { return pieces_.size(); }
+  const std::vector<Profile_piece>& pieces() const { return pieces_; }  ///< the pieces, in order
+  std::size_t size() const { return pieces_.size(); }  ///< the number of pieces
 
-  // The loop run backwards from the same first point: pieces in reverse order, each reversed.
+  /// The loop run backwards from the same first point: pieces in reverse order, each reversed.
   Profile_loop reversed() const {
     std::vector<Profile_piece> r;
     for (std::size_t i = pieces_.size(); i-- > 0;) r.push_back(pieces_[i].reversed());
     return Profile_loop(std::move(r));
   }
 
-  // Signed area of a fine polygon through the loop: positive when counter-clockwise.
+  /// Signed area of a fine polygon through the loop (256 points a piece): positive when
+  /// counter-clockwise.
   double signed_area() const {
     std::vector<Point_2> ring;
     for (const auto& piece : pieces_)
@@ -239,10 +268,14 @@ private:
   std::vector<Profile_piece> pieces_;
 };
 
-// loops[0] the outer loop, then the holes; in either direction (the sweep orients them).
+/// \ingroup PkgSweepMesher3Surfaces
+/// A planar profile: loops[0] the outer loop, then the holes; in either direction (the sweep
+/// orients them).
 struct Profile {
-  std::vector<Profile_loop> loops;
+  std::vector<Profile_loop> loops;  ///< the outer loop, then the holes
+  /// No loop.
   Profile() = default;
+  /// The profile of `outer` with `holes`.
   explicit Profile(Profile_loop outer, std::vector<Profile_loop> holes = {}) {
     loops.push_back(std::move(outer));
     for (auto& h : holes) loops.push_back(std::move(h));

@@ -10,14 +10,21 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// A tensor-product Bézier patch on [0,1]^2, evaluated by de Casteljau's algorithm: a model of
+/// `ParametricSurface_3`, exact with an exact FT (only sums and products of FT).
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 class Bezier_patch_3 {
 public:
-  using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  using Vector_3 = typename Kernel::Vector_3;  ///< a vector in space
 
-  // control[i][j]: i along u (degree control.size()-1), j along v.
+  /// The patch of the control net `control`: control[i][j], i along u (degree
+  /// control.size()-1), j along v.
+  /// \throws Sweep_error (`Error_code::invalid_surface`) on a net smaller than 2 x 2 or rows of
+  /// different lengths.
   explicit Bezier_patch_3(std::vector<std::vector<Point_3>> control) : control_(std::move(control))
   {
     if (control_.size() < 2 || control_[0].size() < 2)
@@ -29,6 +36,7 @@ public:
                           "Bezier_patch_3: the rows of the control net differ in length");
   }
 
+  /// phi(u, v).
   Point_3 operator()(const FT& u, const FT& v) const {
     std::vector<Point_3> column;
     column.reserve(control_.size());
@@ -36,12 +44,14 @@ public:
     return de_casteljau(column, u);
   }
 
+  /// d phi / du, from the curve of the differences.
   Vector_3 du(const FT& u, const FT& v) const {
     std::vector<Point_3> column;
     for (const auto& row : control_) column.push_back(de_casteljau(row, v));
     return derivative(column, u);
   }
 
+  /// d phi / dv, from the curve of the differences.
   Vector_3 dv(const FT& u, const FT& v) const {
     const std::size_t m = control_[0].size();
     std::vector<Point_3> row(control_.size());
@@ -53,7 +63,7 @@ public:
     return derivative(line, v);
   }
 
-  Parameter_domain<FT> domain() const { return {FT(0), FT(1), FT(0), FT(1)}; }
+  Parameter_domain<FT> domain() const { return {FT(0), FT(1), FT(0), FT(1)}; }  ///< [0,1]^2
 
 private:
   static Point_3 de_casteljau(std::vector<Point_3> p, const FT& t) {

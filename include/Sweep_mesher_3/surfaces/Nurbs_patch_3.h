@@ -11,14 +11,24 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// A tensor-product NURBS patch: B-spline basis functions by the Cox-de Boor recursion in
+/// homogeneous co-ordinates, then one division. A model of `ParametricSurface_3`, rational in
+/// the data, so exact with an exact FT. Its domain is [knots_u[p], knots_u[n_u]] x
+/// [knots_v[q], knots_v[n_v]].
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 class Nurbs_patch_3 {
 public:
-  using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  using Vector_3 = typename Kernel::Vector_3;  ///< a vector in space
 
-  // control[i][j] with weight weights[i][j]; knots_u has control.size() + degree_u + 1 entries.
+  /// The patch of degrees (`degree_u`, `degree_v`): control[i][j] with weight weights[i][j];
+  /// knots_u has control.size() + degree_u + 1 entries, knots_v control[0].size() + degree_v + 1.
+  /// \throws Sweep_error (`Error_code::invalid_surface`) on a degree below 1, an empty net,
+  /// knot vectors of the wrong size or decreasing, nets of different shapes, or a weight that
+  /// is not positive.
   Nurbs_patch_3(int degree_u, int degree_v, std::vector<FT> knots_u, std::vector<FT> knots_v,
                 std::vector<std::vector<Point_3>> control, std::vector<std::vector<FT>> weights)
     : p_(degree_u), q_(degree_v), knots_u_(std::move(knots_u)), knots_v_(std::move(knots_v)),
@@ -49,6 +59,7 @@ public:
       if (knots_v_[i] < knots_v_[i - 1]) fail("knots_v decrease");
   }
 
+  /// phi(u, v).
   Point_3 operator()(const FT& u, const FT& v) const {
     FT x, y, z, w;
     homogeneous(u, v, 0, 0, x, y, z, w);
@@ -56,9 +67,10 @@ public:
   }
 
   // Quotient rule: d(P/w) = (dP - P dw / w) / w.
-  Vector_3 du(const FT& u, const FT& v) const { return derivative(u, v, 1, 0); }
-  Vector_3 dv(const FT& u, const FT& v) const { return derivative(u, v, 0, 1); }
+  Vector_3 du(const FT& u, const FT& v) const { return derivative(u, v, 1, 0); }  ///< d phi / du
+  Vector_3 dv(const FT& u, const FT& v) const { return derivative(u, v, 0, 1); }  ///< d phi / dv
 
+  /// The knots' span that the basis covers fully.
   Parameter_domain<FT> domain() const {
     return {knots_u_[p_], knots_u_[control_.size()], knots_v_[q_], knots_v_[control_[0].size()]};
   }

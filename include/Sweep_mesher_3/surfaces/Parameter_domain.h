@@ -7,10 +7,17 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// The rectangle [u_min, u_max] x [v_min, v_max] on which a parametric surface is defined: what
+/// `ParametricSurface_3::domain()` returns.
 template <class FT>
 struct Parameter_domain {
+  /** @{ */
+  /// The bounds of u and of v.
   FT u_min, u_max, v_min, v_max;
+  /** @} */
 
+  /// Whether (u, v) lies in the closed rectangle.
   bool contains(const FT& u, const FT& v) const {
     return !(u < u_min) && !(u_max < u) && !(v < v_min) && !(v_max < v);
   }

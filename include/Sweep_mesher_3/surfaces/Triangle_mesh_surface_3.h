@@ -31,9 +31,12 @@ inline std::string uv_to_string(double u, double v) {
 
 } // namespace internal
 
-// Throws Sweep_error(invalid_mesh), the message starting with `what`, unless `mesh` is a
-// triangulated disk with holes: faces, all triangles, none degenerate, no isolated or
-// non-manifold vertex, a boundary, one connected component, genus 0.
+/// \ingroup PkgSweepMesher3Surfaces
+/// Checks that `mesh` is a triangulated disk with holes, as Triangle_mesh_surface_3 needs it:
+/// faces, all triangles, none degenerate, no isolated or non-manifold vertex, a boundary, one
+/// connected component, genus 0.
+/// \throws Sweep_error (`Error_code::invalid_mesh`), the message starting with `what`, naming
+/// the face or vertex.
 template <class Kernel>
 void check_triangle_disk_mesh(const CGAL::Surface_mesh<typename Kernel::Point_3>& mesh, const std::string& what) {
   using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
@@ -104,18 +107,27 @@ void check_triangle_disk_mesh(const CGAL::Surface_mesh<typename Kernel::Point_3>
          std::to_string(border_loops) + " boundary loops means " + std::to_string(twice_genus / 2) + " handle(s)");
 }
 
+/// \ingroup PkgSweepMesher3Surfaces
+/// A `ParametricSurface_3` over a triangulated disk with holes, a cap given as triangles:
+/// CGAL's mean-value-coordinates parameterization (outer boundary on a circle by arc length,
+/// holes filled by fans for the solve only) of a double copy gives each vertex a (u,v); phi
+/// interpolates the stored points barycentrically in FT, exactly for an exact FT. A value type;
+/// copies share the parameterization.
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 class Triangle_mesh_surface_3 {
 public:
-  using FT = typename Kernel::FT;
-  using Point_2 = typename Kernel::Point_2;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
-  using Mesh = CGAL::Surface_mesh<Point_3>;
+  using FT = typename Kernel::FT;  ///< the number type
+  using Point_2 = typename Kernel::Point_2;  ///< a point in (u,v)
+  using Point_3 = typename Kernel::Point_3;  ///< a point in space
+  using Vector_3 = typename Kernel::Vector_3;  ///< a vector in space
+  using Mesh = CGAL::Surface_mesh<Point_3>;  ///< the triangle mesh type
 
-  // Parameterizes `mesh` (checked by check_triangle_disk_mesh). Loop 0 is the boundary loop
-  // of greatest 3D length, mapped to the circle of centre (1/2, 1/2) and radius 1/2. A (u,v)
-  // farther than `outside_tolerance` times the domain's size from every triangle is outside.
+  /// Parameterizes `mesh` (checked by check_triangle_disk_mesh). Loop 0 is the boundary loop
+  /// of greatest 3D length, mapped to the circle of centre (1/2, 1/2) and radius 1/2. A (u,v)
+  /// farther than `outside_tolerance` times the domain's size from every triangle is outside.
+  /// \throws Sweep_error when the mesh is not a triangulated disk with holes, the tolerance is
+  /// negative, or the parameterization fails or folds a triangle (`Error_code::invalid_surface`).
   explicit Triangle_mesh_surface_3(const Mesh& mesh, double outside_tolerance = 1e-9)
     : data_(std::make_shared<Data>())
   {
@@ -127,6 +139,8 @@ public:
     build(mesh, d);
   }
 
+  /// phi(u, v): the point at (u,v)'s barycentric co-ordinates in the triangle that holds it.
+  /// \throws Sweep_error (`Error_code::invalid_surface`) when (u,v) is not finite or lies outside.
   Point_3 operator()(const FT& u, const FT& v) const {
     const Location l = locate(u, v);
     const auto& t = data_->triangles[l.triangle];
@@ -137,34 +151,36 @@ public:
                    l.b[0] * a.y() + l.b[1] * b.y() + l.b[2] * c.y(),
                    l.b[0] * a.z() + l.b[1] * b.z() + l.b[2] * c.z());
   }
-  // The derivatives of the triangle that holds (u,v) (one of them on an edge).
+  /// d phi / du of the triangle that holds (u,v) (one of them on an edge).
   Vector_3 du(const FT& u, const FT& v) const { return derivative(locate(u, v).triangle, 0); }
+  /// d phi / dv of the triangle that holds (u,v) (one of them on an edge).
   Vector_3 dv(const FT& u, const FT& v) const { return derivative(locate(u, v).triangle, 1); }
+  /// The bounding box of the vertices' (u,v).
   const Parameter_domain<FT>& domain() const { return mirrored_ ? data_->mirrored_domain : data_->domain; }
 
-  // The same surface with u negated: the boundary loops then turn the other way on the mesh
-  // (outer loop still counter-clockwise in (u,v)), which flips the cap relative to a sweep.
+  /// The same surface with u negated: the boundary loops then turn the other way on the mesh
+  /// (outer loop still counter-clockwise in (u,v)), which flips the cap relative to a sweep.
   Triangle_mesh_surface_3 mirrored() const {
     Triangle_mesh_surface_3 s(*this);
     s.mirrored_ = !mirrored_;
     return s;
   }
-  bool is_mirrored() const { return mirrored_; }
+  bool is_mirrored() const { return mirrored_; }  ///< whether u is negated
 
-  std::size_t number_of_vertices() const { return data_->points.size(); }
-  // Vertex i in the order of mesh.vertices().
+  std::size_t number_of_vertices() const { return data_->points.size(); }  ///< the mesh's vertices
+  /// Vertex i in the order of mesh.vertices().
   const Point_3& point(std::size_t i) const { return data_->points[i]; }
-  Point_2 uv(std::size_t i) const { return to_user(data_->uv[i]); }
+  Point_2 uv(std::size_t i) const { return to_user(data_->uv[i]); }  ///< the (u,v) of vertex i
 
-  std::size_t number_of_loops() const { return data_->loops.size(); }
-  // Loop l as vertex numbers, walking with the surface on the left in (u,v): loop 0 counter-
-  // clockwise, the holes clockwise.
+  std::size_t number_of_loops() const { return data_->loops.size(); }  ///< the boundary loops
+  /// Loop l as vertex numbers, walking with the surface on the left in (u,v): loop 0 counter-
+  /// clockwise, the holes clockwise.
   std::vector<std::size_t> loop_vertices(std::size_t l) const {
     std::vector<std::size_t> loop = data_->loops.at(l);
     if (mirrored_) std::reverse(loop.begin() + 1, loop.end());
     return loop;
   }
-  // The (u,v) of the boundary vertices, loop by loop, as Cap_3 wants them.
+  /// The (u,v) of the boundary vertices, loop by loop, as Cap_3 wants them.
   std::vector<std::vector<Point_2>> boundary_loops() const {
     std::vector<std::vector<Point_2>> loops;
     for (std::size_t l = 0; l < number_of_loops(); ++l) {
@@ -173,6 +189,7 @@ public:
     }
     return loops;
   }
+  /// The 3D length of loop l.
   double loop_length(std::size_t l) const {
     const auto loop = loop_vertices(l);
     double length = 0;
@@ -180,9 +197,11 @@ public:
     return length;
   }
 
-  // `n` nodes along loop l, evenly spaced by 3D arc length, the first at arc length `start`
-  // from the loop's first vertex (in the loop's direction). Each node lies on a boundary edge
-  // in (u,v); its image is the point at that fraction of the edge.
+  /// `n` nodes along loop l, evenly spaced by 3D arc length, the first at arc length `start`
+  /// from the loop's first vertex (in the loop's direction). Each node lies on a boundary edge
+  /// in (u,v); its image is the point at that fraction of the edge.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) when there is no loop l, n < 3, or
+  /// `start` is not finite.
   std::vector<Point_2> resample_loop(std::size_t l, std::size_t n, double start = 0) const {
     if (l >= number_of_loops())
       throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: no boundary loop " + std::to_string(l));
