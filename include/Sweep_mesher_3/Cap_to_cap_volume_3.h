@@ -22,14 +22,18 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Volumes
+/// What make_cap_to_cap_volume() returns: the sweep volume between two triangulated caps and
+/// how their loops were matched.
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 struct Cap_to_cap_volume_3 {
-  Sweep_volume_3<Kernel> volume;
-  double element_size = 0;            // for the source cap mesh: given, or the mean boundary edge
-  bool target_mirrored = false;       // target loops walked the other way round (see note)
-  std::vector<std::size_t> target_loop;    // per source loop, the matched target loop
-  std::vector<double> target_start;        // per source loop, arc length of target node 0 on its loop
-  std::string note;                   // what was matched and how, for the user
+  Sweep_volume_3<Kernel> volume;  ///< the volume, caps as make_any_surface() of the two Triangle_mesh_surface_3
+  double element_size = 0;            ///< for the source cap mesh: given, or the mean boundary edge
+  bool target_mirrored = false;       ///< target loops walked the other way round (see note)
+  std::vector<std::size_t> target_loop;    ///< per source loop, the matched target loop
+  std::vector<double> target_start;        ///< per source loop, arc length of target node 0 on its loop
+  std::string note;                   ///< what was matched and how, for the user
 };
 
 namespace internal {
@@ -96,24 +100,55 @@ inline std::array<double, 3> frame_coordinates(const Rotation_minimizing_frame::
 
 } // namespace internal
 
-// The sweep volume from `source` to `target` with `layers` uniform layers. Steps, each noted
-// in the result's `note`:
-// - frames: the rotation-minimising frame of the path (the segment between the outer loops'
-//   centroids without one); offsets at the source are compared in the frame at t = 0, at the
-//   target in the frame at t = 1;
-// - orientation: the target is mirrored (Triangle_mesh_surface_3::mirrored) when its vector
-//   area points the other way along the sweep than the source's, so that corresponding loops
-//   turn the same way about the sweep direction;
-// - loops: outer to outer, each source hole to the unmatched target hole whose centroid offset
-//   from the outer centroid (in frame co-ordinates) is nearest;
-// - nodes: per loop, the given count or the mean 3D length over element_size, made even; the
-//   source loop starts at its first vertex, the target loop at the point nearest to the source
-//   start carried into the target frame about the loops' centroids; both evenly by arc length;
-// - sides: one per loop, s = k/n at the nodes, t along the sweep. Without a path the ruled
-//   surface (1-t) X_S(s) + t X_T(s) between the loops' node polygons (exact in FT); with a path
-//   (1-t) C_t(X_S(s)) + t C_t(X_T(s)), C_t placing a point's frame co-ordinates (taken at its
-//   end) at c(t) in the frame at t;
-// - spine: the path, or the segment between the outer loops' centroids.
+/// \ingroup PkgSweepMesher3Volumes
+/// The sweep volume from the triangulated cap `source` to `target` with `layers` uniform
+/// layers (the tool's triangle-mesh caps). Steps, each noted in the result's `note`:
+/// - frames: the rotation-minimising frame of the path (the segment between the outer loops'
+///   centroids without one); offsets at the source are compared in the frame at t = 0, at the
+///   target in the frame at t = 1;
+/// - orientation: the target is mirrored (Triangle_mesh_surface_3::mirrored) when its vector
+///   area points the other way along the sweep than the source's, so that corresponding loops
+///   turn the same way about the sweep direction;
+/// - loops: outer to outer, each source hole to the unmatched target hole whose centroid offset
+///   from the outer centroid (in frame co-ordinates) is nearest;
+/// - nodes: per loop, the given count or the mean 3D length over element_size, made even (at
+///   least 4, or 6 with holes); the source loop starts at its first vertex, the target loop at
+///   the point nearest to the source start carried into the target frame about the loops'
+///   centroids; both evenly by arc length;
+/// - sides: one per loop, s = k/n at the nodes, t along the sweep. Without a path the ruled
+///   surface (1-t) X_S(s) + t X_T(s) between the loops' node polygons (exact in FT); with a path
+///   (1-t) C_t(X_S(s)) + t C_t(X_T(s)), C_t placing a point's frame co-ordinates (taken at its
+///   end) at c(t) in the frame at t;
+/// - spine: the path, or the segment between the outer loops' centroids.
+///
+/// mesh_source_cap() then meshes the source cap at the volume's element size.
+///
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{element_size}
+///     \cgalParamDescription{the boundary node spacing, in the caps' units: each loop gets its
+///       mean 3D length (source and target) over it, made even; needed unless `loop_nodes` is given}
+///     \cgalParamType{a number > 0}
+///     \cgalParamDefault{`0`: none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{loop_nodes}
+///     \cgalParamDescription{the node count of each source loop (outer first), overriding
+///       `element_size`}
+///     \cgalParamType{`std::vector<std::size_t>`, one even count of at least 4 per loop}
+///     \cgalParamDefault{empty: from `element_size`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{path}
+///     \cgalParamDescription{a polyline from cap to cap, interpolated by a natural cubic spline
+///       (Sweep_path::spline), along which the linking sides are carried by its
+///       rotation-minimising frame}
+///     \cgalParamType{`std::vector<Path_kernel::Point_3>`, at least 2 points}
+///     \cgalParamDefault{empty: the segment between the outer loops' centroids, ruled sides}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws Sweep_error naming the problem: caps with different loop counts, neither a positive
+/// element size nor a node count per loop, a node count that is odd or below 4, caps whose
+/// outer loops have the same centroid without a path, a cap edge-on to the sweep direction,
+/// `layers` < 1, or loops that do not correspond after matching.
 template <class Kernel, class NamedParameters = No_parameters>
 Cap_to_cap_volume_3<Kernel> make_cap_to_cap_volume(const Triangle_mesh_surface_3<Kernel>& source,
                                                    const Triangle_mesh_surface_3<Kernel>& target_in, int layers,
@@ -291,7 +326,9 @@ Cap_to_cap_volume_3<Kernel> make_cap_to_cap_volume(const Triangle_mesh_surface_3
   return result;
 }
 
-// The source cap's all-quad mesh at the volume's element size (mesh_cap_unstructured).
+/// \ingroup PkgSweepMesher3Volumes
+/// The source cap's all-quad mesh at the volume's element size (mesh_cap_unstructured()): the
+/// `source_mesh` of sweep() for the volume `v`.
 template <class Kernel>
 Quad_mesh<Kernel> mesh_source_cap(const Cap_to_cap_volume_3<Kernel>& v) {
   return mesh_cap_unstructured<Kernel>(v.volume.source.surface, v.volume.source.loops, v.element_size);

@@ -14,45 +14,68 @@
 
 namespace Sweep_mesher_3 {
 
-// What a profile sweep is made of. Laws are functions of t in [0,1]; empty ones are neutral.
+/// \ingroup PkgSweepMesher3Volumes
+/// What a profile sweep is made of, the CAD "sweep" feature: a planar profile (p, q) carried
+/// along a path by its rotation-minimising frame turned by a twist law,
+/// X(t,p,q) = c(t) + p N'(t) + q B'(t), scaled and blended towards a target profile along t.
+/// make_sweep_volume() turns it into a Sweep_volume_3. Laws are functions of t in [0,1]; empty
+/// ones are neutral. Lengths are the user's; angles are radians (the case files take degrees).
 struct Profile_sweep_3 {
-  using Vector_3 = Path_kernel::Vector_3;
-  using Law = std::function<double(double)>;
-  using Height = std::function<double(double, double)>;
+  using Vector_3 = Path_kernel::Vector_3;  ///< a vector of the path's space
+  using Law = std::function<double(double)>;  ///< a function of t in [0,1]
+  using Height = std::function<double(double, double)>;  ///< a function of (p, q)
 
-  Sweep_path path;
-  Profile source;
-  // A target of the same piece structure: P_t(s) = (1 - w(t)) P_source(s) + w(t) P_target(s).
+  Sweep_path path;  ///< the path c(t), t in [0,1] proportional to arc length
+  Profile source;  ///< the profile at t = 0, in (p, q): outer loop then holes, in either direction
+  /// A target of the same piece structure: P_t(s) = (1 - w(t)) P_source(s) + w(t) P_target(s).
   std::optional<Profile> target;
-  Law blend;  // w(t); empty: w = t
-  Law scale;  // the profile scaled about (p,q) = (0,0); empty: 1
-  Law twist;  // theta(t), radians, turning (N, B) about T; empty: 0
-  // N at t = 0 (projected orthogonal to the tangent); empty: chosen.
+  Law blend;  ///< w(t); empty: w = t
+  Law scale;  ///< the profile scaled about (p,q) = (0,0), a positive factor; empty: 1
+  Law twist;  ///< theta(t), radians, turning (N, B) about T; empty: 0
+  /// N at t = 0 (projected orthogonal to the tangent); empty: the co-ordinate axis least aligned
+  /// with the tangent, projected.
   std::optional<Vector_3> initial_normal;
-  // Caps lifted along T off their planes: h(p, q), with (p, q) the profile co-ordinates at
-  // t = 0 and at t = 1; empty: planar. The linking sides carry (1 - t) h_S + t h_T.
+  /** @{ */
+  /// Caps lifted along T off their planes: h(p, q), with (p, q) the profile co-ordinates at
+  /// t = 0 and at t = 1; empty: planar. The linking sides carry (1 - t) h_S + t h_T.
   Height source_height, target_height;
-  double element_size = 0;  // for pieces whose node count is 0, by arc length
-  bool even_loops = false;  // make every loop's segment count even (unstructured cap meshing)
-  Level_distribution levels = Level_distribution::uniform(1);
-  std::size_t frame_samples = 2048;
+  /** @} */
+  double element_size = 0;  ///< for pieces whose node count is 0, by arc length (the user's units)
+  bool even_loops = false;  ///< make every loop's segment count even (unstructured cap meshing)
+  Level_distribution levels = Level_distribution::uniform(1);  ///< the levels along the path
+  std::size_t frame_samples = 2048;  ///< the samples of the rotation-minimising frame
 };
 
+/// \ingroup PkgSweepMesher3Volumes
+/// The law t -> (1 - t) at_0 + t at_1, e.g. a twist from 0 to pi/2 radians.
 inline Profile_sweep_3::Law linear_law(double at_0, double at_1) {
   return [at_0, at_1](double t) { return (1 - t) * at_0 + t * at_1; };
 }
 
+/// \ingroup PkgSweepMesher3Volumes
+/// An end of a profile sweep: the source cap at t = 0 or the target cap at t = 1.
 enum class Sweep_end { source, target };
 
-// The sweep's geometry in double precision, validated, loops oriented (outer counter-
-// clockwise, holes clockwise in (p,q)) and discretized. Sweep volumes share one.
+/// \ingroup PkgSweepMesher3Volumes
+/// The geometry of a Profile_sweep_3 in double precision, validated, loops oriented (outer
+/// counter-clockwise, holes clockwise in (p,q)) and discretized. The surfaces of the
+/// Sweep_volume_3 that make_sweep_volume() builds share one and evaluate it.
 class Profile_sweep_map {
 public:
-  using Point_2 = Path_kernel::Point_2;
-  using Point_3 = Path_kernel::Point_3;
-  using Vector_3 = Path_kernel::Vector_3;
-  using Frame = Rotation_minimizing_frame::Frame;
+  using Point_2 = Path_kernel::Point_2;  ///< a point in (p, q)
+  using Point_3 = Path_kernel::Point_3;  ///< a point in space
+  using Vector_3 = Path_kernel::Vector_3;  ///< a vector in space
+  using Frame = Rotation_minimizing_frame::Frame;  ///< (T, N, B)
 
+  /// Checks and discretizes `sweep`.
+  /// \throws Sweep_error naming the problem: an empty or zero-length path, an initial normal
+  /// that is not finite or is parallel to the path's tangent, a law that is not
+  /// finite (or a scale that is not positive) at some t, a negative element size, a profile
+  /// loop that encloses no area, a blend target of another structure or direction, a piece
+  /// without a node count when the sweep has no element size, node counts that differ between
+  /// the ends, more than 10^7 segments, a loop of fewer than 3 segments, a NaN node or cap
+  /// height, or a profile that reaches the path's centre of curvature (the sweep would fold,
+  /// `Error_code::invalid_surface`).
   explicit Profile_sweep_map(const Profile_sweep_3& sweep)
     : d_(sweep), rmf_(checked_path(sweep.path), sweep.initial_normal, sweep.frame_samples)
   {
@@ -62,15 +85,15 @@ public:
     check_curvature();
   }
 
-  const Profile_sweep_3& description() const { return d_; }
-  const Sweep_path& path() const { return d_.path; }
-  const Rotation_minimizing_frame& rotation_minimizing_frame() const { return rmf_; }
+  const Profile_sweep_3& description() const { return d_; }  ///< the sweep, as given
+  const Sweep_path& path() const { return d_.path; }  ///< the path c(t)
+  const Rotation_minimizing_frame& rotation_minimizing_frame() const { return rmf_; }  ///< the frame before the twist
 
-  double twist(double t) const { return d_.twist ? d_.twist(t) : 0.0; }
-  double scale(double t) const { return d_.scale ? d_.scale(t) : 1.0; }
-  double blend(double t) const { return d_.blend ? d_.blend(t) : t; }
+  double twist(double t) const { return d_.twist ? d_.twist(t) : 0.0; }  ///< theta(t), radians
+  double scale(double t) const { return d_.scale ? d_.scale(t) : 1.0; }  ///< the scale factor at t
+  double blend(double t) const { return d_.blend ? d_.blend(t) : t; }  ///< w(t)
 
-  // The rotation-minimising frame turned by the twist: (T, N', B').
+  /// The rotation-minimising frame turned by the twist: (T, N', B').
   Frame frame(double t) const {
     const Frame f = rmf_(t);
     if (!d_.twist) return f;
@@ -78,7 +101,7 @@ public:
     return Frame{f.T, c * f.N + s * f.B, c * f.B - s * f.N};
   }
 
-  // c(t) + p N' + q B' + height T.
+  /// c(t) + p N' + q B' + height T.
   Point_3 point(double t, double p, double q, double height = 0) const {
     const Frame f = frame(t);
     const Point_3 c = d_.path.point(t);
@@ -87,16 +110,18 @@ public:
                    c.z() + p * f.N.z() + q * f.B.z() + height * f.T.z());
   }
 
-  std::size_t number_of_loops() const { return source_.size(); }
-  std::size_t number_of_pieces(std::size_t loop) const { return source_.at(loop).size(); }
-  // Whether loop `loop` was reversed to orient it: its pieces are then the user's in reverse
-  // order, each run backwards.
+  std::size_t number_of_loops() const { return source_.size(); }  ///< outer loop and holes
+  std::size_t number_of_pieces(std::size_t loop) const { return source_.at(loop).size(); }  ///< the pieces of `loop`
+  /// Whether loop `loop` was reversed to orient it: its pieces are then the user's in reverse
+  /// order, each run backwards.
   bool reversed(std::size_t loop) const { return reversed_.at(loop); }
+  /// Loop `l` of the profile at `end`, oriented (the source's without a blend target).
   const Profile_loop& loop(std::size_t l, Sweep_end end) const {
     return end == Sweep_end::target && target_.size() ? target_.at(l) : source_.at(l);
   }
 
-  // The profile at t: P_t(s) = scale(t) ((1 - w) P_source(s) + w P_target(s)).
+  /// The point at s of piece c of loop l of the profile at t:
+  /// P_t(s) = scale(t) ((1 - w(t)) P_source(s) + w(t) P_target(s)).
   Point_2 profile_point(std::size_t l, std::size_t c, double s, double t) const {
     const Point_2 a = source_[l].pieces()[c](s);
     const double k = scale(t);
@@ -106,7 +131,7 @@ public:
     return Point_2(k * ((1 - w) * a.x() + w * b.x()), k * ((1 - w) * a.y() + w * b.y()));
   }
 
-  // The lift along T at t: (1 - t) h_S(p,q) + t h_T(p,q).
+  /// The lift along T at t: (1 - t) h_S(p,q) + t h_T(p,q).
   double height(double t, double p, double q) const {
     double h = 0;
     if (d_.source_height) h = (1 - t) * d_.source_height(p, q);
@@ -114,22 +139,23 @@ public:
     return h;
   }
 
-  // Linking side of piece c of loop l at (s, t).
+  /// The linking side of piece c of loop l at (s, t).
   Point_3 side_point(std::size_t l, std::size_t c, double s, double t) const {
     const Point_2 p = profile_point(l, c, s, t);
     return point(t, p.x(), p.y(), height(t, p.x(), p.y()));
   }
-  // The caps, (u, v) = (p, q) at t = 0 and t = 1.
+  /// The caps, (u, v) = (p, q) at t = 0 and t = 1, lifted by their heights.
   Point_3 cap_point(Sweep_end end, double u, double v) const {
     if (end == Sweep_end::source) return point(0.0, u, v, d_.source_height ? d_.source_height(u, v) : 0.0);
     return point(1.0, u, v, d_.target_height ? d_.target_height(u, v) : 0.0);
   }
 
-  // The s of the nodes of piece c of loop l, from 0 to 1 (the next piece's first node).
+  /// The s of the nodes of piece c of loop l at `end`, from 0 to 1 (the next piece's first node).
   const std::vector<double>& node_parameters(std::size_t l, std::size_t c, Sweep_end end) const {
     return (end == Sweep_end::source ? source_s_ : target_s_).at(l).at(c);
   }
-  // The loop's nodes in (p, q), the (u,v) of that cap; each piece's last node left to the next.
+  /// The nodes of loop l in (p, q), the (u,v) of the cap at `end`; each piece's last node left
+  /// to the next.
   std::vector<Point_2> loop_nodes(std::size_t l, Sweep_end end) const {
     const double t = end == Sweep_end::source ? 0.0 : 1.0;
     std::vector<Point_2> nodes;
@@ -139,6 +165,7 @@ public:
     }
     return nodes;
   }
+  /// The index of the first node of each piece of loop l: Sweep_volume_3::chain_starts.
   std::vector<std::size_t> chain_starts(std::size_t l) const {
     std::vector<std::size_t> starts;
     std::size_t n = 0;
@@ -344,9 +371,13 @@ cap_loops(const Profile_sweep_map& map, Sweep_end end) {
 
 } // namespace internal
 
-// The Sweep_volume_3 of a profile sweep: caps with (u,v) = (p,q), one linking side per profile
-// piece on [0,1]^2 (s along the piece, t along the path), the path as spine. Planar caps have
-// analytic derivatives; lifted caps and the sides use Function_surface_3's central differences.
+/// \ingroup PkgSweepMesher3Volumes
+/// The Sweep_volume_3 of a profile sweep: caps with (u,v) = (p,q), one linking side per profile
+/// piece on [0,1]^2 (s along the piece, t along the path), the path as spine. Planar caps have
+/// analytic derivatives; lifted caps and the sides use Function_surface_3's central differences.
+/// The volume's surfaces share `map`.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \throws Sweep_error when the loops do not correspond (check_loop_correspondence()).
 template <class Kernel>
 Sweep_volume_3<Kernel> make_sweep_volume(std::shared_ptr<const Profile_sweep_map> map) {
   using FT = typename Kernel::FT;
@@ -387,6 +418,11 @@ Sweep_volume_3<Kernel> make_sweep_volume(std::shared_ptr<const Profile_sweep_map
   return volume;
 }
 
+/// \ingroup PkgSweepMesher3Volumes
+/// The Sweep_volume_3 of the profile sweep `sweep` (the README's example): make_sweep_volume()
+/// of its Profile_sweep_map.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \throws Sweep_error as the Profile_sweep_map constructor does.
 template <class Kernel>
 Sweep_volume_3<Kernel> make_sweep_volume(const Profile_sweep_3& sweep) {
   return make_sweep_volume<Kernel>(std::make_shared<const Profile_sweep_map>(sweep));
