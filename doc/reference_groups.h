@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Documentation only: the groups of the reference manual.
 
+/// \namespace Sweep_mesher_3
+/// The package: hexahedral meshes of sweepable volumes by mesh projection between parametric
+/// surfaces (Roca, Sarrate and Huerta). Details that users never name live in
+/// `Sweep_mesher_3::internal`; the named parameters' free functions in
+/// `Sweep_mesher_3::parameters`.
+
 /// \defgroup PkgSweepMesher3Concepts Concepts
 /// The requirements on the types the package's templates take: `SweepTraits_3` (every CGAL
 /// kernel) and `ParametricSurface_3` (the caps and the linking sides), and the compile-time

@@ -23,7 +23,10 @@
 
 namespace Sweep_mesher_3 {
 
-/// The linear cell complex a Hex_mesh over `Kernel` is built into by default.
+/// \ingroup PkgSweepMesher3Meshes
+/// A linear cell complex a Hex_mesh over `Kernel` can be built into: a 3D combinatorial map in
+/// 3D space with CGAL's default attributes (vertex attributes holding the points).
+/// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 using Hex_linear_cell_complex = CGAL::Linear_cell_complex_for_combinatorial_map<
     3, 3, CGAL::Linear_cell_complex_traits<3, Kernel>>;
@@ -227,6 +230,7 @@ constexpr bool has_integral_info() {
 
 } // namespace internal
 
+/// \ingroup PkgSweepMesher3Meshes
 /// Appends the hexahedra of `mesh` to `lcc` (a 3D linear cell complex on a combinatorial map
 /// whose points are `Point_3`): one 3-cell per hexahedron, with each interior face 3-sewn to
 /// its neighbour's. A positively oriented hexahedron (VTK order) gives the 3-cell CGAL's

@@ -14,9 +14,17 @@
 
 namespace Sweep_mesher_3 {
 
-// `loop`: the outer loop in (u,v), counter-clockwise; `corners`: the indices of its four corner
-// nodes in increasing order. Opposite sides must have the same number of segments. Faces are
-// counter-clockwise in (u,v); vertex (i, j) of the (n1+1) x (n2+1) grid has index j (n1+1) + i.
+/// \ingroup PkgSweepMesher3Steps
+/// Step 1 for a cap with four logical sides: the structured quad mesh of `surface` inside
+/// `loop`, by transfinite interpolation (a Coons patch) in (u,v) with chord-length fractions
+/// along each side, lifted by the surface. `loop`: the outer loop in (u,v), counter-clockwise,
+/// whose nodes are the mesh's boundary nodes; `corners`: the indices of its four corner nodes
+/// in increasing order. Opposite sides must have the same number of segments. Faces are
+/// counter-clockwise in (u,v); vertex (i, j) of the (n1+1) x (n2+1) grid has index j (n1+1) + i.
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
+/// \throws Sweep_error (`Error_code::invalid_argument`) when the loop has fewer than 4 nodes,
+/// the corners do not increase inside it, it runs clockwise, or opposite sides differ in segments.
 template <class Kernel, class Surface>
 Quad_mesh<Kernel> mesh_cap_structured(const Surface& surface,
                                       const std::vector<typename Kernel::Point_2>& loop,

@@ -150,10 +150,19 @@ void smooth_cap_quads(Quad_cap_work_mesh& m, const Evaluate& evaluate)
 
 } // namespace internal
 
-// An all-quad mesh of the cap bounded by `loops` (loop 0 counter-clockwise in (u,v), holes
-// clockwise, each with an even number of at least 4 nodes) on `surface`. The mesh boundary is
-// exactly the loop nodes; quads are counter-clockwise in (u,v); edges are about
-// `element_size` long on the surface (0: the mean boundary edge length).
+/// \ingroup PkgSweepMesher3Steps
+/// Step 1: an all-quad mesh of the cap bounded by `loops` (loop 0 counter-clockwise in (u,v),
+/// holes clockwise, each with an even number of at least 4 nodes, 6 next to other loops) on
+/// `surface`: coarse Delaunay triangles sized on the surface, paired into quads, split at edge
+/// midpoints, then smoothing that guards the quality and keeps edges from collapsing. The mesh
+/// boundary is exactly the loop nodes; quads are counter-clockwise in (u,v); edges are about
+/// `element_size` long on the surface, in its units (0: the mean boundary edge length).
+/// \tparam Kernel a model of `SweepTraits_3`
+/// \tparam Surface a model of `ParametricSurface_3`
+/// \throws Sweep_error naming the loop: no loop, an element size that is negative or not
+/// finite, a loop with too few or an odd number of nodes, a NaN node, a loop in the wrong
+/// direction, a surface that is singular (du x dv = 0) at a node (`Error_code::invalid_surface`),
+/// or quads that could not be untangled (`Error_code::inverted_output`).
 template <class Kernel, class Surface>
 Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
                                         const std::vector<std::vector<typename Kernel::Point_2>>& loops,

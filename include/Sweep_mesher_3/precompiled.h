@@ -21,7 +21,9 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-// X(extern) declares, X() defines (in src/precompiled_*.cpp), the instances for kernel K.
+/// X(extern) declares, X() defines (in src/precompiled_*.cpp), the instances for kernel K that
+/// the library Sweep_mesher_3::precompiled holds: sweep()'s pipeline, Assembly_3::mesh(), the
+/// quality report, the boundary test, the unstructured cap mesher and make_sweep_volume().
 #define SWEEP_MESHER_3_PRECOMPILED_INSTANCES(EXTERN, K)                                                        \
   EXTERN template ::Sweep_mesher_3::Sweep_result<K>                                                            \
   Sweep_mesher_3::internal::run_sweep<K, ::Sweep_mesher_3::Default_sparse_solver>(                             \

@@ -46,7 +46,7 @@ using Default_sparse_solver =
 template <class Kernel, class SolverTraits = Default_sparse_solver>
 class Residual_correction {
 public:
-  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
+  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;  ///< a vertex of the source mesh
 
   /// `loops`: the boundary loops of `source_mesh` as vertices, as match_boundary_loops returns them.
   /// \throws Sweep_error when the mesh is not all quads or has no "v:uv", a loop vertex is not
@@ -109,8 +109,9 @@ public:
     orientation_ = area < 0 ? -1 : 1;  // so that mean-value weights come out positive
   }
 
-  // The solver keeps a pointer to the matrix it factored.
+  /// Not copyable: the solver keeps a pointer to the matrix it factored.
   Residual_correction(const Residual_correction&) = delete;
+  /// Not assignable, for the same reason.
   Residual_correction& operator=(const Residual_correction&) = delete;
 
   std::size_t number_of_nodes() const { return loop_slot_.size(); }  ///< the mesh's vertices
