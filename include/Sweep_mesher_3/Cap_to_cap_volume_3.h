@@ -28,7 +28,8 @@ namespace Sweep_mesher_3 {
 /// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 struct Cap_to_cap_volume_3 {
-  Sweep_volume_3<Kernel> volume;  ///< the volume, caps as make_any_surface() of the two Triangle_mesh_surface_3
+  /// The volume, its caps make_any_surface() of the two Triangle_mesh_surface_3.
+  Sweep_volume_3<Kernel> volume;
   double element_size = 0;            ///< for the source cap mesh: given, or the mean boundary edge
   bool target_mirrored = false;       ///< target loops walked the other way round (see note)
   std::vector<std::size_t> target_loop;    ///< per source loop, the matched target loop

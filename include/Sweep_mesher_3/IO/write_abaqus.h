@@ -182,11 +182,12 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
 /// a *SURFACE (TYPE=ELEMENT, face labels abaqus_face_label) of its name and an ELSET (the hexes
 /// it bounds) named `<name>_elements`. No material, section or step: the deck that includes the
 /// file gives those.
-/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
-/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
-/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
-/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. An element type that does not fit 8-node hexahedra, or element sets
-/// whose names would clash ignoring case, are refused (`invalid_argument`).
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`: a
+/// non-finite point, a data array of the wrong size or name, a volume or group name that is not
+/// valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. An element
+/// type that does not fit 8-node hexahedra, or element sets whose names would clash ignoring case,
+/// are refused (`invalid_argument`).
 template <class Point>
 void write_abaqus(const std::string& path, const Hex_mesh<Point>& mesh, const std::string& element_type = "") {
   internal::write_abaqus_arrays(path, internal::hex_mesh_arrays(mesh, {}), element_type);

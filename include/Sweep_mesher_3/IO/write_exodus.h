@@ -221,10 +221,11 @@ inline void write_exodus_arrays(const std::string& path, const Mesh_arrays& m) {
 /// gives each element's hex index + 1); per boundary group g, side set and node set g + 1 of the
 /// group's name (sides numbered by exodus_hex_side); "level" as a nodal variable and "layer" and
 /// `cell_data` as element variables at one time step, t = 0.
-/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
-/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
-/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
-/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. Exodus calls that fail throw `io_error` naming the call.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`: a
+/// non-finite point, a data array of the wrong size or name, a volume or group name that is not
+/// valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. Exodus calls
+/// that fail throw `io_error` naming the call.
 template <class Point>
 void write_exodus(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_exodus_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));

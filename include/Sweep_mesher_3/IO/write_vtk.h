@@ -100,11 +100,11 @@ inline void write_vtk_arrays(const std::string& path, const Mesh_arrays& m) {
 /// Writes `mesh` to `path` as legacy binary .vtk (DataFile Version 4.2, big-endian), with the
 /// same data as write_vtu(), and its boundary groups, if any, to boundary_file_path(path)
 /// (mesh.vtk -> mesh_boundary.vtk).
-/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`:
-/// a non-finite point, a data array of the wrong size or name, a volume or group name that is
-/// not valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
-/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. A mesh too large for the format's 32-bit cell list is refused
-/// (`invalid_argument`): write .vtu instead.
+/// \throws Sweep_error before a file is opened on bad input (`Error_code::invalid_argument`: a
+/// non-finite point, a data array of the wrong size or name, a volume or group name that is not
+/// valid or clashes; `Error_code::invalid_mesh`: a hex that refers to a missing point), and
+/// `Error_code::io_error` when a file cannot be written; nothing is left on disk then. A mesh too
+/// large for the format's 32-bit cell list is refused (`invalid_argument`): write .vtu instead.
 template <class Point>
 void write_vtk(const std::string& path, const Hex_mesh<Point>& mesh, const Cell_data& cell_data = {}) {
   internal::write_vtk_arrays(path, internal::hex_mesh_arrays(mesh, cell_data));
