@@ -307,6 +307,8 @@ public:
   /// that shared interfaces stay conforming. The named parameters are those of sweep(), with the
   /// same meaning and defaults.
   ///
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{method}
   ///     \cgalParamDescription{the published method alone, or with our corrections}

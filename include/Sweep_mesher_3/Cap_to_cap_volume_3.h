@@ -125,6 +125,8 @@ inline std::array<double, 3> frame_coordinates(const Rotation_minimizing_frame::
 /// mesh_source_cap() then meshes the source cap at the volume's element size.
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{element_size}
 ///     \cgalParamDescription{the boundary node spacing, in the caps' units: each loop gets its

@@ -303,6 +303,8 @@ Level_loops<Kernel> mesh_linking_sides_impl(const Sweep_volume_3<Kernel>& volume
 /// and `target_s`. Exact for an exact FT with `Edge_nodes::parameter` and polynomial sides.
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{edge_nodes}
 ///     \cgalParamDescription{how the nodes of the edges along the sweep are placed}

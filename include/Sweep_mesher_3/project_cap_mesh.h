@@ -212,6 +212,8 @@ Quad_mesh<Kernel> project_cap_mesh(const Quad_mesh<Kernel>& source_mesh,
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
 /// \tparam Surface a model of `ParametricSurface_3`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{cap_projection}
 ///     \cgalParamDescription{how the interior nodes are placed}

@@ -426,6 +426,8 @@ std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
 /// settles most corners and the kernel's exact orientation predicate decides the rest. The
 /// boundary test is its own call, check_boundary (boundary_check.h).
 ///
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{worst_count}
 ///     \cgalParamDescription{how many of the worst hexes the report lists}

@@ -309,6 +309,8 @@ std::vector<bool> border_vertices(const Quad_mesh<Kernel>& mesh) {
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
 /// \tparam Surface a model of `ParametricSurface_3`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{untangle}
 ///     \cgalParamDescription{whether to remove folds first with the regularized energy}
@@ -670,6 +672,8 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
 /// boundary fixed, with the corrected method when a hex is inverted or poor.
 ///
 /// \tparam Kernel a model of `SweepTraits_3`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{untangle}
 ///     \cgalParamDescription{whether to remove inversions first with the regularized energy}

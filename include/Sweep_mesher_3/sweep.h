@@ -60,6 +60,8 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
 /// in the volume's units.
 ///
 /// \tparam Kernel a model of `SweepTraits_3` (any CGAL kernel)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{method}
 ///     \cgalParamDescription{the published method alone, or with our corrections}
