@@ -732,6 +732,8 @@ Cap_smoothing_result smooth_cap_mesh(Quad_mesh<Kernel>& mesh, const Surface& sur
 ///     \cgalParamDefault{`Kernel()`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+/// The cap smoother's `use_surface_metric`, `refinement_passes`, `max_min_sweeps` and
+/// `target_quality` are checked as there (type, range) but change nothing for hexes.
 /// \throws Sweep_error on options out of range, a `fixed` whose size is not the number of
 /// points, a `before` that is not this mesh's (other counts), a hex collapsed to a point, or a
 /// non-finite point.
