@@ -3,6 +3,9 @@
 
 /*!
 \ingroup PkgSweepMesher3Concepts
+\brief A surface phi(u, v) on a parameter rectangle, with its first derivatives: the caps and
+linking sides of a volume.
+
 \cgalConcept
 
 A parametric surface phi: [u_min, u_max] x [v_min, v_max] -> R^3 for a kernel `K`, a model of

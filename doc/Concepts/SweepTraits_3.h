@@ -3,6 +3,9 @@
 
 /*!
 \ingroup PkgSweepMesher3Concepts
+\brief The geometric traits of every entry point: kernel types and orientation predicates; every
+CGAL kernel is a model.
+
 \cgalConcept
 
 The geometric traits of the package: the types and predicates that sweep(), Assembly_3,
