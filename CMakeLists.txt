@@ -42,6 +42,34 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3Config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/Sweep_mesher_3ConfigVersion.cmake
   DESTINATION ${SWEEP_MESHER_3_CMAKE_DIR})
 
+# The optional CAD component (include/Sweep_mesher_3/CAD/): STEP and BREP solids through
+# OpenCASCADE 7.6. Its imported targets carry no include directory, and link only with libtbb.
+option(SWEEP_MESHER_3_WITH_CAD "Build the CAD component when OpenCASCADE is found" ON)
+set(SWEEP_MESHER_3_HAS_CAD OFF)
+if(SWEEP_MESHER_3_WITH_CAD)
+  # Its version file accepts only the exact version asked for: ask for none, check after.
+  # OpenCASCADE_FOUND is false when a data-exchange target refers to a visualization one we do
+  # not ask for: the targets we link tell.
+  find_package(OpenCASCADE CONFIG QUIET
+    COMPONENTS FoundationClasses ModelingData ModelingAlgorithms DataExchange)
+  if(TARGET TKSTEP AND TARGET TKOffset
+     AND "${OpenCASCADE_MAJOR_VERSION}.${OpenCASCADE_MINOR_VERSION}" VERSION_GREATER_EQUAL 7.6)
+    set(SWEEP_MESHER_3_HAS_CAD ON)
+    add_library(Sweep_mesher_3_CAD INTERFACE)
+    add_library(Sweep_mesher_3::CAD ALIAS Sweep_mesher_3_CAD)
+    set_target_properties(Sweep_mesher_3_CAD PROPERTIES EXPORT_NAME CAD)
+    target_include_directories(Sweep_mesher_3_CAD SYSTEM INTERFACE $<BUILD_INTERFACE:${OpenCASCADE_INCLUDE_DIR}>)
+    target_link_libraries(Sweep_mesher_3_CAD INTERFACE Sweep_mesher_3
+      TKSTEP TKXSBase TKBool TKBO TKPrim TKOffset TKShHealing TKTopAlgo TKGeomAlgo
+      TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
+    install(TARGETS Sweep_mesher_3_CAD EXPORT Sweep_mesher_3CADTargets)
+    install(EXPORT Sweep_mesher_3CADTargets NAMESPACE Sweep_mesher_3:: DESTINATION ${SWEEP_MESHER_3_CMAKE_DIR})
+    message(STATUS "CAD component: OpenCASCADE ${OpenCASCADE_MAJOR_VERSION}.${OpenCASCADE_MINOR_VERSION}.${OpenCASCADE_MAINTENANCE_VERSION}")
+  else()
+    message(STATUS "CAD component off: OpenCASCADE 7.6 (libocct-*-dev, libtbb-dev) not found")
+  endif()
+endif()
+
 if(SWEEP_MESHER_3_BUILD_TESTS)
   enable_testing()
 endif()

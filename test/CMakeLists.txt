@@ -7,11 +7,18 @@ find_program(SWEEP_MESHER_3_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
 find_program(SWEEP_MESHER_3_GMSH NAMES gmsh)
 
 # One executable per test_*.cpp: few translation units, since CGAL compiles slowly.
+# test_cad*.cpp need the CAD component (OpenCASCADE).
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^test_cad" AND NOT SWEEP_MESHER_3_HAS_CAD)
+    continue()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3 GTest::gtest GTest::gtest_main)
+  if(name MATCHES "^test_cad")
+    target_link_libraries(${name} PRIVATE Sweep_mesher_3::CAD)
+  endif()
   target_compile_definitions(${name} PRIVATE
     SWEEP_MESHER_3_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SWEEP_MESHER_3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

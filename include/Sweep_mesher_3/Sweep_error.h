@@ -17,7 +17,8 @@ enum class Error_code {
   invalid_surface,      // a surface that folds or leaves its domain
   inverted_output,      // the result would hold inverted elements
   io_error,             // a file that cannot be read or written
-  parse_error           // a file whose content is malformed
+  parse_error,          // a file whose content is malformed
+  not_sweepable         // a solid that no one-to-one sweep meshes (sweep_detection.h)
 };
 
 class Sweep_error : public std::runtime_error {
