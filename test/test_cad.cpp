@@ -3,27 +3,55 @@
 // detection and its refusals, and hex meshes of solids built with OpenCASCADE's modelling API,
 // written to STEP and read back, checked against the solids (nodes on their faces, volume,
 // conformity).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <Sweep_mesher_3/sweep_detection.h>
+#include <Sweep_mesher_3/sweep_intervals.h>
 #include <Sweep_mesher_3/CAD/Occ_face_surface_3.h>
 #include <Sweep_mesher_3/CAD/make_occ_brep_view.h>
+#include <Sweep_mesher_3/CAD/mesh_cad_file.h>
 #include <Sweep_mesher_3/CAD/read_cad_file.h>
-#include <Sweep_mesher_3/sweep_detection.h>
 
+#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepOffsetAPI_MakePipe.hxx>
+#include <BRepOffsetAPI_ThruSections.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
-#include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
-#include <Geom_BSplineSurface.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <GeomAPI_PointsToBSpline.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Shell.hxx>
+#include <gp_Circ.hxx>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 using namespace Sweep_mesher_3;
@@ -70,6 +98,236 @@ TopoDS_Face bspline_face(double z0) {
       grid(i, j) = gp_Pnt(2.5 * (i - 1), 8.0 * (j - 1) / 3, z0 + 0.6 * std::sin(i * 1.3) * std::cos(j * 0.9));
   const Handle(Geom_BSplineSurface) s = GeomAPI_PointsToBSplineSurface(grid).Surface();
   return BRepBuilderAPI_MakeFace(s, 1e-7).Face();
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// The test solids, built with OpenCASCADE's modelling API.
+
+TopoDS_Shape box() { return BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 20, 12, 8).Shape(); }
+TopoDS_Shape cylinder() { return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 12).Shape(); }
+TopoDS_Shape plate_with_holes() {
+  TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 40, 24, 5).Shape();
+  for (const auto& h : {std::array<double, 3>{10, 8, 3}, {28, 14, 4}, {12, 17, 2}})
+    plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(h[0], h[1], -1), gp_Dir(0, 0, 1)), h[2], 10).Shape()).Shape();
+  return plate;
+}
+// A ring profile revolved by 270 degrees about z, its top cut by a sphere about the origin
+// and its outside grooved by a torus: planes, cylinders, a sphere and a torus link the caps.
+TopoDS_Shape revolve_270() {
+  const TopoDS_Wire profile =
+      BRepBuilderAPI_MakePolygon(gp_Pnt(4, 0, 0), gp_Pnt(8, 0, 0), gp_Pnt(8, 0, 12), gp_Pnt(4, 0, 12), true).Wire();
+  TopoDS_Shape ring = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile).Face(), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)),
+                                            1.5 * pi).Shape();
+  ring = BRepAlgoAPI_Common(ring, BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 10).Shape()).Shape();
+  return BRepAlgoAPI_Cut(ring, BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 0, 3), gp_Dir(0, 0, 1)), 8, 1.5).Shape()).Shape();
+}
+// A square profile with a round hole swept along a B-spline.
+TopoDS_Shape pipe() {
+  TColgp_Array1OfPnt points(1, 4);
+  points(1) = gp_Pnt(0, 0, 0);
+  points(2) = gp_Pnt(0, 6, 20);
+  points(3) = gp_Pnt(12, 10, 40);
+  points(4) = gp_Pnt(25, 10, 50);
+  const Handle(Geom_BSplineCurve) spline = GeomAPI_PointsToBSpline(points).Curve();
+  const TopoDS_Wire spine = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(spline).Edge()).Wire();
+  const TopoDS_Wire square =
+      BRepBuilderAPI_MakePolygon(gp_Pnt(-4, -4, 0), gp_Pnt(4, -4, 0), gp_Pnt(4, 4, 0), gp_Pnt(-4, 4, 0), true).Wire();
+  BRepBuilderAPI_MakeFace face(square);
+  const gp_Circ circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 1.5);
+  face.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(circle).Edge()).Wire().Reversed()));
+  BRepOffsetAPI_MakePipe pipe(spine, face.Face());
+  pipe.Build();
+  return pipe.Shape();
+}
+// A loft from a square to an off-centre circle: caps that no affine map takes to each other.
+TopoDS_Shape loft() {
+  const TopoDS_Wire square =
+      BRepBuilderAPI_MakePolygon(gp_Pnt(-6, -6, 0), gp_Pnt(6, -6, 0), gp_Pnt(6, 6, 0), gp_Pnt(-6, 6, 0), true).Wire();
+  const TopoDS_Wire circle =
+      BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(1, 0, 15), gp_Dir(0, 0, 1)), 4)).Edge()).Wire();
+  BRepOffsetAPI_ThruSections loft(true, true);
+  loft.AddWire(square);
+  loft.AddWire(circle);
+  loft.Build();
+  return loft.Shape();
+}
+// A turned shaft: a cylinder, a cone and a thinner cylinder between two disks.
+TopoDS_Shape shaft() {
+  BRepBuilderAPI_MakePolygon p;
+  for (const auto& xz : {std::array<double, 2>{0, 0}, {10, 0}, {10, 20}, {6, 30}, {6, 50}, {0, 50}}) p.Add(gp_Pnt(xz[0], 0, xz[1]));
+  p.Close();
+  return BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(p.Wire()).Face(), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2 * pi).Shape();
+}
+// A bumpy B-spline face extruded along z: B-spline caps, sides that are surfaces of extrusion.
+TopoDS_Shape bspline_caps() { return BRepPrimAPI_MakePrism(bspline_face(0), gp_Vec(0, 0, 6)).Shape(); }
+// A prism over a rectangle whose bottom side is two collinear edges: its caps have five edges,
+// two of which meet tangentially.
+TopoDS_Shape tangent_vertex() {
+  BRepBuilderAPI_MakePolygon p;
+  for (const auto& xz : {std::array<double, 2>{0, 0}, {7, 0}, {16, 0}, {16, 10}, {0, 10}}) p.Add(gp_Pnt(xz[0], 0, xz[1]));
+  p.Close();
+  return BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(p.Wire()).Face(), gp_Vec(0, 12, 0)).Shape();
+}
+TopoDS_Shape tetrahedron() {
+  const gp_Pnt p[4] = {gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0), gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 10)};
+  BRepBuilderAPI_Sewing sewing;
+  for (const auto& t : {std::array<int, 3>{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}})
+    sewing.Add(BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakePolygon(p[t[0]], p[t[1]], p[t[2]], true).Wire()).Face());
+  sewing.Perform();
+  return BRepBuilderAPI_MakeSolid(TopoDS::Shell(sewing.SewedShape())).Solid();
+}
+TopoDS_Shape cube_with_crossing_holes() {
+  TopoDS_Shape cube = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, -10), 20, 20, 20).Shape();
+  for (const gp_Dir& d : {gp_Dir(1, 0, 0), gp_Dir(0, 1, 0), gp_Dir(0, 0, 1)})
+    cube = BRepAlgoAPI_Cut(cube, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0).Translated(gp_Vec(d) * -12), d), 4, 24).Shape()).Shape();
+  return cube;
+}
+TopoDS_Shape stepped_cylinder() {
+  return BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 8, 10).Shape(),
+                          BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 10), gp_Dir(0, 0, 1)), 5, 10).Shape()).Shape();
+}
+// Solids that share faces (OpenCASCADE's general fuse makes them share them).
+TopoDS_Shape glued(const std::vector<TopoDS_Shape>& solids) {
+  TopTools_ListOfShape arguments;
+  for (const auto& s : solids) arguments.Append(s);
+  BRepAlgoAPI_BuilderAlgo builder;
+  builder.SetArguments(arguments);
+  builder.Build();
+  return builder.Shape();
+}
+TopoDS_Shape two_boxes() {
+  return glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 7, 8, 6).Shape()});
+}
+TopoDS_Shape stacked_cylinders() {
+  return glued({BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 6).Shape(),
+                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 6), gp_Dir(0, 0, 1)), 5, 9).Shape()});
+}
+
+// ---------------------------------------------------------------------------------------------
+// What every mesh of a solid must be.
+
+using Mesh = Hex_mesh<K::Point_3>;
+
+// Every hex face is in at most two hexes, and a face in two runs opposite ways in them (both
+// positively oriented); the faces in one hex, the boundary, are returned.
+std::vector<std::array<std::uint32_t, 4>> expect_conforming(const Mesh& mesh) {
+  std::map<std::array<std::uint32_t, 4>, std::vector<std::array<std::uint32_t, 4>>> faces;
+  for (const auto& h : mesh.hexes)
+    for (const auto& f : outward_hex_faces) {
+      std::array<std::uint32_t, 4> q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, key = q;
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(q);
+    }
+  std::vector<std::array<std::uint32_t, 4>> boundary;
+  std::size_t bad = 0;
+  for (const auto& [key, qs] : faces) {
+    if (qs.size() == 1) { boundary.push_back(qs[0]); continue; }
+    if (qs.size() > 2) { ++bad; continue; }
+    // Opposite: the second is the first walked backwards from some node.
+    bool opposite = false;
+    for (int shift = 0; shift < 4; ++shift) {
+      bool all = true;
+      for (int i = 0; i < 4; ++i) all = all && qs[1][i] == qs[0][(shift - i + 8) % 4];
+      opposite = opposite || all;
+    }
+    bad += !opposite;
+  }
+  EXPECT_EQ(bad, 0u) << "faces shared by more than two hexes or in the same orientation";
+  return boundary;
+}
+
+// The largest distance of a boundary node of `mesh` from the boundary of `shape`.
+double largest_boundary_distance(const Mesh& mesh, const std::vector<std::array<std::uint32_t, 4>>& boundary,
+                                 const TopoDS_Shape& shape) {
+  std::vector<bool> on(mesh.points.size(), false);
+  for (const auto& q : boundary)
+    for (auto v : q) on[v] = true;
+  std::vector<TopoDS_Face> faces;
+  std::vector<Bnd_Box> boxes;
+  for (TopExp_Explorer x(shape, TopAbs_FACE); x.More(); x.Next()) {
+    faces.push_back(TopoDS::Face(x.Current()));
+    boxes.emplace_back();
+    BRepBndLib::Add(faces.back(), boxes.back(), false);
+  }
+  double worst = 0;
+  for (std::size_t v = 0; v < on.size(); ++v) {
+    if (!on[v]) continue;
+    const gp_Pnt p(mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z());
+    Bnd_Box at;
+    at.Add(p);
+    // Nearest boxes first: the face holding the node is usually the first tried.
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t f = 0; f < faces.size(); ++f) order.push_back({boxes[f].Distance(at), f});
+    std::sort(order.begin(), order.end());
+    const TopoDS_Vertex vertex = BRepBuilderAPI_MakeVertex(p).Vertex();
+    double d = 1e300;
+    for (const auto& [box_distance, f] : order) {
+      if (box_distance > d) break;
+      BRepExtrema_DistShapeShape dist(vertex, faces[f]);
+      if (dist.IsDone()) d = std::min(d, dist.Value());
+      if (d < 1e-9) break;
+    }
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+// The area of the solid's curved faces.
+double curved_area(const TopoDS_Shape& shape) {
+  double area = 0;
+  const auto model = make_occ_brep_view(shape);
+  for (const auto& f : model.view.faces)
+    if (!f.planar) area += f.area;
+  return area;
+}
+
+// A valid mesh of every solid of `shape` at element size h: no inverted hex, conforming, boundary
+// nodes on the boundary (within 1e-6 h), and each solid's volume within the chordal error of
+// faces curved no tighter than `radius` (area h'^2 / (8 radius), h' = 1.5 h the longest edge).
+void expect_valid_mesh(const Cad_mesh_result& r, const TopoDS_Shape& shape, double h, double radius) {
+  ASSERT_EQ(r.meshed(), r.solids.size());
+  EXPECT_EQ(r.quality.inverted, 0u);
+  EXPECT_GT(r.quality.min_scaled_jacobian, 0.2);
+  std::size_t hexes = 0;
+  double volume = 0;
+  for (const auto& s : r.solids) {
+    EXPECT_EQ(s.quality.inverted, 0u) << "solid " << s.solid;
+    EXPECT_LT(s.max_boundary_distance, 1e-6 * h) << "solid " << s.solid;
+    hexes += s.hexes;
+    volume += s.solid_volume;
+  }
+  EXPECT_EQ(hexes, r.mesh.hexes.size());
+  const double bound = curved_area(shape) * 2.25 * h * h / (8 * radius) + 1e-9 * volume;
+  double mesh_volume = 0;
+  for (const auto& s : r.solids) {
+    EXPECT_NEAR(s.mesh_volume, s.solid_volume, bound) << "solid " << s.solid;
+    mesh_volume += s.mesh_volume;
+  }
+  // The report's volume is the hexes' own.
+  double direct = 0;
+  for (const auto& hx : r.mesh.hexes) {
+    std::array<K::Point_3, 8> p;
+    for (int i = 0; i < 8; ++i) p[i] = r.mesh.points[hx[i]];
+    direct += internal::trilinear_hex_volume(p);
+  }
+  EXPECT_NEAR(direct, mesh_volume, 1e-9 * volume);
+  const auto boundary = expect_conforming(r.mesh);
+  EXPECT_EQ(boundary.size(), r.quality.boundary_faces);
+  EXPECT_LT(largest_boundary_distance(r.mesh, boundary, shape), 1e-6 * h);
+}
+
+// The shape through STEP, meshed at h.
+struct Meshed {
+  TopoDS_Shape shape;
+  Cad_mesh_result result;
+};
+Meshed mesh_through_step(const TopoDS_Shape& shape, const std::string& name, double h, Cad_mesh_options options = {}) {
+  const std::string path = scratch(name + ".step");
+  write_cad_file(shape, path);
+  options.element_size = h;
+  Meshed m{read_cad_file(path).shape, mesh_cad_file(path, options)};
+  return m;
 }
 
 } // namespace
@@ -263,4 +521,320 @@ TEST(CadFile, StepLengthUnitsAreKept) {
   const Cad_file b = read_cad_file(scratch("box.brep"));
   EXPECT_EQ(b.format, "BREP");
   EXPECT_EQ(b.length_unit, "");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Detection.
+
+TEST(CadDetection, VerticesAreClassifiedByTheirInteriorAngle) {
+  EXPECT_EQ(classify_vertex(pi / 3), Vertex_kind::end);
+  EXPECT_EQ(classify_vertex(pi / 2), Vertex_kind::end);
+  EXPECT_EQ(classify_vertex(0.9 * pi), Vertex_kind::side);
+  EXPECT_EQ(classify_vertex(pi), Vertex_kind::side);
+  EXPECT_EQ(classify_vertex(1.5 * pi), Vertex_kind::corner);
+  EXPECT_EQ(classify_vertex(2 * pi), Vertex_kind::reversal);
+}
+
+TEST(CadDetection, AFaceWithFiveEdgesTwoOfWhichMeetTangentiallyIsFourSided) {
+  const auto model = make_occ_brep_view(through_step(tangent_vertex(), "tangent_view"));
+  int five = 0;
+  for (std::size_t f = 0; f < model.view.faces.size(); ++f) {
+    const auto q = four_sided_corners(model.view, f);
+    EXPECT_TRUE(q.four_sided) << q.reason;
+    if (model.view.faces[f].loops[0].coedges.size() == 5) {
+      ++five;
+      const auto sides = logical_sides(model.view, f, q);
+      std::vector<std::size_t> lengths;
+      for (const auto& side : sides) lengths.push_back(side.size());
+      std::sort(lengths.begin(), lengths.end());
+      EXPECT_EQ(lengths, (std::vector<std::size_t>{1, 1, 1, 2}));
+    }
+  }
+  EXPECT_EQ(five, 2);
+}
+
+TEST(CadDetection, FindsCapsColumnsAndTheSweepKind) {
+  struct Case {
+    std::string name;
+    TopoDS_Shape shape;
+    std::string cap;
+    Sweep_kind kind;
+    std::size_t loops, stacked;
+  };
+  const std::vector<Case> cases = {{"box", box(), "plane", Sweep_kind::translation, 1, 0},
+                                   {"cylinder", cylinder(), "plane", Sweep_kind::translation, 1, 0},
+                                   {"plate", plate_with_holes(), "plane", Sweep_kind::translation, 4, 0},
+                                   {"revolve", revolve_270(), "plane", Sweep_kind::rotation, 1, 0},
+                                   {"pipe", pipe(), "plane", Sweep_kind::general, 2, 0},
+                                   {"loft", loft(), "plane", Sweep_kind::general, 1, 0},
+                                   {"shaft", shaft(), "plane", Sweep_kind::general, 1, 2},
+                                   {"bspline", bspline_caps(), "B-spline surface", Sweep_kind::translation, 1, 0}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto model = make_occ_brep_view(through_step(c.shape, "detect_" + c.name));
+    const Sweep_detection d = detect_sweep(model.view, 0);
+    EXPECT_EQ(model.view.faces[d.source].surface_type, c.cap);
+    EXPECT_EQ(model.view.faces[d.target].surface_type, c.cap);
+    EXPECT_EQ(d.kind, c.kind);
+    EXPECT_EQ(d.source_loops.size(), c.loops);
+    EXPECT_EQ(d.stacked_faces(), c.stacked);
+    // Every face is a cap or in exactly one column; corresponding loops have the same chains.
+    std::map<std::size_t, int> seen{{d.source, 1}, {d.target, 1}};
+    for (std::size_t l = 0; l < d.chains.size(); ++l) {
+      EXPECT_EQ(d.target_loops[l].size(), model.view.faces[d.target].loops[d.target_loop[l]].coedges.size());
+      for (const auto& chain : d.chains[l])
+        for (const auto& f : chain.column) ++seen[f.face];
+    }
+    EXPECT_EQ(seen.size(), model.view.faces.size());
+    for (const auto& [f, n] : seen) EXPECT_EQ(n, 1) << model.view.face_name(f);
+  }
+}
+
+TEST(CadDetection, TheShaftIsOneColumnOfACylinderAConeAndACylinder) {
+  const auto model = make_occ_brep_view(through_step(shaft(), "shaft_column"));
+  const Sweep_detection d = detect_sweep(model.view, 0);
+  ASSERT_EQ(d.chains.size(), 1u);
+  ASSERT_EQ(d.chains[0].size(), 1u);
+  std::vector<std::string> types;
+  for (const auto& f : d.chains[0][0].column) types.push_back(model.view.faces[f.face].surface_type);
+  const bool upwards = model.view.faces[d.source].centroid[2] < model.view.faces[d.target].centroid[2];
+  if (!upwards) std::reverse(types.begin(), types.end());
+  EXPECT_EQ(types, (std::vector<std::string>{"cylinder", "cone", "cylinder"}));
+}
+
+TEST(CadDetection, NonSweepableSolidsAreRefusedWithTheReason) {
+  const auto refusal = [](const TopoDS_Shape& shape, const std::string& name) {
+    const auto model = make_occ_brep_view(through_step(shape, name));
+    const auto c = find_sweeps(model.view, 0);
+    EXPECT_TRUE(c.sweeps.empty()) << name;
+    expect_error([&] { detect_sweep(model.view, 0); }, Error_code::not_sweepable, c.refusal);
+    return c.refusal;
+  };
+  const std::string tetra = refusal(tetrahedron(), "tetrahedron");
+  EXPECT_NE(tetra.find("4 faces cannot be linking faces"), std::string::npos) << tetra;
+  EXPECT_NE(tetra.find("face 0 (plane), face 1 (plane), face 2 (plane) and face 3 (plane) have 3 corners"), std::string::npos) << tetra;
+  const std::string sphere = refusal(BRepPrimAPI_MakeSphere(6).Shape(), "sphere");
+  EXPECT_NE(sphere.find("has 1 face(s); a sweep needs a source, a target and at least one linking face"), std::string::npos) << sphere;
+  const std::string holes = refusal(cube_with_crossing_holes(), "crossing_holes");
+  EXPECT_NE(holes.find("have 2 loops (a linking face has one)"), std::string::npos) << holes;
+  const std::string stepped = refusal(stepped_cylinder(), "stepped");
+  EXPECT_NE(stepped.find("3 faces cannot be linking faces"), std::string::npos) << stepped;
+  EXPECT_NE(stepped.find("has 2 loops"), std::string::npos) << stepped;
+  EXPECT_NE(stepped.find("many-to-one"), std::string::npos) << stepped;
+}
+
+TEST(CadDetection, ChosenFacesAreKeptOrRefusedWithTheReason) {
+  const auto model = make_occ_brep_view(through_step(box(), "box_choice"));
+  const Brep_view& v = model.view;
+  // Opposite faces: the face whose centroid is farthest from face 0's.
+  std::size_t opposite = 1;
+  const auto dist = [&](std::size_t a, std::size_t b) {
+    double d = 0;
+    for (int k = 0; k < 3; ++k) d += std::pow(v.faces[a].centroid[k] - v.faces[b].centroid[k], 2);
+    return d;
+  };
+  for (std::size_t f = 1; f < 6; ++f)
+    if (dist(0, f) > dist(0, opposite)) opposite = f;
+  Sweep_detection_options o;
+  o.source_face = opposite;
+  o.target_face = 0;
+  const auto d = detect_sweep(v, 0, o);
+  EXPECT_EQ(d.source, opposite);
+  EXPECT_EQ(d.target, 0u);
+  const std::size_t adjacent = opposite == 1 ? 2 : 1;
+  o.source_face = 0;
+  o.target_face = adjacent;
+  expect_error([&] { detect_sweep(v, 0, o); }, Error_code::not_sweepable,
+               "the source face 0 (plane) and the target face " + std::to_string(adjacent) + " (plane) share edge");
+  // A direction picks the pair across the box's 12 side.
+  Sweep_detection_options along;
+  along.direction = std::array<double, 3>{0, -1, 0.1};
+  const auto y = detect_sweep(v, 0, along);
+  EXPECT_LT(v.faces[y.target].centroid[1], v.faces[y.source].centroid[1]);
+  EXPECT_NEAR(std::abs(v.faces[y.target].centroid[1] - v.faces[y.source].centroid[1]), 12, 1e-9);
+  // A cylinder's side is closed by its seam: no cap.
+  const auto cyl = make_occ_brep_view(through_step(cylinder(), "cylinder_choice"));
+  Sweep_detection_options side;
+  for (std::size_t f = 0; f < 3; ++f)
+    if (cyl.view.faces[f].surface_type == "cylinder") side.source_face = f;
+  expect_error([&] { detect_sweep(cyl.view, 0, side); }, Error_code::not_sweepable, "is closed: its seam");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Interval assignment.
+
+TEST(CadIntervals, SumsOfSidesAgreeAndLoopsAreEven) {
+  // Edges 0 and 1 (lengths 7, 9) make one side, edge 2 (16) the side opposite; edges 3, 4 the
+  // other pair; loop {0, 1, 3, 2, 4} must be even.
+  Interval_assignment a({7, 9, 16, 10, 10.4}, {1, 1, 1, 1, 1});
+  a.equal({0, 1}, {2}, "face A (bottom and top)");
+  a.equal({3}, {4}, "face A (left and right)");
+  a.even({0, 1, 3, 2, 4}, "the loop");
+  const auto n = a.solve(1.5);
+  EXPECT_EQ(n[0] + n[1], n[2]);
+  EXPECT_EQ(n[3], n[4]);
+  EXPECT_EQ((n[0] + n[1] + n[2] + n[3] + n[4]) % 2, 0u);
+  EXPECT_NEAR(double(n[2]), 16 / 1.5, 1.5);
+  // A fixed total is split by length.
+  Interval_assignment b({10, 30}, {1, 1});
+  b.total({0, 1}, 8, "the column");
+  const auto m = b.solve(1);
+  EXPECT_EQ(m[0], 2u);
+  EXPECT_EQ(m[1], 6u);
+  // Sides that cannot agree: a = a + b.
+  Interval_assignment c({5, 5}, {1, 1});
+  c.equal({0}, {0, 1}, "face B");
+  expect_error([&] { c.solve(1); }, Error_code::not_sweepable, "face B");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Meshes of solids through STEP.
+
+TEST(CadMesh, Box) {
+  const auto m = mesh_through_step(box(), "mesh_box", 2);
+  expect_valid_mesh(m.result, m.shape, 2, 1);
+  const auto& s = m.result.solids.at(0);
+  EXPECT_EQ(s.kind, Sweep_kind::translation);
+  EXPECT_TRUE(s.structured_source);
+  EXPECT_EQ(s.hexes, 10u * 6 * 4);  // 20 x 12 x 8 at 2, whichever direction
+  EXPECT_NEAR(m.result.quality.min_scaled_jacobian, 1, 1e-12);
+  EXPECT_EQ(m.result.length_unit, "millimetre");
+}
+
+TEST(CadMesh, CylinderWithItsSeam) {
+  const auto m = mesh_through_step(cylinder(), "mesh_cylinder", 1.5);
+  expect_valid_mesh(m.result, m.shape, 1.5, 5);
+  const auto& s = m.result.solids.at(0);
+  EXPECT_EQ(s.source_surface, "plane");
+  EXPECT_EQ(s.layers, 8);  // 12 / 1.5
+  EXPECT_FALSE(s.structured_source);
+}
+
+TEST(CadMesh, PlateWithThreeHoles) {
+  const auto m = mesh_through_step(plate_with_holes(), "mesh_plate", 2);
+  expect_valid_mesh(m.result, m.shape, 2, 2);
+  EXPECT_EQ(m.result.solids.at(0).layers, 3);  // 5 / 2, rounded
+}
+
+TEST(CadMesh, Revolve270WithToroidalAndSphericalSides) {
+  const auto m = mesh_through_step(revolve_270(), "mesh_revolve", 1);
+  expect_valid_mesh(m.result, m.shape, 1, 1.5);
+  EXPECT_EQ(m.result.solids.at(0).kind, Sweep_kind::rotation);
+}
+
+TEST(CadMesh, PipeAlongABspline) {
+  const auto m = mesh_through_step(pipe(), "mesh_pipe", 1.5);
+  expect_valid_mesh(m.result, m.shape, 1.5, 1.5);
+  EXPECT_EQ(m.result.solids.at(0).kind, Sweep_kind::general);
+}
+
+TEST(CadMesh, LoftBetweenASquareAndACircle) {
+  const auto m = mesh_through_step(loft(), "mesh_loft", 1.5);
+  expect_valid_mesh(m.result, m.shape, 1.5, 4);
+  // The circle is the source: it is not four-sided, the square is.
+  EXPECT_FALSE(m.result.solids.at(0).structured_source);
+}
+
+TEST(CadMesh, StackedTurnedShaft) {
+  const auto m = mesh_through_step(shaft(), "mesh_shaft", 2);
+  expect_valid_mesh(m.result, m.shape, 2, 6);
+  EXPECT_EQ(m.result.solids.at(0).layers, 10 + 5 + 10);  // 20, 10.77 and 20 long at 2
+}
+
+TEST(CadMesh, BsplineCaps) {
+  const auto m = mesh_through_step(bspline_caps(), "mesh_bspline", 1);
+  expect_valid_mesh(m.result, m.shape, 1, 2);
+  EXPECT_EQ(m.result.solids.at(0).source_surface, "B-spline surface");
+}
+
+TEST(CadMesh, TangentExtraVertexOnCapsAndOnLinkingFaces) {
+  // Along y the caps have five edges; along x a linking face does, and the bottom is a column
+  // of two faces.
+  const auto y = mesh_through_step(tangent_vertex(), "mesh_tangent_y", 1.5);
+  expect_valid_mesh(y.result, y.shape, 1.5, 1);
+  EXPECT_TRUE(y.result.solids.at(0).structured_source);
+  Cad_mesh_options o;
+  o.direction = std::array<double, 3>{1, 0, 0};
+  o.layers = 9;
+  const auto x = mesh_through_step(tangent_vertex(), "mesh_tangent_x", 1.5, o);
+  expect_valid_mesh(x.result, x.shape, 1.5, 1);
+  EXPECT_EQ(x.result.solids.at(0).layers, 9);
+}
+
+TEST(CadMesh, SolidsSharingACapConform) {
+  const auto m = mesh_through_step(stacked_cylinders(), "mesh_stacked_cylinders", 1.5);
+  ASSERT_EQ(m.result.solids.size(), 2u);
+  EXPECT_TRUE(m.result.glued);
+  expect_valid_mesh(m.result, m.shape, 1.5, 5);
+  // The shared disk is inside: no boundary face lies in z = 6.
+  const auto boundary = expect_conforming(m.result.mesh);
+  std::size_t at_interface = 0;
+  for (const auto& q : boundary) {
+    bool all = true;
+    for (auto v : q) all = all && std::abs(m.result.mesh.points[v].z() - 6) < 1e-9;
+    at_interface += all;
+  }
+  EXPECT_EQ(at_interface, 0u);
+  EXPECT_GT(m.result.shared_nodes, 0u);
+  for (std::size_t h = 0; h < m.result.mesh.hexes.size(); ++h) {
+    double z = 0;
+    for (auto v : m.result.mesh.hexes[h]) z += m.result.mesh.points[v].z() / 8;
+    EXPECT_EQ(m.result.mesh.hex_volume[h], z < 6 ? 0 : 1);
+  }
+}
+
+TEST(CadMesh, SolidsSharingALinkingFaceConform) {
+  for (const bool along_z : {false, true}) {
+    Cad_mesh_options o;
+    if (along_z) o.direction = std::array<double, 3>{0, 0, 1};
+    const auto m = mesh_through_step(two_boxes(), along_z ? "mesh_two_boxes_z" : "mesh_two_boxes", 1.5, o);
+    ASSERT_EQ(m.result.solids.size(), 2u);
+    expect_valid_mesh(m.result, m.shape, 1.5, 1);
+    const auto boundary = expect_conforming(m.result.mesh);
+    std::size_t at_interface = 0;
+    for (const auto& q : boundary) {
+      bool all = true;
+      for (auto v : q) all = all && std::abs(m.result.mesh.points[v].x() - 10) < 1e-9;
+      at_interface += all;
+    }
+    EXPECT_EQ(at_interface, 0u) << (along_z ? "swept along z" : "swept along x");
+  }
+}
+
+TEST(CadMesh, UnsweepableSolidsFailTheRunOrAreSkipped) {
+  const TopoDS_Shape both = glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(),
+                                   BRepPrimAPI_MakeSphere(gp_Pnt(30, 0, 0), 4).Shape()});
+  const std::string path = scratch("box_and_sphere.step");
+  write_cad_file(both, path);
+  Cad_mesh_options o;
+  o.element_size = 2;
+  expect_error([&] { mesh_cad_file(path, o); }, Error_code::not_sweepable, "solid 1 has 1 face(s)");
+  o.skip_unsweepable = true;
+  const auto r = mesh_cad_file(path, o);
+  ASSERT_EQ(r.solids.size(), 2u);
+  EXPECT_TRUE(r.solids[0].meshed);
+  EXPECT_FALSE(r.solids[1].meshed);
+  EXPECT_NE(r.solids[1].refusal.find("a sweep needs a source"), std::string::npos);
+  for (auto v : r.mesh.hex_volume) EXPECT_EQ(v, 0);
+  // --solid picks one.
+  o.skip_unsweepable = false;
+  o.solid = 0;
+  EXPECT_EQ(mesh_cad_file(path, o).solids.size(), 1u);
+}
+
+TEST(CadMesh, ReportNamesTheChoiceAndTheUnit) {
+  const TopoDS_Shape c = cylinder();
+  const std::string path = scratch("report_cylinder.step");
+  write_cad_file(c, path, "M");
+  Cad_mesh_options o;
+  o.element_size = 1.5;
+  const auto r = mesh_cad_file(path, o);
+  EXPECT_EQ(r.length_unit, "metre");
+  EXPECT_EQ(r.format, "STEP");
+  const std::string text = to_text(r), json = to_json(r);
+  EXPECT_NE(text.find("translation sweep from face"), std::string::npos) << text;
+  EXPECT_NE(text.find("metre"), std::string::npos) << text;
+  EXPECT_NE(json.find("\"sweep_kind\": \"translation\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"source_surface\": \"plane\""), std::string::npos) << json;
+  EXPECT_NEAR(r.solids.at(0).solid_volume, pi * 25 * 12, 1e-6);
 }

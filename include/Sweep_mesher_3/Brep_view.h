@@ -49,6 +49,7 @@ struct Brep_view {
     bool planar = false;
     double area = 0;
     Point centroid{};
+    std::size_t id = 0;  // the number the user knows the face by (its index in the file)
   };
   struct Solid {
     std::vector<std::size_t> faces;
@@ -63,9 +64,9 @@ struct Brep_view {
   std::size_t first_vertex(const Coedge& c) const { return c.reversed ? edges[c.edge].target : edges[c.edge].source; }
   std::size_t last_vertex(const Coedge& c) const { return c.reversed ? edges[c.edge].source : edges[c.edge].target; }
 
-  // "face 3 (cylinder)", as messages name a face.
+  // "face 3 (cylinder)", as messages name a face: by its id.
   std::string face_name(std::size_t f) const {
-    return "face " + std::to_string(f) + (faces.at(f).surface_type.empty() ? "" : " (" + faces[f].surface_type + ")");
+    return "face " + std::to_string(faces.at(f).id) + (faces[f].surface_type.empty() ? "" : " (" + faces[f].surface_type + ")");
   }
 };
 

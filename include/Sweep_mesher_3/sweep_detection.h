@@ -64,7 +64,8 @@ using Logical_side = std::vector<Side_piece>;
 struct Four_sided_face {
   bool four_sided = false;
   std::array<std::size_t, 4> corners{};
-  std::string reason;  // why not, when not: "face 4 (plane) has 2 loops"
+  std::string problem;  // why not, when not: "has 2 loops (a linking face has one)"
+  std::string reason;   // the same with the face named: "face 4 (plane) has 2 loops ..."
 };
 
 // Whether `f` is four-sided: one loop, no pole, and four end vertices with neither corner nor
@@ -72,18 +73,18 @@ struct Four_sided_face {
 inline Four_sided_face four_sided_corners(const Brep_view& view, std::size_t f) {
   Four_sided_face result;
   const auto& face = view.faces.at(f);
-  if (face.loops.size() != 1) {
-    result.reason = view.face_name(f) + " has " + std::to_string(face.loops.size()) + " loops";
+  const auto refuse = [&](const std::string& problem) {
+    result.problem = problem;
+    result.reason = view.face_name(f) + " " + problem;
     return result;
-  }
+  };
+  if (face.loops.size() != 1) return refuse("has " + std::to_string(face.loops.size()) + " loops (a linking face has one)");
   const auto& loop = face.loops[0].coedges;
   std::vector<std::size_t> ends;
   std::size_t corners = 0, reversals = 0;
   for (std::size_t i = 0; i < loop.size(); ++i) {
-    if (view.edges[loop[i].edge].degenerate) {
-      result.reason = view.face_name(f) + " has a degenerate edge (a pole), edge " + std::to_string(loop[i].edge);
-      return result;
-    }
+    if (view.edges[loop[i].edge].degenerate)
+      return refuse("has a degenerate edge (a pole), edge " + std::to_string(loop[i].edge));
     const Vertex_kind kind = classify_vertex(loop[i].angle);
     if (kind == Vertex_kind::end) ends.push_back(i);
     if (kind == Vertex_kind::corner) ++corners;
@@ -96,12 +97,11 @@ inline Four_sided_face four_sided_corners(const Brep_view& view, std::size_t f) 
     return result;
   }
   std::ostringstream why;
-  why << view.face_name(f) << " has " << ends.size() << " end vertices (interior angle near 90 degrees)";
-  if (corners > 0) why << " and " << corners << " corner vertices (near 270 degrees)";
-  if (reversals > 0) why << " and " << reversals << " reversal vertices (near 360 degrees)";
-  why << " where a four-sided face has 4 end vertices and no corner";
-  result.reason = why.str();
-  return result;
+  why << "has " << ends.size() << " corners (vertices with an interior angle near 90 degrees)";
+  if (corners > 0) why << " and " << corners << " re-entrant corners (near 270 degrees)";
+  if (reversals > 0) why << " and " << reversals << " reversals (near 360 degrees)";
+  why << " where a four-sided face has 4 corners and no re-entrant one";
+  return refuse(why.str());
 }
 
 // The logical sides of a four-sided face, in its loop's order, walked along its coedges.
@@ -245,11 +245,14 @@ public:
           const auto& u = uses_[c.edge];
           if (u[0].face == cap && u[1].face == cap)
             return fail(name + " is closed: its seam, edge " + std::to_string(c.edge) + ", bounds it twice; a cap must be a disk with holes");
-          const std::size_t other = u[0].face == cap ? u[1].face : u[0].face;
-          if (other == source || other == target)
-            return fail("the source " + S + " and the target " + T + " share edge " + std::to_string(c.edge));
         }
     }
+    for (const auto& loop : sf.loops)
+      for (const auto& c : loop.coedges) {
+        const auto& u = uses_[c.edge];
+        if (u[0].face == target || u[1].face == target)
+          return fail("the source " + S + " and the target " + T + " share edge " + std::to_string(c.edge));
+      }
 
     Sweep_detection d;
     d.solid = solid_;
@@ -547,13 +550,31 @@ inline Sweep_candidates find_sweeps(const Brep_view& view, std::size_t solid, co
   std::vector<std::size_t> not_four;
   for (std::size_t f : faces)
     if (!finder.quad(f).four_sided) not_four.push_back(f);
-  if (not_four.size() > 2) {
+  const bool chosen = options.source_face || options.target_face;
+  if (not_four.size() > 2 && !chosen) {
+    // The faces grouped by what keeps them from being linking faces.
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
+    for (std::size_t f : not_four) {
+      const std::string& problem = finder.quad(f).problem;
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == problem; });
+      if (it == groups.end()) groups.push_back({problem, {f}});
+      else it->second.push_back(f);
+    }
     std::string list;
-    for (std::size_t k = 0; k < not_four.size() && k < 4; ++k) list += (k ? "; " : "") + finder.quad(not_four[k]).reason;
-    if (not_four.size() > 4) list += "; ...";
+    for (std::size_t g = 0; g < groups.size() && g < 4; ++g) {
+      const auto& faces_g = groups[g].second;
+      std::string names;
+      for (std::size_t k = 0; k < faces_g.size() && k < 6; ++k)
+        names += (k == 0 ? "" : k + 1 == faces_g.size() ? " and " : ", ") + view.face_name(faces_g[k]);
+      if (faces_g.size() > 6) names += " and " + std::to_string(faces_g.size() - 6) + " more";
+      std::string problem = groups[g].first;
+      if (faces_g.size() > 1 && problem.compare(0, 4, "has ") == 0) problem = "have " + problem.substr(4);
+      list += (g ? "; " : "") + names + " " + problem;
+    }
+    if (groups.size() > 4) list += "; ...";
     result.refusal = name + " is not one-to-one sweepable: " + std::to_string(not_four.size()) +
-                     " faces cannot be linking faces, but only the source and the target may be other than four-sided (" +
-                     list + "); meshing it needs several sources or targets (a many-to-one sweep, not supported) "
+                     " faces cannot be linking faces, but only the source and the target may be other than four-sided: " +
+                     list + ". Meshing it needs several sources or targets (a many-to-one sweep, not supported) "
                      "or cutting it into sweepable solids";
     return result;
   }
@@ -561,9 +582,12 @@ inline Sweep_candidates find_sweeps(const Brep_view& view, std::size_t solid, co
   const auto allowed = [&](std::size_t s, std::size_t t) {
     return (!options.source_face || *options.source_face == s) && (!options.target_face || *options.target_face == t);
   };
-  const bool forced = options.source_face && options.target_face;
-  if (forced) pairs.push_back({*options.source_face, *options.target_face});
-  else if (not_four.size() == 2) {
+  if (chosen) {
+    // Every pair the choice allows, so that a refused choice is told why.
+    for (std::size_t s : faces)
+      for (std::size_t t : faces)
+        if (s != t && allowed(s, t)) pairs.push_back({s, t});
+  } else if (not_four.size() == 2) {
     for (auto p : {std::make_pair(not_four[0], not_four[1]), std::make_pair(not_four[1], not_four[0])})
       if (allowed(p.first, p.second)) pairs.push_back(p);
   } else {

@@ -155,6 +155,7 @@ inline Occ_brep_model make_occ_brep_view(const TopoDS_Shape& shape) {
     BRepGProp::SurfaceProperties(face, props);
     out.area = props.Mass();
     out.centroid = internal::occ_point(props.CentreOfMass());
+    out.id = f;
     const std::string name = "face " + std::to_string(f) + " (" + out.surface_type + ")";
 
     std::vector<TopoDS_Wire> wires;

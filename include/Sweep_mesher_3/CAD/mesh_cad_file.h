@@ -1,0 +1,616 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The CAD entry point: a STEP or BREP file (or an OpenCASCADE shape) meshed solid by solid by
+// one-to-one sweeps found automatically, each solid its own volume group, the solids glued
+// where they touch so that their meshes conform across shared faces; with a report per solid
+// (source and target, sweep kind, quality, distance of boundary nodes from their faces, mesh
+// volume against the solid's) and the reason for every solid that cannot be swept.
+#ifndef SWEEP_MESHER_3_CAD_MESH_CAD_FILE_H
+#define SWEEP_MESHER_3_CAD_MESH_CAD_FILE_H
+
+#include <Sweep_mesher_3/CAD/internal/before_opencascade.h>
+#include <Sweep_mesher_3/mesh_cap_structured.h>
+#include <Sweep_mesher_3/mesh_cap_unstructured.h>
+#include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/sweep.h>
+#include <Sweep_mesher_3/sweep_detection.h>
+#include <Sweep_mesher_3/sweep_intervals.h>
+#include <Sweep_mesher_3/CAD/make_occ_brep_view.h>
+#include <Sweep_mesher_3/CAD/make_occ_sweep_volume.h>
+#include <Sweep_mesher_3/CAD/read_cad_file.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepGProp.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace Sweep_mesher_3 {
+
+using Cad_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+struct Cad_mesh_options {
+  double element_size = 0;           // 0: a twentieth of the meshed solids' bounding-box diagonal
+  int layers = 0;                    // 0: the layers follow the element size too
+  std::optional<std::size_t> solid;  // mesh this solid only (index in the file's order)
+  // The choice of sweep, for the solid that holds the source face (or `solid`): face indices
+  // in the file's face order.
+  std::optional<std::size_t> source_face, target_face;
+  std::optional<std::array<double, 3>> direction;
+  // false: a solid that cannot be swept is a Sweep_error(not_sweepable) naming each one and
+  // why; true: it is reported, and the others are meshed.
+  bool skip_unsweepable = false;
+};
+
+struct Cad_solid_report {
+  std::size_t solid = 0;  // in the file's order
+  bool meshed = false;
+  std::string refusal;    // why not, when not meshed
+  std::size_t source_face = 0, target_face = 0;  // in the file's face order
+  std::string source_surface, target_surface;
+  Sweep_kind kind = Sweep_kind::general;
+  bool structured_source = false;
+  int layers = 0;
+  std::size_t hexes = 0;
+  Quality_report quality;
+  // The largest distance of a boundary node from the face (trimmed) it lies on, in the file's
+  // length unit; the mesh's volume and the solid's (BRepGProp).
+  double max_boundary_distance = std::numeric_limits<double>::quiet_NaN();
+  double mesh_volume = std::numeric_limits<double>::quiet_NaN();
+  double solid_volume = std::numeric_limits<double>::quiet_NaN();
+  double seconds_detection = 0, seconds_meshing = 0, seconds_checks = 0;
+};
+
+struct Cad_mesh_result {
+  Hex_mesh<Cad_kernel::Point_3> mesh;  // every meshed solid; hex_volume: the solid's index
+  std::vector<Cad_solid_report> solids;
+  std::string format, length_unit;
+  double element_size = 0;
+  bool glued = false;            // solids made to share their coincident faces
+  std::size_t shared_nodes = 0;  // nodes that two solids' meshes share
+  Quality_report quality;        // of the whole mesh
+  double seconds_intervals = 0;
+  std::size_t meshed() const {
+    std::size_t n = 0;
+    for (const auto& s : solids) n += s.meshed;
+    return n;
+  }
+};
+
+namespace internal {
+
+// The shape with coincident faces of different solids made one (OpenCASCADE's general fuse),
+// and for every face and solid of it the index of the one it comes from in the input.
+struct Glued_shape {
+  TopoDS_Shape shape;
+  std::vector<std::size_t> face_id, solid_id;
+  bool glued = false;
+};
+
+inline Glued_shape glue_solids(const TopoDS_Shape& shape) {
+  Glued_shape result;
+  result.shape = shape;
+  TopTools_IndexedMapOfShape faces, solids;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  const auto identity = [&](const TopoDS_Shape& s) {
+    TopTools_IndexedMapOfShape f, v;
+    TopExp::MapShapes(s, TopAbs_FACE, f);
+    TopExp::MapShapes(s, TopAbs_SOLID, v);
+    result.face_id.resize(std::size_t(f.Extent()));
+    result.solid_id.resize(std::size_t(v.Extent()));
+    for (std::size_t i = 0; i < result.face_id.size(); ++i) result.face_id[i] = i;
+    for (std::size_t i = 0; i < result.solid_id.size(); ++i) result.solid_id[i] = i;
+  };
+  identity(shape);
+  if (solids.Extent() < 2) return result;
+  TopTools_ListOfShape arguments;
+  for (int i = 1; i <= solids.Extent(); ++i) arguments.Append(solids(i));
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box, false);
+  BRepAlgoAPI_BuilderAlgo builder;
+  builder.SetArguments(arguments);
+  builder.SetRunParallel(false);
+  builder.SetFuzzyValue(1e-9 * std::sqrt(box.SquareExtent()));
+  builder.Build();
+  if (!builder.IsDone() || builder.HasErrors()) return result;
+  TopTools_IndexedMapOfShape new_faces, new_solids;
+  TopExp::MapShapes(builder.Shape(), TopAbs_FACE, new_faces);
+  TopExp::MapShapes(builder.Shape(), TopAbs_SOLID, new_solids);
+  if (new_solids.Extent() != solids.Extent()) return result;  // overlapping solids were split
+  const auto origins = [&](const TopTools_IndexedMapOfShape& before, const TopTools_IndexedMapOfShape& after) {
+    std::vector<std::size_t> id(std::size_t(after.Extent()), std::numeric_limits<std::size_t>::max());
+    for (int i = 1; i <= before.Extent(); ++i) {
+      const TopTools_ListOfShape& modified = builder.Modified(before(i));
+      std::vector<int> images;
+      if (modified.IsEmpty() && !builder.IsDeleted(before(i))) images.push_back(after.FindIndex(before(i)));
+      for (auto it = modified.begin(); it != modified.end(); ++it) images.push_back(after.FindIndex(*it));
+      for (int k : images)
+        if (k > 0) id[std::size_t(k - 1)] = std::min(id[std::size_t(k - 1)], std::size_t(i - 1));
+    }
+    return id;
+  };
+  std::vector<std::size_t> face_id = origins(faces, new_faces), solid_id = origins(solids, new_solids);
+  for (auto* ids : {&face_id, &solid_id})
+    for (std::size_t i = 0; i < ids->size(); ++i)
+      if ((*ids)[i] == std::numeric_limits<std::size_t>::max()) return result;  // no history: keep the input
+  result.shape = builder.Shape();
+  result.face_id = std::move(face_id);
+  result.solid_id = std::move(solid_id);
+  result.glued = new_faces.Extent() < faces.Extent();
+  if (!result.glued) {  // nothing touched: the input, with its own numbering
+    result.shape = shape;
+    identity(shape);
+  }
+  return result;
+}
+
+// The exact volume of a trilinear hexahedron (VTK order): det J integrated by 2 x 2 x 2 Gauss
+// points, exact for its degree.
+template <class Point_3>
+double trilinear_hex_volume(const std::array<Point_3, 8>& p) {
+  static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  double volume = 0;
+  for (double x : g)
+    for (double y : g)
+      for (double z : g) {
+        double J[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        const double at[3] = {x, y, z};
+        for (int i = 0; i < 8; ++i) {
+          double w[3], dw[3];
+          for (int a = 0; a < 3; ++a) {
+            w[a] = corner[i][a] ? at[a] : 1 - at[a];
+            dw[a] = corner[i][a] ? 1 : -1;
+          }
+          const double d[3] = {dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]};
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) J[a][b] += CGAL::to_double(p[i][a]) * d[b];
+        }
+        volume += (J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+                   J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0])) / 8;
+      }
+  return volume;
+}
+
+// The distance of a point from a trimmed face: the projection on its surface when that falls
+// inside the face, otherwise the exact distance to the face (BRepExtrema).
+class Face_distance {
+public:
+  explicit Face_distance(const TopoDS_Face& face) : face_(face) {
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    projector_.Init(BRep_Tool::Surface(face), u0, u1, v0, v1);
+    tolerance_ = BRep_Tool::Tolerance(face);
+  }
+  double operator()(const gp_Pnt& p) {
+    projector_.Perform(p);
+    if (projector_.NbPoints() > 0) {
+      double u, v;
+      projector_.LowerDistanceParameters(u, v);
+      const BRepClass_FaceClassifier inside(face_, gp_Pnt2d(u, v), tolerance_);
+      if (inside.State() == TopAbs_IN || inside.State() == TopAbs_ON) return projector_.LowerDistance();
+    }
+    BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(p).Vertex(), face_);
+    return d.IsDone() && d.NbSolution() > 0 ? d.Value() : std::numeric_limits<double>::infinity();
+  }
+
+private:
+  TopoDS_Face face_;
+  GeomAPI_ProjectPointOnSurf projector_;
+  double tolerance_ = 1e-7;
+};
+
+// A copy of a cap mesh in its face's own (u,v) with its quads counter-clockwise there: the
+// mesh of a mirrored target is mirrored back and its quads turned.
+template <class Kernel>
+Quad_mesh<Kernel> cap_mesh_in_face_uv(const Quad_mesh<Kernel>& mesh, bool mirrored) {
+  using Vertex = typename Quad_mesh<Kernel>::Vertex_index;
+  const auto uv = uv_map<Kernel>(mesh);
+  Quad_mesh<Kernel> out;
+  auto out_uv = uv_map<Kernel>(out);
+  std::vector<Vertex> map(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (Vertex v : mesh.vertices()) {
+    map[std::size_t(v)] = out.add_vertex(mesh.point(v));
+    const auto& p = uv[v];
+    out_uv[map[std::size_t(v)]] = mirrored ? typename Kernel::Point_2(-p.x(), p.y()) : p;
+  }
+  for (auto f : mesh.faces()) {
+    std::vector<Vertex> q;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) q.push_back(map[std::size_t(v)]);
+    if (mirrored) std::reverse(q.begin(), q.end());
+    out.add_face(q);
+  }
+  return out;
+}
+
+inline std::string join_ids(const std::vector<std::size_t>& ids) {
+  std::string s;
+  for (std::size_t i : ids) s += (s.empty() ? "" : ", ") + std::to_string(i);
+  return s;
+}
+
+} // namespace internal
+
+// Meshes every solid of `shape` (or options.solid) whose lengths are in `length_unit`.
+inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_options& options = {},
+                                      const std::string& length_unit = "") {
+  using K = Cad_kernel;
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Cad_mesh_result result;
+  result.length_unit = length_unit;
+
+  const internal::Glued_shape glued = internal::glue_solids(input);
+  result.glued = glued.glued;
+  Occ_brep_model model = make_occ_brep_view(glued.shape);
+  Brep_view& view = model.view;
+  for (std::size_t f = 0; f < view.faces.size(); ++f) view.faces[f].id = glued.face_id[f];
+  const std::size_t solids = view.solids.size();
+  if (solids == 0) throw Sweep_error(Error_code::invalid_argument, "the shape holds no solid");
+  // Solids in the file's order: position p holds the view's solid by_file[p].
+  std::vector<std::size_t> by_file(solids);
+  for (std::size_t s = 0; s < solids; ++s) by_file[s] = s;
+  std::sort(by_file.begin(), by_file.end(), [&](std::size_t a, std::size_t b) { return glued.solid_id[a] < glued.solid_id[b]; });
+  if (options.solid && *options.solid >= solids)
+    throw Sweep_error(Error_code::invalid_argument, "there is no solid " + std::to_string(*options.solid) + "; the file holds " +
+                                                        std::to_string(solids));
+  const auto view_face = [&](std::size_t id) {
+    for (std::size_t f = 0; f < view.faces.size(); ++f)
+      if (view.faces[f].id == id) return f;
+    throw Sweep_error(Error_code::invalid_argument, "there is no face " + std::to_string(id) + "; the file holds " +
+                                                        std::to_string(glued.face_id.empty() ? 0 : *std::max_element(glued.face_id.begin(), glued.face_id.end()) + 1));
+  };
+  std::optional<std::size_t> source_face, target_face;
+  if (options.source_face) source_face = view_face(*options.source_face);
+  if (options.target_face) target_face = view_face(*options.target_face);
+
+  std::vector<std::size_t> wanted;  // view solids, in the file's order
+  for (std::size_t p = 0; p < solids; ++p)
+    if (!options.solid || *options.solid == p) wanted.push_back(by_file[p]);
+  std::vector<Cad_solid_report> reports(solids);
+  for (std::size_t s = 0; s < solids; ++s) reports[s].solid = glued.solid_id[s];
+  for (std::size_t s : wanted) {
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(model.solids[s], props);
+    reports[s].solid_volume = std::abs(props.Mass());
+  }
+
+  // Element size from the meshed solids' extent.
+  {
+    Bnd_Box box;
+    for (std::size_t s : wanted) BRepBndLib::Add(model.solids[s], box, false);
+    result.element_size = options.element_size > 0 ? options.element_size : std::sqrt(box.SquareExtent()) / 20;
+    if (!(result.element_size > 0) || !std::isfinite(result.element_size))
+      throw Sweep_error(Error_code::invalid_argument, "the element size must be a positive number");
+  }
+
+  // Detection per solid. The choice of faces goes to options.solid, or else to the solids that
+  // hold the source face (the target face without one); the direction to every solid.
+  std::vector<Sweep_candidates> candidates(solids);
+  for (std::size_t s : wanted) {
+    const auto start = Clock::now();
+    const auto& faces = view.solids[s].faces;
+    const auto holds = [&](const std::optional<std::size_t>& f) { return f && std::count(faces.begin(), faces.end(), *f) > 0; };
+    Sweep_detection_options o;
+    if (options.solid || holds(source_face) || (!source_face && holds(target_face))) {
+      o.source_face = source_face;
+      o.target_face = target_face;
+    }
+    o.direction = options.direction;
+    try {
+      candidates[s] = find_sweeps(view, s, o);
+    } catch (const Sweep_error& e) {
+      candidates[s].refusal = e.what();
+    }
+    reports[s].seconds_detection = seconds_since(start);
+  }
+
+  // One sweep per solid, so that a face two solids share is a linking face of both or a cap
+  // of both, and a shared cap is the source of the solid meshed second (it reuses the mesh).
+  std::vector<std::vector<std::size_t>> solids_of_face(view.faces.size());
+  for (std::size_t s : wanted)
+    for (std::size_t f : view.solids[s].faces) solids_of_face[f].push_back(s);
+  enum class Role { none, cap, linking };
+  std::vector<Role> role(view.faces.size(), Role::none);
+  std::vector<std::optional<Sweep_detection>> chosen(solids);
+  std::vector<std::size_t> order;
+  {
+    std::vector<bool> queued(solids, false);
+    for (std::size_t seed : wanted) {
+      if (queued[seed]) continue;
+      std::queue<std::size_t> queue;
+      queue.push(seed);
+      queued[seed] = true;
+      while (!queue.empty()) {
+        const std::size_t s = queue.front();
+        queue.pop();
+        order.push_back(s);
+        for (std::size_t f : view.solids[s].faces)
+          for (std::size_t t : solids_of_face[f])
+            if (!queued[t]) { queued[t] = true; queue.push(t); }
+      }
+    }
+  }
+  for (std::size_t s : order) {
+    auto& c = candidates[s];
+    if (c.sweeps.empty()) {
+      reports[s].refusal = c.refusal;
+      continue;
+    }
+    for (auto& d : c.sweeps) {
+      bool fits = true;
+      for (std::size_t f : view.solids[s].faces) {
+        if (role[f] == Role::none) continue;
+        const bool cap = f == d.source || f == d.target;
+        fits = fits && (role[f] == Role::cap) == cap && (!cap || f == d.source);
+      }
+      if (fits) { chosen[s] = d; break; }
+    }
+    if (!chosen[s]) {
+      std::vector<std::size_t> shared;
+      for (std::size_t f : view.solids[s].faces)
+        if (role[f] != Role::none) shared.push_back(view.faces[f].id);
+      reports[s].refusal = "solid " + std::to_string(reports[s].solid) + ": none of its sweeps agrees with the solids it touches on faces " +
+                           internal::join_ids(shared) + " (a shared face must be a cap of both or a linking face of both, "
+                           "and a solid cannot take both its caps from other solids)";
+      continue;
+    }
+    for (std::size_t f : view.solids[s].faces)
+      role[f] = (f == chosen[s]->source || f == chosen[s]->target) ? Role::cap : Role::linking;
+  }
+
+  // Intervals for all chosen sweeps together: shared edges get one count.
+  std::vector<Sweep_detection> sweeps;
+  for (std::size_t s : order)
+    if (chosen[s]) sweeps.push_back(*chosen[s]);
+  std::vector<std::size_t> counts;
+  {
+    const auto start = Clock::now();
+    try {
+      counts = assign_sweep_intervals(view, sweeps, result.element_size, options.layers);
+    } catch (const Sweep_error& e) {
+      for (std::size_t s : order)
+        if (chosen[s]) {
+          reports[s].refusal = e.what();
+          chosen[s].reset();
+        }
+    }
+    result.seconds_intervals = seconds_since(start);
+  }
+  const std::vector<Occ_edge_nodes> nodes = counts.empty() ? std::vector<Occ_edge_nodes>() : make_occ_edge_nodes(model, counts);
+
+  // Meshing, in the order chosen; cap meshes kept in their faces' own (u,v) for reuse.
+  std::map<std::size_t, Quad_mesh<K>> cap_meshes;
+  std::vector<Hex_mesh<K::Point_3>> meshes(solids);
+  for (std::size_t s : order) {
+    if (!chosen[s]) continue;
+    const Sweep_detection& d = *chosen[s];
+    Cad_solid_report& report = reports[s];
+    const auto start = Clock::now();
+    try {
+      const Occ_sweep_volume<K> v = make_occ_sweep_volume<K>(model, d, nodes);
+      Quad_mesh<K> source;
+      const auto reused = cap_meshes.find(d.source);
+      if (reused != cap_meshes.end()) source = reused->second;
+      else if (v.structured_source)
+        source = mesh_cap_structured<K>(v.volume.source.surface, v.volume.source.loops[0], v.source_corner_nodes);
+      else
+        source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, result.element_size);
+      auto swept = sweep<K>(v.volume, source, parameters::edge_nodes(Edge_nodes::parameter));
+      cap_meshes.emplace(d.source, source);
+      cap_meshes.emplace(d.target, internal::cap_mesh_in_face_uv<K>(swept.target_mesh, v.target_mirrored));
+      report.seconds_meshing = seconds_since(start);
+
+      const auto check_start = Clock::now();
+      report.meshed = true;
+      report.source_face = view.faces[d.source].id;
+      report.target_face = view.faces[d.target].id;
+      report.source_surface = view.faces[d.source].surface_type;
+      report.target_surface = view.faces[d.target].surface_type;
+      report.kind = d.kind;
+      report.structured_source = v.structured_source;
+      report.layers = v.layers;
+      report.hexes = swept.mesh.hexes.size();
+      report.quality = swept.report;
+      // Boundary nodes on their faces: level 0 on the source, level r on the target, loop
+      // nodes between on their column's faces.
+      const auto matched = match_boundary_loops<K>(source, v.volume.source.loops);
+      std::vector<std::size_t> index(source.number_of_vertices() + source.number_of_removed_vertices(), 0);
+      std::size_t n = 0;
+      for (auto vertex : source.vertices()) index[std::size_t(vertex)] = n++;
+      std::map<std::size_t, std::unique_ptr<internal::Face_distance>> distance;
+      const auto distance_to = [&](std::size_t face, const K::Point_3& p) {
+        auto& d = distance[face];
+        if (!d) d = std::make_unique<internal::Face_distance>(model.faces[face]);
+        return (*d)(gp_Pnt(p.x(), p.y(), p.z()));
+      };
+      double worst = 0;
+      const int r = v.layers;
+      for (std::size_t c = 0; c < n; ++c) {
+        worst = std::max(worst, distance_to(d.source, swept.mesh.points[c]));
+        worst = std::max(worst, distance_to(d.target, swept.mesh.points[std::size_t(r) * n + c]));
+      }
+      for (std::size_t l = 0; l < matched.size(); ++l)
+        for (std::size_t i = 0; i < matched[l].size(); ++i)
+          for (int k = 1; k < r; ++k)
+            worst = std::max(worst, distance_to(v.face_of(l, i, k), swept.mesh.points[std::size_t(k) * n + index[std::size_t(matched[l][i])]]));
+      report.max_boundary_distance = worst;
+      double volume = 0;
+      for (const auto& h : swept.mesh.hexes) {
+        std::array<K::Point_3, 8> p;
+        for (int i = 0; i < 8; ++i) p[i] = swept.mesh.points[h[i]];
+        volume += internal::trilinear_hex_volume(p);
+      }
+      report.mesh_volume = volume;
+      report.seconds_checks = seconds_since(check_start);
+      meshes[s] = std::move(swept.mesh);
+    } catch (const Sweep_error& e) {
+      report.meshed = false;
+      report.refusal = "solid " + std::to_string(report.solid) + ": " + e.what();
+    }
+  }
+
+  for (std::size_t p = 0; p < solids; ++p) {
+    const std::size_t s = by_file[p];
+    if (std::find(wanted.begin(), wanted.end(), s) != wanted.end()) result.solids.push_back(reports[s]);
+  }
+  if (!options.skip_unsweepable) {
+    std::string refused;
+    for (const auto& r : result.solids)
+      if (!r.meshed) refused += (refused.empty() ? "" : "\n") + r.refusal;
+    if (!refused.empty()) throw Sweep_error(Error_code::not_sweepable, refused);
+  }
+
+  // One mesh: nodes that two solids place at the same point (their shared faces) become one.
+  auto& mesh = result.mesh;
+  double tolerance = 1e-6 * result.element_size;
+  for (const auto& e : model.edges) tolerance = std::max(tolerance, 10 * BRep_Tool::Tolerance(e));
+  struct Key {
+    long long x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct Key_hash {
+    std::size_t operator()(const Key& k) const {
+      return std::size_t(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+    }
+  };
+  std::unordered_map<Key, std::vector<std::pair<std::uint32_t, std::size_t>>, Key_hash> cells;  // node, solid
+  const auto key_of = [&](const K::Point_3& p) {
+    return Key{(long long)std::floor(p.x() / (2 * tolerance)), (long long)std::floor(p.y() / (2 * tolerance)),
+               (long long)std::floor(p.z() / (2 * tolerance))};
+  };
+  for (std::size_t p = 0; p < solids; ++p) {
+    const std::size_t s = by_file[p];
+    const auto& m = meshes[s];
+    if (m.hexes.empty()) continue;
+    bool shares = false;
+    for (std::size_t f : view.solids[s].faces) shares = shares || solids_of_face[f].size() > 1;
+    std::vector<std::uint32_t> id(m.points.size());
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      const K::Point_3& q = m.points[i];
+      std::optional<std::uint32_t> found;
+      if (shares) {
+        const Key k = key_of(q);
+        for (long long dx = -1; dx <= 1 && !found; ++dx)
+          for (long long dy = -1; dy <= 1 && !found; ++dy)
+            for (long long dz = -1; dz <= 1 && !found; ++dz) {
+              const auto it = cells.find(Key{k.x + dx, k.y + dy, k.z + dz});
+              if (it == cells.end()) continue;
+              for (const auto& [node, owner] : it->second)
+                if (owner != s && CGAL::squared_distance(mesh.points[node], q) <= tolerance * tolerance) {
+                  found = node;
+                  break;
+                }
+            }
+      }
+      if (found) {
+        id[i] = *found;
+        ++result.shared_nodes;
+      } else {
+        id[i] = std::uint32_t(mesh.points.size());
+        mesh.points.push_back(q);
+        mesh.node_level.push_back(m.node_level[i]);
+        if (shares) cells[key_of(q)].push_back({id[i], s});
+      }
+    }
+    for (std::size_t h = 0; h < m.hexes.size(); ++h) {
+      auto hex = m.hexes[h];
+      for (auto& v : hex) v = id[v];
+      mesh.hexes.push_back(hex);
+      mesh.hex_layer.push_back(m.hex_layer[h]);
+      mesh.hex_volume.push_back(std::int32_t(reports[s].solid));
+    }
+  }
+  if (!mesh.hexes.empty()) result.quality = quality_report<K>(mesh);
+  return result;
+}
+
+// Reads `path` (read_cad_file) and meshes it (mesh_cad_shape).
+inline Cad_mesh_result mesh_cad_file(const std::string& path, const Cad_mesh_options& options = {}) {
+  const Cad_file file = read_cad_file(path);
+  Cad_mesh_result result = mesh_cad_shape(file.shape, options, file.length_unit);
+  result.format = file.format;
+  return result;
+}
+
+inline std::string to_text(const Cad_mesh_result& r) {
+  using internal::text_number;
+  std::ostringstream o;
+  const std::string unit = r.length_unit.empty() ? "" : " " + r.length_unit;
+  o << r.meshed() << " of " << r.solids.size() << " solid(s) meshed, element size " << text_number(r.element_size) << unit
+    << (r.glued ? ", solids glued at shared faces (" + std::to_string(r.shared_nodes) + " shared nodes)" : "") << "\n";
+  for (const auto& s : r.solids) {
+    o << "solid " << s.solid << ": ";
+    if (!s.meshed) {
+      o << "not meshed: " << s.refusal << "\n";
+      continue;
+    }
+    o << to_string(s.kind) << " sweep from face " << s.source_face << " (" << s.source_surface << ") to face " << s.target_face
+      << " (" << s.target_surface << "), " << s.layers << " layers, " << s.hexes << " hexahedra ("
+      << (s.structured_source ? "structured" : "unstructured") << " source cap), " << s.quality.inverted
+      << " inverted, min scaled Jacobian " << text_number(s.quality.min_scaled_jacobian) << ", mean "
+      << text_number(s.quality.mean_scaled_jacobian) << "\n  boundary nodes within " << text_number(s.max_boundary_distance) << unit
+      << " of their faces; volume " << text_number(s.mesh_volume) << " against the solid's " << text_number(s.solid_volume)
+      << " (" << text_number(100 * (s.mesh_volume - s.solid_volume) / s.solid_volume) << "%)\n  seconds: detection "
+      << text_number(s.seconds_detection) << ", meshing " << text_number(s.seconds_meshing) << "\n";
+  }
+  return o.str();
+}
+
+inline std::string to_json(const Cad_mesh_result& r) {
+  using internal::json_number;
+  const auto quote = [](const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') q += '\\';
+      if (c == '\n') { q += "\\n"; continue; }
+      q += c;
+    }
+    return q + "\"";
+  };
+  std::ostringstream o;
+  o << "{\n  \"format\": " << quote(r.format) << ",\n  \"length_unit\": " << quote(r.length_unit)
+    << ",\n  \"element_size\": " << json_number(r.element_size) << ",\n  \"glued\": " << (r.glued ? "true" : "false")
+    << ",\n  \"shared_nodes\": " << r.shared_nodes << ",\n  \"solids\": [";
+  for (std::size_t i = 0; i < r.solids.size(); ++i) {
+    const auto& s = r.solids[i];
+    o << (i ? ",\n    " : "\n    ") << "{\"solid\": " << s.solid << ", \"meshed\": " << (s.meshed ? "true" : "false");
+    if (!s.meshed) {
+      o << ", \"refusal\": " << quote(s.refusal) << "}";
+      continue;
+    }
+    o << ", \"source_face\": " << s.source_face << ", \"source_surface\": " << quote(s.source_surface)
+      << ", \"target_face\": " << s.target_face << ", \"target_surface\": " << quote(s.target_surface)
+      << ", \"sweep_kind\": " << quote(to_string(s.kind)) << ", \"layers\": " << s.layers << ", \"hexes\": " << s.hexes
+      << ", \"inverted\": " << s.quality.inverted << ", \"min_scaled_jacobian\": " << json_number(s.quality.min_scaled_jacobian)
+      << ", \"mean_scaled_jacobian\": " << json_number(s.quality.mean_scaled_jacobian)
+      << ", \"max_boundary_distance\": " << json_number(s.max_boundary_distance)
+      << ", \"mesh_volume\": " << json_number(s.mesh_volume) << ", \"solid_volume\": " << json_number(s.solid_volume)
+      << ", \"seconds_detection\": " << json_number(s.seconds_detection)
+      << ", \"seconds_meshing\": " << json_number(s.seconds_meshing) << "}";
+  }
+  o << (r.solids.empty() ? "" : "\n  ") << "],\n  \"quality\": " << to_json(r.quality) << "}\n";
+  return o.str();
+}
+
+} // namespace Sweep_mesher_3
+
+#endif
