@@ -2,11 +2,20 @@
 # One executable per bench_*.cpp; each prints its own table of timings and ratios. Google
 # Benchmark is linked when installed, for the benchmarks that use it (none needs its main).
 find_package(benchmark QUIET)
+# bench_cad*.cpp need the CAD component (OpenCASCADE) and run the gmsh binary.
+find_program(SWEEP_MESHER_3_GMSH NAMES gmsh)
 file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^bench_cad" AND NOT (SWEEP_MESHER_3_HAS_CAD AND SWEEP_MESHER_3_GMSH))
+    continue()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3)
+  if(name MATCHES "^bench_cad")
+    target_link_libraries(${name} PRIVATE Sweep_mesher_3::CAD)
+    target_compile_definitions(${name} PRIVATE SWEEP_MESHER_3_GMSH="${SWEEP_MESHER_3_GMSH}")
+  endif()
   if(benchmark_FOUND)
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
   endif()

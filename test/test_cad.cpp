@@ -11,39 +11,17 @@
 #include <Sweep_mesher_3/CAD/mesh_cad_file.h>
 #include <Sweep_mesher_3/CAD/read_cad_file.h>
 
-#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include "../benchmark/cad_solids.h"
+
 #include <BRepBndLib.hxx>
-#include <Bnd_Box.hxx>
-#include <BRepAlgoAPI_Common.hxx>
-#include <BRepAlgoAPI_Cut.hxx>
-#include <BRepAlgoAPI_Fuse.hxx>
-#include <BRepBuilderAPI_MakeEdge.hxx>
-#include <BRepBuilderAPI_MakeFace.hxx>
-#include <BRepBuilderAPI_MakePolygon.hxx>
-#include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
-#include <BRepBuilderAPI_MakeWire.hxx>
-#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
-#include <BRepOffsetAPI_MakePipe.hxx>
-#include <BRepOffsetAPI_ThruSections.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
-#include <BRepPrimAPI_MakePrism.hxx>
-#include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
-#include <BRepPrimAPI_MakeTorus.hxx>
-#include <GeomAPI_PointsToBSpline.hxx>
-#include <GeomAPI_PointsToBSplineSurface.hxx>
-#include <Geom_BSplineCurve.hxx>
-#include <Geom_BSplineSurface.hxx>
-#include <TColgp_Array1OfPnt.hxx>
-#include <TColgp_Array2OfPnt.hxx>
+#include <Bnd_Box.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Shell.hxx>
-#include <gp_Circ.hxx>
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -55,11 +33,10 @@
 #include <string>
 
 using namespace Sweep_mesher_3;
+using namespace cad_solids;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 namespace {
-
-const double pi = std::acos(-1.0);
 
 std::string scratch(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "sweep_mesher_3_test_cad";
@@ -90,119 +67,6 @@ double distance(const K::Point_3& p, const gp_Pnt& q) {
   return std::sqrt(CGAL::squared_distance(p, K::Point_3(q.X(), q.Y(), q.Z())));
 }
 
-// A B-spline face through a bumpy grid over [0,10] x [0,8].
-TopoDS_Face bspline_face(double z0) {
-  TColgp_Array2OfPnt grid(1, 5, 1, 4);
-  for (int i = 1; i <= 5; ++i)
-    for (int j = 1; j <= 4; ++j)
-      grid(i, j) = gp_Pnt(2.5 * (i - 1), 8.0 * (j - 1) / 3, z0 + 0.6 * std::sin(i * 1.3) * std::cos(j * 0.9));
-  const Handle(Geom_BSplineSurface) s = GeomAPI_PointsToBSplineSurface(grid).Surface();
-  return BRepBuilderAPI_MakeFace(s, 1e-7).Face();
-}
-
-
-// ---------------------------------------------------------------------------------------------
-// The test solids, built with OpenCASCADE's modelling API.
-
-TopoDS_Shape box() { return BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 20, 12, 8).Shape(); }
-TopoDS_Shape cylinder() { return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 12).Shape(); }
-TopoDS_Shape plate_with_holes() {
-  TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 40, 24, 5).Shape();
-  for (const auto& h : {std::array<double, 3>{10, 8, 3}, {28, 14, 4}, {12, 17, 2}})
-    plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(h[0], h[1], -1), gp_Dir(0, 0, 1)), h[2], 10).Shape()).Shape();
-  return plate;
-}
-// A ring profile revolved by 270 degrees about z, its top cut by a sphere about the origin
-// and its outside grooved by a torus: planes, cylinders, a sphere and a torus link the caps.
-TopoDS_Shape revolve_270() {
-  const TopoDS_Wire profile =
-      BRepBuilderAPI_MakePolygon(gp_Pnt(4, 0, 0), gp_Pnt(8, 0, 0), gp_Pnt(8, 0, 12), gp_Pnt(4, 0, 12), true).Wire();
-  TopoDS_Shape ring = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile).Face(), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)),
-                                            1.5 * pi).Shape();
-  ring = BRepAlgoAPI_Common(ring, BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 10).Shape()).Shape();
-  return BRepAlgoAPI_Cut(ring, BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 0, 3), gp_Dir(0, 0, 1)), 8, 1.5).Shape()).Shape();
-}
-// A square profile with a round hole swept along a B-spline.
-TopoDS_Shape pipe() {
-  TColgp_Array1OfPnt points(1, 4);
-  points(1) = gp_Pnt(0, 0, 0);
-  points(2) = gp_Pnt(0, 6, 20);
-  points(3) = gp_Pnt(12, 10, 40);
-  points(4) = gp_Pnt(25, 10, 50);
-  const Handle(Geom_BSplineCurve) spline = GeomAPI_PointsToBSpline(points).Curve();
-  const TopoDS_Wire spine = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(spline).Edge()).Wire();
-  const TopoDS_Wire square =
-      BRepBuilderAPI_MakePolygon(gp_Pnt(-4, -4, 0), gp_Pnt(4, -4, 0), gp_Pnt(4, 4, 0), gp_Pnt(-4, 4, 0), true).Wire();
-  BRepBuilderAPI_MakeFace face(square);
-  const gp_Circ circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 1.5);
-  face.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(circle).Edge()).Wire().Reversed()));
-  BRepOffsetAPI_MakePipe pipe(spine, face.Face());
-  pipe.Build();
-  return pipe.Shape();
-}
-// A loft from a square to an off-centre circle: caps that no affine map takes to each other.
-TopoDS_Shape loft() {
-  const TopoDS_Wire square =
-      BRepBuilderAPI_MakePolygon(gp_Pnt(-6, -6, 0), gp_Pnt(6, -6, 0), gp_Pnt(6, 6, 0), gp_Pnt(-6, 6, 0), true).Wire();
-  const TopoDS_Wire circle =
-      BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(1, 0, 15), gp_Dir(0, 0, 1)), 4)).Edge()).Wire();
-  BRepOffsetAPI_ThruSections loft(true, true);
-  loft.AddWire(square);
-  loft.AddWire(circle);
-  loft.Build();
-  return loft.Shape();
-}
-// A turned shaft: a cylinder, a cone and a thinner cylinder between two disks.
-TopoDS_Shape shaft() {
-  BRepBuilderAPI_MakePolygon p;
-  for (const auto& xz : {std::array<double, 2>{0, 0}, {10, 0}, {10, 20}, {6, 30}, {6, 50}, {0, 50}}) p.Add(gp_Pnt(xz[0], 0, xz[1]));
-  p.Close();
-  return BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(p.Wire()).Face(), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2 * pi).Shape();
-}
-// A bumpy B-spline face extruded along z: B-spline caps, sides that are surfaces of extrusion.
-TopoDS_Shape bspline_caps() { return BRepPrimAPI_MakePrism(bspline_face(0), gp_Vec(0, 0, 6)).Shape(); }
-// A prism over a rectangle whose bottom side is two collinear edges: its caps have five edges,
-// two of which meet tangentially.
-TopoDS_Shape tangent_vertex() {
-  BRepBuilderAPI_MakePolygon p;
-  for (const auto& xz : {std::array<double, 2>{0, 0}, {7, 0}, {16, 0}, {16, 10}, {0, 10}}) p.Add(gp_Pnt(xz[0], 0, xz[1]));
-  p.Close();
-  return BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(p.Wire()).Face(), gp_Vec(0, 12, 0)).Shape();
-}
-TopoDS_Shape tetrahedron() {
-  const gp_Pnt p[4] = {gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0), gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 10)};
-  BRepBuilderAPI_Sewing sewing;
-  for (const auto& t : {std::array<int, 3>{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}})
-    sewing.Add(BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakePolygon(p[t[0]], p[t[1]], p[t[2]], true).Wire()).Face());
-  sewing.Perform();
-  return BRepBuilderAPI_MakeSolid(TopoDS::Shell(sewing.SewedShape())).Solid();
-}
-TopoDS_Shape cube_with_crossing_holes() {
-  TopoDS_Shape cube = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, -10), 20, 20, 20).Shape();
-  for (const gp_Dir& d : {gp_Dir(1, 0, 0), gp_Dir(0, 1, 0), gp_Dir(0, 0, 1)})
-    cube = BRepAlgoAPI_Cut(cube, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0).Translated(gp_Vec(d) * -12), d), 4, 24).Shape()).Shape();
-  return cube;
-}
-TopoDS_Shape stepped_cylinder() {
-  return BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 8, 10).Shape(),
-                          BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 10), gp_Dir(0, 0, 1)), 5, 10).Shape()).Shape();
-}
-// Solids that share faces (OpenCASCADE's general fuse makes them share them).
-TopoDS_Shape glued(const std::vector<TopoDS_Shape>& solids) {
-  TopTools_ListOfShape arguments;
-  for (const auto& s : solids) arguments.Append(s);
-  BRepAlgoAPI_BuilderAlgo builder;
-  builder.SetArguments(arguments);
-  builder.Build();
-  return builder.Shape();
-}
-TopoDS_Shape two_boxes() {
-  return glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 7, 8, 6).Shape()});
-}
-TopoDS_Shape stacked_cylinders() {
-  return glued({BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 6).Shape(),
-                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 6), gp_Dir(0, 0, 1)), 5, 9).Shape()});
-}
 
 // ---------------------------------------------------------------------------------------------
 // What every mesh of a solid must be.

@@ -21,12 +21,13 @@
 #include <BRepAlgoAPI_BuilderAlgo.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
-#include <BRepClass_FaceClassifier.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepGProp.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
-#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
+#include <ShapeAnalysis_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <algorithm>
 #include <array>
@@ -57,6 +58,7 @@ struct Cad_mesh_options {
   // false: a solid that cannot be swept is a Sweep_error(not_sweepable) naming each one and
   // why; true: it is reported, and the others are meshed.
   bool skip_unsweepable = false;
+  unsigned threads = 0;  // for the sweep's layer step; 0: every core
 };
 
 struct Cad_solid_report {
@@ -190,32 +192,43 @@ double trilinear_hex_volume(const std::array<Point_3, 8>& p) {
   return volume;
 }
 
-// The distance of a point from a trimmed face: the projection on its surface when that falls
-// inside the face, otherwise the exact distance to the face (BRepExtrema).
+// The distance of a point from a trimmed face: its projection on the face's surface (searched
+// from the previous point's, as boundary nodes come in rows) when that falls inside the face,
+// otherwise the exact distance to the face (BRepExtrema).
 class Face_distance {
 public:
-  explicit Face_distance(const TopoDS_Face& face) : face_(face) {
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
-    projector_.Init(BRep_Tool::Surface(face), u0, u1, v0, v1);
-    tolerance_ = BRep_Tool::Tolerance(face);
+  explicit Face_distance(const TopoDS_Face& face)
+    : face_(face), surface_(BRep_Tool::Surface(face)), inside_(face, BRep_Tool::Tolerance(face)) {
+    BRepTools::UVBounds(face, u0_, u1_, v0_, v1_);
   }
   double operator()(const gp_Pnt& p) {
-    projector_.Perform(p);
-    if (projector_.NbPoints() > 0) {
-      double u, v;
-      projector_.LowerDistanceParameters(u, v);
-      const BRepClass_FaceClassifier inside(face_, gp_Pnt2d(u, v), tolerance_);
-      if (inside.State() == TopAbs_IN || inside.State() == TopAbs_ON) return projector_.LowerDistance();
-    }
+    previous_ = started_ ? surface_.NextValueOfUV(previous_, p, 1e-12) : surface_.ValueOfUV(p, 1e-12);
+    started_ = true;
+    const double gap = surface_.Gap();
+    // A periodic surface may answer a period away from the face's range.
+    gp_Pnt2d uv = previous_;
+    const Handle(Geom_Surface)& s = surface_.Surface();
+    if (s->IsUPeriodic()) uv.SetX(into_range(uv.X(), u0_, u1_, s->UPeriod()));
+    if (s->IsVPeriodic()) uv.SetY(into_range(uv.Y(), v0_, v1_, s->VPeriod()));
+    const TopAbs_State state = inside_.Perform(uv);
+    if (state == TopAbs_IN || state == TopAbs_ON) return gap;
     BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(p).Vertex(), face_);
     return d.IsDone() && d.NbSolution() > 0 ? d.Value() : std::numeric_limits<double>::infinity();
   }
 
 private:
+  static double into_range(double x, double lo, double hi, double period) {
+    const double slack = 1e-9 * period;
+    while (x < lo - slack) x += period;
+    while (x > hi + slack) x -= period;
+    return x;
+  }
   TopoDS_Face face_;
-  GeomAPI_ProjectPointOnSurf projector_;
-  double tolerance_ = 1e-7;
+  ShapeAnalysis_Surface surface_;
+  BRepTopAdaptor_FClass2d inside_;
+  double u0_ = 0, u1_ = 0, v0_ = 0, v1_ = 0;
+  gp_Pnt2d previous_;
+  bool started_ = false;
 };
 
 // A copy of a cap mesh in its face's own (u,v) with its quads counter-clockwise there: the
@@ -414,7 +427,7 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
         source = mesh_cap_structured<K>(v.volume.source.surface, v.volume.source.loops[0], v.source_corner_nodes);
       else
         source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, result.element_size);
-      auto swept = sweep<K>(v.volume, source, parameters::edge_nodes(Edge_nodes::parameter));
+      auto swept = sweep<K>(v.volume, source, parameters::edge_nodes(Edge_nodes::parameter).threads(options.threads));
       cap_meshes.emplace(d.source, source);
       cap_meshes.emplace(d.target, internal::cap_mesh_in_face_uv<K>(swept.target_mesh, v.target_mirrored));
       report.seconds_meshing = seconds_since(start);
