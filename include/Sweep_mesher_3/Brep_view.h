@@ -53,6 +53,7 @@ struct Brep_view {
   };
   struct Solid {
     std::vector<std::size_t> faces;
+    std::size_t id = 0;  // the number the user knows the solid by (its index in the file)
   };
 
   std::vector<Vertex> vertices;
@@ -64,6 +65,8 @@ struct Brep_view {
   std::size_t first_vertex(const Coedge& c) const { return c.reversed ? edges[c.edge].target : edges[c.edge].source; }
   std::size_t last_vertex(const Coedge& c) const { return c.reversed ? edges[c.edge].source : edges[c.edge].target; }
 
+  // "solid 1", as messages name a solid: by its id.
+  std::string solid_name(std::size_t s) const { return "solid " + std::to_string(solids.at(s).id); }
   // "face 3 (cylinder)", as messages name a face: by its id.
   std::string face_name(std::size_t f) const {
     return "face " + std::to_string(faces.at(f).id) + (faces[f].surface_type.empty() ? "" : " (" + faces[f].surface_type + ")");

@@ -217,7 +217,7 @@ public:
     for (std::size_t e = 0; e < uses_.size(); ++e)
       if (!uses_[e].empty() && uses_[e].size() != 2)
         throw Sweep_error(Error_code::not_sweepable,
-                          "solid " + std::to_string(solid) + ": edge " + std::to_string(e) + " bounds " +
+                          view.solid_name(solid) + ": edge " + std::to_string(e) + " bounds " +
                               std::to_string(uses_[e].size()) + " face sides of the solid, a closed solid has 2");
   }
 
@@ -535,7 +535,7 @@ inline Sweep_candidates find_sweeps(const Brep_view& view, std::size_t solid, co
     throw Sweep_error(Error_code::invalid_argument, "sweep detection: there is no solid " + std::to_string(solid));
   check_brep_view(view);
   const auto& faces = view.solids[solid].faces;
-  const std::string name = "solid " + std::to_string(solid);
+  const std::string name = view.solid_name(solid);
   for (auto f : {options.source_face, options.target_face})
     if (f && std::find(faces.begin(), faces.end(), *f) == faces.end())
       throw Sweep_error(Error_code::invalid_argument,

@@ -238,7 +238,7 @@ inline std::vector<std::size_t> assign_sweep_intervals(const Brep_view& view, co
   }
   Interval_assignment a(length, minimum);
   for (const auto& d : sweeps) {
-    const std::string solid = "solid " + std::to_string(d.solid);
+    const std::string solid = view.solid_name(d.solid);
     std::vector<std::size_t> first_column;
     for (std::size_t l = 0; l < d.chains.size(); ++l)
       for (const auto& chain : d.chains[l]) {

@@ -199,6 +199,7 @@ inline Occ_brep_model make_occ_brep_view(const TopoDS_Shape& shape) {
   for (int i = 1; i <= solid_map.Extent(); ++i) {
     model.solids.push_back(solid_map(i));
     Brep_view::Solid solid;
+    solid.id = std::size_t(i - 1);
     std::set<std::size_t> seen;
     for (TopExp_Explorer x(solid_map(i), TopAbs_FACE); x.More(); x.Next()) {
       const std::size_t f = std::size_t(face_map.FindIndex(x.Current()) - 1);

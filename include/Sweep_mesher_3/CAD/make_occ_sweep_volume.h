@@ -268,7 +268,7 @@ Occ_sweep_volume<Kernel> make_occ_sweep_volume(const Occ_brep_model& model, cons
   using Point_2 = typename Kernel::Point_2;
   using Point_3 = typename Kernel::Point_3;
   const Brep_view& view = model.view;
-  const std::string solid = "solid " + std::to_string(d.solid);
+  const std::string solid = view.solid_name(d.solid);
   const auto fail = [&](const std::string& m) { throw Sweep_error(Error_code::invalid_surface, solid + ": " + m); };
   Occ_sweep_volume<Kernel> result;
   auto& volume = result.volume;

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -169,26 +170,35 @@ inline Glued_shape glue_solids(const TopoDS_Shape& shape) {
 template <class Point_3>
 double trilinear_hex_volume(const std::array<Point_3, 8>& p) {
   static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
-  double volume = 0;
-  for (double x : g)
-    for (double y : g)
-      for (double z : g) {
-        double J[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-        const double at[3] = {x, y, z};
-        for (int i = 0; i < 8; ++i) {
-          double w[3], dw[3];
-          for (int a = 0; a < 3; ++a) {
-            w[a] = corner[i][a] ? at[a] : 1 - at[a];
-            dw[a] = corner[i][a] ? 1 : -1;
-          }
-          const double d[3] = {dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]};
-          for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) J[a][b] += CGAL::to_double(p[i][a]) * d[b];
+  // dN_i / d(xi, eta, zeta) at each Gauss point, once.
+  static const auto derivatives = [] {
+    std::array<std::array<std::array<double, 3>, 8>, 8> d{};
+    const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+    for (int q = 0; q < 8; ++q) {
+      const double at[3] = {g[q & 1], g[(q >> 1) & 1], g[(q >> 2) & 1]};
+      for (int i = 0; i < 8; ++i) {
+        double w[3], dw[3];
+        for (int a = 0; a < 3; ++a) {
+          w[a] = corner[i][a] ? at[a] : 1 - at[a];
+          dw[a] = corner[i][a] ? 1 : -1;
         }
-        volume += (J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-                   J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0])) / 8;
+        d[q][i] = {dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]};
       }
+    }
+    return d;
+  }();
+  double x[8][3];
+  for (int i = 0; i < 8; ++i)
+    for (int a = 0; a < 3; ++a) x[i][a] = CGAL::to_double(p[i][a]);
+  double volume = 0;
+  for (int q = 0; q < 8; ++q) {
+    double J[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int i = 0; i < 8; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) J[a][b] += x[i][a] * derivatives[q][i][b];
+    volume += (J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+               J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0])) / 8;
+  }
   return volume;
 }
 
@@ -276,6 +286,7 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
   Occ_brep_model model = make_occ_brep_view(glued.shape);
   Brep_view& view = model.view;
   for (std::size_t f = 0; f < view.faces.size(); ++f) view.faces[f].id = glued.face_id[f];
+  for (std::size_t s = 0; s < view.solids.size(); ++s) view.solids[s].id = glued.solid_id[s];
   const std::size_t solids = view.solids.size();
   if (solids == 0) throw Sweep_error(Error_code::invalid_argument, "the shape holds no solid");
   // Solids in the file's order: position p holds the view's solid by_file[p].
@@ -381,7 +392,7 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
       std::vector<std::size_t> shared;
       for (std::size_t f : view.solids[s].faces)
         if (role[f] != Role::none) shared.push_back(view.faces[f].id);
-      reports[s].refusal = "solid " + std::to_string(reports[s].solid) + ": none of its sweeps agrees with the solids it touches on faces " +
+      reports[s].refusal = view.solid_name(s) + ": none of its sweeps agrees with the solids it touches on faces " +
                            internal::join_ids(shared) + " (a shared face must be a cap of both or a linking face of both, "
                            "and a solid cannot take both its caps from other solids)";
       continue;
@@ -477,7 +488,8 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
       meshes[s] = std::move(swept.mesh);
     } catch (const Sweep_error& e) {
       report.meshed = false;
-      report.refusal = "solid " + std::to_string(report.solid) + ": " + e.what();
+      const std::string name = view.solid_name(s), what = e.what();
+      report.refusal = what.compare(0, name.size(), name) == 0 ? what : name + ": " + what;
     }
   }
 
@@ -493,6 +505,7 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
   }
 
   // One mesh: nodes that two solids place at the same point (their shared faces) become one.
+  // Only nodes in the boxes of shared faces are looked up, in a hash of cells of 2 tolerances.
   auto& mesh = result.mesh;
   double tolerance = 1e-6 * result.element_size;
   for (const auto& e : model.edges) tolerance = std::max(tolerance, 10 * BRep_Tool::Tolerance(e));
@@ -502,7 +515,11 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
   };
   struct Key_hash {
     std::size_t operator()(const Key& k) const {
-      return std::size_t(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      std::uint64_t h = std::uint64_t(k.x) * 0x9E3779B97F4A7C15ULL;
+      h ^= std::uint64_t(k.y) + 0x7F4A7C159E3779B9ULL + (h << 6) + (h >> 2);
+      h ^= std::uint64_t(k.z) + 0x94D049BB133111EBULL + (h << 6) + (h >> 2);
+      h ^= h >> 31;
+      return std::size_t(h * 0xBF58476D1CE4E5B9ULL);
     }
   };
   std::unordered_map<Key, std::vector<std::pair<std::uint32_t, std::size_t>>, Key_hash> cells;  // node, solid
@@ -514,13 +531,20 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
     const std::size_t s = by_file[p];
     const auto& m = meshes[s];
     if (m.hexes.empty()) continue;
-    bool shares = false;
-    for (std::size_t f : view.solids[s].faces) shares = shares || solids_of_face[f].size() > 1;
+    std::vector<Bnd_Box> shared;
+    for (std::size_t f : view.solids[s].faces)
+      if (solids_of_face[f].size() > 1) {
+        shared.emplace_back();
+        BRepBndLib::Add(model.faces[f], shared.back(), false);
+        shared.back().Enlarge(2 * tolerance);
+      }
     std::vector<std::uint32_t> id(m.points.size());
     for (std::size_t i = 0; i < m.points.size(); ++i) {
       const K::Point_3& q = m.points[i];
+      const gp_Pnt at(q.x(), q.y(), q.z());
+      const bool candidate = std::any_of(shared.begin(), shared.end(), [&](const Bnd_Box& b) { return !b.IsOut(at); });
       std::optional<std::uint32_t> found;
-      if (shares) {
+      if (candidate) {
         const Key k = key_of(q);
         for (long long dx = -1; dx <= 1 && !found; ++dx)
           for (long long dy = -1; dy <= 1 && !found; ++dy)
@@ -541,7 +565,7 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
         id[i] = std::uint32_t(mesh.points.size());
         mesh.points.push_back(q);
         mesh.node_level.push_back(m.node_level[i]);
-        if (shares) cells[key_of(q)].push_back({id[i], s});
+        if (candidate) cells[key_of(q)].push_back({id[i], s});
       }
     }
     for (std::size_t h = 0; h < m.hexes.size(); ++h) {
