@@ -214,11 +214,14 @@ public:
         for (std::size_t i = 0; i < view.faces[f].loops[l].coedges.size(); ++i)
           uses_[view.faces[f].loops[l].coedges[i].edge].push_back({f, l, i});
     }
+    // A pole bounds its face once; every other edge of a closed solid twice.
     for (std::size_t e = 0; e < uses_.size(); ++e)
-      if (!uses_[e].empty() && uses_[e].size() != 2)
+      if (!uses_[e].empty() && uses_[e].size() != (view.edges[e].degenerate ? 1u : 2u))
         throw Sweep_error(Error_code::not_sweepable,
-                          view.solid_name(solid) + ": edge " + std::to_string(e) + " bounds " +
-                              std::to_string(uses_[e].size()) + " face sides of the solid, a closed solid has 2");
+                          view.solid_name(solid) + ": edge " + std::to_string(e) +
+                              (uses_[e].size() < 2 ? " bounds only one face side: the solid is not closed"
+                                                   : " bounds " + std::to_string(uses_[e].size()) +
+                                                         " face sides: the solid is not manifold there"));
   }
 
   const Four_sided_face& quad(std::size_t f) const { return quad_.at(f); }
@@ -647,8 +650,13 @@ inline Sweep_candidates find_sweeps(const Brep_view& view, std::size_t solid, co
                      [&](const Sweep_detection& a, const Sweep_detection& b) { return key(a) < key(b); });
   }
   if (result.sweeps.empty())
-    result.refusal = pairs.empty() ? name + ": no pair of faces with the same number of loops can be the source and the target"
-                                   : name + " is not one-to-one sweepable " + best_reason;
+    result.refusal = !pairs.empty() ? name + " is not one-to-one sweepable " + best_reason
+                     : not_four.size() == 1
+                         ? name + " is not one-to-one sweepable: " + finder.quad(not_four[0]).reason +
+                               ", so it must be the source or the target, but no other face has " +
+                               std::to_string(view.faces[not_four[0]].loops.size()) +
+                               " loops (sweeping it onto several faces, many-to-one, is not supported)"
+                         : name + ": no pair of faces with the same number of loops can be the source and the target";
   return result;
 }
 

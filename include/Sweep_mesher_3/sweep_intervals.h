@@ -105,7 +105,8 @@ public:
         throw Sweep_error(Error_code::not_sweepable,
                           "interval assignment: " + c.reason + " cannot take " + std::to_string(c.n) + " intervals");
     }
-    const std::size_t passes = 64 * (constraints_.size() + 1);
+    // One interval at a time, so that a deficit spreads over the longest intervals.
+    const std::size_t passes = 1000 * (constraints_.size() + 1);
     for (std::size_t pass = 0;; ++pass) {
       if (pass == passes)
         throw Sweep_error(Error_code::not_sweepable, "interval assignment: the counts do not settle; the sides of " +
@@ -116,9 +117,7 @@ public:
         if (c.kind == Kind::equal) {
           const std::size_t sa = total_of(c.a, count), sb = total_of(c.b, count);
           if (sa == sb) continue;
-          const auto& low = sa < sb ? c.a : c.b;
-          const std::size_t deficit = sa < sb ? sb - sa : sa - sb;
-          raise(low, deficit, count, fixed, sum, members, c.reason);
+          raise(sa < sb ? c.a : c.b, 1, count, fixed, sum, members, c.reason);
           changed = true;
         } else if (c.kind == Kind::even) {
           if (total_of(c.a, count) % 2 == 0) continue;
@@ -134,7 +133,7 @@ public:
         } else if (c.kind == Kind::at_least) {
           const std::size_t s = total_of(c.a, count);
           if (s >= c.n) continue;
-          raise(c.a, c.n - s, count, fixed, sum, members, c.reason);
+          raise(c.a, 1, count, fixed, sum, members, c.reason);
           changed = true;
         }
       }
@@ -245,10 +244,17 @@ inline std::vector<std::size_t> assign_sweep_intervals(const Brep_view& view, co
         std::vector<std::size_t> column_left;
         for (const auto& cf : chain.column) {
           const std::string name = view.face_name(cf.face) + " of " + solid;
-          a.equal(internal::side_edges(view, cf.face, cf.bottom), internal::side_edges(view, cf.face, cf.top),
-                  name + " (its sides along the caps)");
+          // Opposite sides of as many edges match edge by edge, so that rows of faces beside
+          // them (stacked faces) stay level across the face; otherwise their totals match.
+          const auto opposite = [&](const Logical_side& x, const Logical_side& y, const std::string& what) {
+            const auto ex = internal::side_edges(view, cf.face, x), ey = internal::side_edges(view, cf.face, y);
+            if (ex.size() == ey.size() && ex.size() > 1)
+              for (std::size_t i = 0; i < ex.size(); ++i) a.equal({ex[i]}, {ey[i]}, name + " (" + what + ", edge by edge)");
+            a.equal(ex, ey, name + " (" + what + ")");
+          };
+          opposite(cf.bottom, cf.top, "its sides along the caps");
+          opposite(cf.left, cf.right, "its sides along the sweep");
           const auto left = internal::side_edges(view, cf.face, cf.left);
-          a.equal(left, internal::side_edges(view, cf.face, cf.right), name + " (its sides along the sweep)");
           column_left.insert(column_left.end(), left.begin(), left.end());
         }
         if (layers > 0) a.total(column_left, std::size_t(layers), "the column over " + view.face_name(chain.column[0].face) + " of " + solid);

@@ -3,7 +3,8 @@
 // length (shared by all faces that use the edge), the caps' loops from their faces' pcurves,
 // and each column of linking faces as one linking side: on face j of the column, transfinite
 // interpolation in the face's own (u,v) between its four sides' pcurves, then the face's
-// surface, so that every node lies on its face; t maps piecewise onto the column's faces.
+// surface, so that every node lies on its face; t maps piecewise onto the column's faces, and
+// s and t count nodes along the sides, so that rows meet every edge at its nodes.
 #ifndef SWEEP_MESHER_3_CAD_MAKE_OCC_SWEEP_VOLUME_H
 #define SWEEP_MESHER_3_CAD_MAKE_OCC_SWEEP_VOLUME_H
 
@@ -81,13 +82,14 @@ inline std::vector<Occ_edge_nodes> make_occ_edge_nodes(const Occ_brep_model& mod
 
 namespace internal {
 
-// A logical side of a face as a curve in the face's (u,v), parameterized by the fraction of
-// its arc length in space from its first end.
+// A logical side of a face as a curve in the face's (u,v). Its parameter counts nodes: node j
+// of its N is at j / N, and between two nodes it runs by arc length in space. So every face
+// that holds an edge meets the edge's nodes at the same parameters, whichever edges make up
+// its side (a side of several edges, a neighbour's side split differently).
 class Occ_uv_side {
 public:
   Occ_uv_side(const Occ_brep_model& model, const std::vector<Occ_edge_nodes>& nodes, std::size_t face,
               std::size_t loop, const Logical_side& side) {
-    double total = 0;
     for (const Side_piece& p : side) {
       const TopoDS_Edge& coedge = model.coedges[face][loop][p.coedge];
       Piece piece;
@@ -98,39 +100,23 @@ public:
       if (piece.edge->count == 0)
         throw Sweep_error(Error_code::invalid_argument, "edge " + std::to_string(e) + " has no nodes");
       piece.forward = (coedge.Orientation() == TopAbs_REVERSED) == p.backward;
-      piece.start = total;
-      total += piece.edge->length;
+      piece.first_node = segments_;
+      segments_ += piece.edge->count;
       pieces_.push_back(piece);
     }
-    length_ = total;
   }
 
-  double length() const { return length_; }
+  std::size_t segments() const { return segments_; }
 
   gp_Pnt2d operator()(double sigma) const {
-    sigma = std::clamp(sigma, 0.0, 1.0);
+    const double x = std::clamp(sigma, 0.0, 1.0) * double(segments_);
     std::size_t k = 0;
-    if (length_ > 0) {
-      const double s = sigma * length_;
-      while (k + 1 < pieces_.size() && s > pieces_[k + 1].start) ++k;
-    } else {
-      k = std::min<std::size_t>(std::size_t(sigma * double(pieces_.size())), pieces_.size() - 1);
-    }
+    while (k + 1 < pieces_.size() && x > double(pieces_[k + 1].first_node)) ++k;
     const Piece& p = pieces_[k];
-    const double local = length_ > 0 ? (p.edge->length > 0 ? (sigma * length_ - p.start) / p.edge->length : 0.0)
-                                     : sigma * double(pieces_.size()) - double(k);
+    const double local = std::clamp((x - double(p.first_node)) / double(p.edge->count), 0.0, 1.0);
     return p.pcurve->Value(p.edge->parameter_at(p.forward ? local : 1 - local));
   }
 
-  // The fractions of its nodes, from 0 to 1.
-  std::vector<double> node_fractions() const {
-    std::vector<double> f{0.0};
-    for (const Piece& p : pieces_)
-      for (std::size_t j = 1; j <= p.edge->count; ++j)
-        f.push_back(length_ > 0 ? (p.start + p.edge->length * double(j) / double(p.edge->count)) / length_ : 0.0);
-    f.back() = 1.0;
-    return f;
-  }
   // The (u,v) of its nodes but the last, at the edges' node parameters.
   std::vector<gp_Pnt2d> node_uv() const {
     std::vector<gp_Pnt2d> uv;
@@ -143,70 +129,45 @@ public:
     const Piece& p = pieces_.back();
     return p.pcurve->Value(p.forward ? p.edge->nodes.back() : p.edge->nodes.front());
   }
-  std::size_t segments() const {
-    std::size_t n = 0;
-    for (const Piece& p : pieces_) n += p.edge->count;
-    return n;
-  }
 
 private:
   struct Piece {
     Handle(Geom2d_Curve) pcurve;
     const Occ_edge_nodes* edge = nullptr;
     bool forward = true;
-    double start = 0;
+    std::size_t first_node = 0;
   };
   std::vector<Piece> pieces_;
-  double length_ = 0;
+  std::size_t segments_ = 0;
 };
 
-// One linking side over a column of faces: face j takes t in [levels j, levels j+1]. On it, a
-// node's s (between the column's source and target s, as the sweep interpolates it) maps
-// piecewise linearly onto the face's own s, which runs from its bottom's node fractions to its
-// top's, so that interface rows fall on the interface edges' nodes.
+// One linking side over a column of faces: face j takes t in [t0, t1], the levels it spans, as
+// its own parameter from 0 to 1 along its left and right sides; s is the node parameter along
+// its bottom and top sides, so that rows fall on the nodes of every edge they meet.
 class Occ_column_side {
 public:
   struct Face {
     std::size_t face;
     std::shared_ptr<const BRepAdaptor_Surface> surface;
     std::shared_ptr<const Occ_uv_side> bottom, top, left, right;
-    std::vector<double> bottom_s, top_s;
     double t0 = 0, t1 = 1;
   };
 
-  Occ_column_side(std::vector<Face> faces, std::vector<double> source_s, std::vector<double> target_s)
-    : faces_(std::move(faces)), source_s_(std::move(source_s)), target_s_(std::move(target_s)) {}
+  explicit Occ_column_side(std::vector<Face> faces) : faces_(std::move(faces)) {}
 
-  std::size_t face_at(double t) const {
-    std::size_t j = 0;
-    while (j + 1 < faces_.size() && t >= faces_[j + 1].t0) ++j;
-    return j;
-  }
-
-  // The face's (u,v) at the side's (s,t).
+  // The face's (u,v) at the side's (s,t): transfinite interpolation (Coons) of its four sides.
   gp_Pnt2d uv(double s, double t, std::size_t& j) const {
-    j = face_at(t);
+    j = 0;
+    while (j + 1 < faces_.size() && t >= faces_[j + 1].t0) ++j;
     const Face& f = faces_[j];
     const double tl = std::clamp((t - f.t0) / (f.t1 - f.t0), 0.0, 1.0);
-    double sigma = s;
-    if (faces_.size() > 1) {
-      // Node i's s at t, and its place on this face at tl; s between nodes in proportion.
-      const std::size_t n = source_s_.size();
-      const auto global = [&](std::size_t i) { return source_s_[i] + t * (target_s_[i] - source_s_[i]); };
-      const auto local = [&](std::size_t i) { return f.bottom_s[i] + tl * (f.top_s[i] - f.bottom_s[i]); };
-      std::size_t i = 1;
-      while (i + 1 < n && global(i) < s) ++i;
-      const double g0 = global(i - 1), g1 = global(i);
-      const double a = g1 > g0 ? std::clamp((s - g0) / (g1 - g0), 0.0, 1.0) : 0.0;
-      sigma = local(i - 1) + a * (local(i) - local(i - 1));
-    }
-    // Transfinite interpolation (Coons) in (u,v) of the face's four sides.
-    const gp_Pnt2d b = (*f.bottom)(sigma), tp = (*f.top)(sigma), l = (*f.left)(tl), r = (*f.right)(tl);
+    const double sl = std::clamp(s, 0.0, 1.0);
+    const gp_Pnt2d b = (*f.bottom)(sl), tp = (*f.top)(sl), l = (*f.left)(tl), r = (*f.right)(tl);
     const gp_Pnt2d b0 = (*f.bottom)(0), b1 = (*f.bottom)(1), t0 = (*f.top)(0), t1 = (*f.top)(1);
-    const double x = (1 - tl) * b.X() + tl * tp.X() + (1 - sigma) * l.X() + sigma * r.X() -
-                     ((1 - sigma) * (1 - tl) * b0.X() + sigma * (1 - tl) * b1.X() + (1 - sigma) * tl * t0.X() + sigma * tl * t1.X());
-    const double y = (1 - tl) * b.Y() + tl * tp.Y() + (1 - sigma) * l.Y() + sigma * r.Y() -
-                     ((1 - sigma) * (1 - tl) * b0.Y() + sigma * (1 - tl) * b1.Y() + (1 - sigma) * tl * t0.Y() + sigma * tl * t1.Y());
+    const double x = (1 - tl) * b.X() + tl * tp.X() + (1 - sl) * l.X() + sl * r.X() -
+                     ((1 - sl) * (1 - tl) * b0.X() + sl * (1 - tl) * b1.X() + (1 - sl) * tl * t0.X() + sl * tl * t1.X());
+    const double y = (1 - tl) * b.Y() + tl * tp.Y() + (1 - sl) * l.Y() + sl * r.Y() -
+                     ((1 - sl) * (1 - tl) * b0.Y() + sl * (1 - tl) * b1.Y() + (1 - sl) * tl * t0.Y() + sl * tl * t1.Y());
     return gp_Pnt2d(x, y);
   }
 
@@ -216,11 +177,8 @@ public:
     return faces_[j].surface->Value(p.X(), p.Y());
   }
 
-  const std::vector<Face>& faces() const { return faces_; }
-
 private:
   std::vector<Face> faces_;
-  std::vector<double> source_s_, target_s_;
 };
 
 inline double uv_extent(const TopoDS_Face& face) {
@@ -344,8 +302,6 @@ Occ_sweep_volume<Kernel> make_occ_sweep_volume(const Occ_brep_model& model, cons
         f.top = std::make_shared<const internal::Occ_uv_side>(model, nodes, cf.face, 0, cf.top);
         f.left = std::make_shared<const internal::Occ_uv_side>(model, nodes, cf.face, 0, cf.left);
         f.right = std::make_shared<const internal::Occ_uv_side>(model, nodes, cf.face, 0, cf.right);
-        f.bottom_s = f.bottom->node_fractions();
-        f.top_s = f.top->node_fractions();
         const std::string name = view.face_name(cf.face);
         if (f.bottom->segments() != f.top->segments() || f.left->segments() != f.right->segments())
           fail(name + ": opposite sides have different node counts");
@@ -366,8 +322,8 @@ Occ_sweep_volume<Kernel> make_occ_sweep_volume(const Occ_brep_model& model, cons
         faces[j].t0 = double(column.first_level[j]) / layers;
         faces[j].t1 = j + 1 < faces.size() ? double(column.first_level[j + 1]) / layers : 1.0;
       }
-      const std::vector<double> source_s = faces.front().bottom_s, target_s = faces.back().top_s;
-      auto side = std::make_shared<const internal::Occ_column_side>(std::move(faces), source_s, target_s);
+      const std::size_t segments = faces.front().bottom->segments();
+      auto side = std::make_shared<const internal::Occ_column_side>(std::move(faces));
       Linking_side_3<Kernel> ls;
       ls.surface = Function_surface_3<Kernel>(
           [side](const FT& s, const FT& t) {
@@ -375,8 +331,10 @@ Occ_sweep_volume<Kernel> make_occ_sweep_volume(const Occ_brep_model& model, cons
             return Point_3(FT(p.X()), FT(p.Y()), FT(p.Z()));
           },
           Parameter_domain<FT>{FT(0), FT(1), FT(0), FT(1)});
-      for (double s : source_s) ls.source_s.push_back(FT(s));
-      for (double s : target_s) ls.target_s.push_back(FT(s));
+      // Node i of the chain at s = i / n at both ends (the sides' node parameters).
+      for (std::size_t i = 0; i <= segments; ++i) ls.source_s.push_back(FT(double(i)) / FT(double(segments)));
+      ls.source_s.back() = FT(1);
+      ls.target_s = ls.source_s;
       volume.sides[l].push_back(std::move(ls));
       result.columns[l].push_back(std::move(column));
     }

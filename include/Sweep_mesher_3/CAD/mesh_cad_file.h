@@ -434,10 +434,17 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
       Quad_mesh<K> source;
       const auto reused = cap_meshes.find(d.source);
       if (reused != cap_meshes.end()) source = reused->second;
-      else if (v.structured_source)
-        source = mesh_cap_structured<K>(v.volume.source.surface, v.volume.source.loops[0], v.source_corner_nodes);
-      else
-        source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, result.element_size);
+      else try {
+        if (v.structured_source)
+          source = mesh_cap_structured<K>(v.volume.source.surface, v.volume.source.loops[0], v.source_corner_nodes);
+        else
+          source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, result.element_size);
+      } catch (const Sweep_error& e) {
+        std::ostringstream hint;
+        hint << "the source " << view.face_name(d.source) << " cannot be meshed at element size " << result.element_size
+             << " (a smaller one may help): " << e.what();
+        throw Sweep_error(e.code(), hint.str());
+      }
       auto swept = sweep<K>(v.volume, source, parameters::edge_nodes(Edge_nodes::parameter).threads(options.threads));
       cap_meshes.emplace(d.source, source);
       cap_meshes.emplace(d.target, internal::cap_mesh_in_face_uv<K>(swept.target_mesh, v.target_mirrored));
