@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The CAD test solids, built with OpenCASCADE's modelling API: the sweepable ones of the CAD
 // issue (box, cylinder, plate with holes, 270-degree revolve, pipe, loft, turned shaft, B-spline
-// caps, tangent extra vertex, solids sharing faces) and the ones no one-to-one sweep meshes.
+// caps, tangent extra vertex, a bent bar, solids sharing faces) and the ones no one-to-one sweep meshes.
 // Shared by test/test_cad.cpp and benchmark/bench_cad.cpp.
 #ifndef SWEEP_MESHER_3_BENCHMARK_CAD_SOLIDS_H
 #define SWEEP_MESHER_3_BENCHMARK_CAD_SOLIDS_H
@@ -24,10 +24,12 @@
 #include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
+#include <GC_MakeArcOfCircle.hxx>
 #include <GeomAPI_PointsToBSpline.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -135,6 +137,22 @@ inline TopoDS_Shape stepped_cylinder() {
   return BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 8, 10).Shape(),
                           BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 10), gp_Dir(0, 0, 1)), 5, 10).Shape()).Shape();
 }
+// A rectangular bar bent through a quarter circle, its coplanar faces unified: each flat side
+// is one face running past the straight, bent and straight faces of the inner and outer sides.
+inline TopoDS_Shape bent_bar() {
+  BRepBuilderAPI_MakeWire spine;
+  spine.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(0, 0, 8)).Edge());
+  spine.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(gp_Pnt(0, 0, 8), gp_Vec(0, 0, 1), gp_Pnt(3, 0, 11)).Value()).Edge());
+  spine.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(3, 0, 11), gp_Pnt(11, 0, 11)).Edge());
+  const TopoDS_Wire profile =
+      BRepBuilderAPI_MakePolygon(gp_Pnt(-2, -1.5, 0), gp_Pnt(2, -1.5, 0), gp_Pnt(2, 1.5, 0), gp_Pnt(-2, 1.5, 0), true).Wire();
+  BRepOffsetAPI_MakePipe pipe(spine.Wire(), BRepBuilderAPI_MakeFace(profile).Face());
+  pipe.Build();
+  ShapeUpgrade_UnifySameDomain unify(pipe.Shape(), true, true, false);
+  unify.Build();
+  return unify.Shape();
+}
+
 // Solids that share faces (OpenCASCADE's general fuse makes them share them).
 inline TopoDS_Shape glued(const std::vector<TopoDS_Shape>& solids) {
   TopTools_ListOfShape arguments;

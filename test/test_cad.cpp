@@ -446,8 +446,19 @@ TEST(CadDetection, FindsCapsColumnsAndTheSweepKind) {
     std::map<std::size_t, int> seen{{d.source, 1}, {d.target, 1}};
     for (std::size_t l = 0; l < d.chains.size(); ++l) {
       EXPECT_EQ(d.target_loops[l].size(), model.view.faces[d.target].loops[d.target_loop[l]].coedges.size());
-      for (const auto& chain : d.chains[l])
+      // The chains tile both loops in order, from their first coedges.
+      std::size_t source_next = 0, target_next = 0;
+      for (const auto& chain : d.chains[l]) {
+        EXPECT_EQ(chain.source_first, source_next);
+        EXPECT_EQ(chain.target_first, target_next);
+        EXPECT_EQ(chain.column.front().bottom.size(), chain.source_count);
+        EXPECT_EQ(chain.column.back().top.size(), chain.target_count);
+        source_next += chain.source_count;
+        target_next += chain.target_count;
         for (const auto& f : chain.column) ++seen[f.face];
+      }
+      EXPECT_EQ(source_next, d.source_loops[l].size());
+      EXPECT_EQ(target_next, d.target_loops[l].size());
     }
     EXPECT_EQ(seen.size(), model.view.faces.size());
     for (const auto& [f, n] : seen) EXPECT_EQ(n, 1) << model.view.face_name(f);
@@ -623,6 +634,25 @@ TEST(CadMesh, TangentExtraVertexOnCapsAndOnLinkingFaces) {
   const auto x = mesh_through_step(tangent_vertex(), "mesh_tangent_x", 1.5, o);
   expect_valid_mesh(x.result, x.shape, 1.5, 1);
   EXPECT_EQ(x.result.solids.at(0).layers, 9);
+}
+
+// Swept along the bar, each flat side is one linking face whose sides along the sweep are three
+// edges (straight, arc, straight) of different lengths inside and outside the bend: matched
+// edge by edge, the rows of the faces beside it stay level and the hexes square.
+TEST(CadMesh, BentBarKeepsItsRowsLevelAcrossItsFlatSides) {
+  Cad_mesh_options o;
+  o.direction = std::array<double, 3>{1, 0, 1};
+  const auto m = mesh_through_step(bent_bar(), "mesh_bent_bar", 0.5, o);
+  expect_valid_mesh(m.result, m.shape, 0.5, 1);
+  EXPECT_GT(m.result.quality.min_scaled_jacobian, 0.95);
+  const auto model = make_occ_brep_view(m.shape);
+  Sweep_detection_options along;
+  along.direction = o.direction;
+  const auto d = detect_sweep(model.view, 0, along);
+  std::size_t three = 0;
+  for (const auto& chain : d.chains[0])
+    for (const auto& f : chain.column) three += f.left.size() == 3 && f.right.size() == 3;
+  EXPECT_EQ(three, 2u);
 }
 
 TEST(CadMesh, SolidsSharingACapConform) {

@@ -78,8 +78,6 @@ public:
   const TopoDS_Face& face() const { return face_; }
   bool mirrored() const { return mirror_; }
   GeomAbs_SurfaceType type() const { return surface_->GetType(); }
-  // This model's u of the face's own u, and back (the same map: a mirror is its own inverse).
-  double model_u(double face_u) const { return mirror_ ? -face_u : face_u; }
 
 private:
   double face_u(const FT& u) const { return mirror_ ? -CGAL::to_double(u) : CGAL::to_double(u); }
