@@ -364,6 +364,20 @@ TEST(CadFile, BadFilesGetClearErrors) {
   }
   expect_error([] { read_cad_file(scratch("garbage.brep")); }, Error_code::parse_error, "not a readable BREP file");
   expect_error([] { read_cad_file(scratch("part.iges")); }, Error_code::invalid_argument, "unknown CAD file extension");
+  // A STEP file cut in the middle.
+  write_cad_file(BRepPrimAPI_MakeBox(2, 3, 4).Shape(), scratch("whole.step"));
+  {
+    std::ifstream in(scratch("whole.step"), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(scratch("truncated.step"), std::ios::binary) << text.substr(0, text.size() / 2);
+  }
+  try {
+    read_cad_file(scratch("truncated.step"));
+    ADD_FAILURE() << "a truncated STEP file was read";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::parse_error) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated.step"), std::string::npos) << e.what();
+  }
   // A lone face is no solid.
   write_cad_file(bspline_face(0), scratch("face.step"));
   expect_error([] { read_cad_file(scratch("face.step")); }, Error_code::parse_error, "holds no solid");

@@ -18,6 +18,7 @@
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -104,9 +105,9 @@ inline double loop_uv_area(const std::vector<TopoDS_Edge>& coedges, const TopoDS
 
 } // namespace internal
 
-// Throws Sweep_error naming the face or edge when the shape has a construct the view cannot
-// hold: an edge without a pcurve, an internal or external edge, a loop walked clockwise.
-inline Occ_brep_model make_occ_brep_view(const TopoDS_Shape& shape) {
+namespace internal {
+
+inline Occ_brep_model make_occ_brep_view_unguarded(const TopoDS_Shape& shape) {
   Occ_brep_model model;
   model.shape = shape;
   TopTools_IndexedMapOfShape vertex_map, edge_map, face_map, solid_map;
@@ -209,6 +210,20 @@ inline Occ_brep_model make_occ_brep_view(const TopoDS_Shape& shape) {
   }
   check_brep_view(view);
   return model;
+}
+
+} // namespace internal
+
+// Throws Sweep_error naming the face or edge when the shape has a construct the view cannot
+// hold: an edge without a pcurve, an internal or external edge, a loop walked clockwise; or
+// saying what OpenCASCADE failed at.
+inline Occ_brep_model make_occ_brep_view(const TopoDS_Shape& shape) {
+  try {
+    return internal::make_occ_brep_view_unguarded(shape);
+  } catch (const Standard_Failure& e) {
+    throw Sweep_error(Error_code::invalid_surface,
+                      std::string("OpenCASCADE failed while walking the shape's faces: ") + e.GetMessageString());
+  }
 }
 
 } // namespace Sweep_mesher_3

@@ -28,6 +28,7 @@
 #include <GProp_GProps.hxx>
 #include <Geom_Surface.hxx>
 #include <ShapeAnalysis_Surface.hxx>
+#include <Standard_Failure.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <algorithm>
 #include <array>
@@ -132,7 +133,11 @@ inline Glued_shape glue_solids(const TopoDS_Shape& shape) {
   builder.SetArguments(arguments);
   builder.SetRunParallel(false);
   builder.SetFuzzyValue(1e-9 * std::sqrt(box.SquareExtent()));
-  builder.Build();
+  try {
+    builder.Build();
+  } catch (const Standard_Failure&) {
+    return result;  // unglued: the solids are meshed as they are
+  }
   if (!builder.IsDone() || builder.HasErrors()) return result;
   TopTools_IndexedMapOfShape new_faces, new_solids;
   TopExp::MapShapes(builder.Shape(), TopAbs_FACE, new_faces);
@@ -419,7 +424,12 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
     }
     result.seconds_intervals = seconds_since(start);
   }
-  const std::vector<Occ_edge_nodes> nodes = counts.empty() ? std::vector<Occ_edge_nodes>() : make_occ_edge_nodes(model, counts);
+  std::vector<Occ_edge_nodes> nodes;
+  if (!counts.empty()) try {
+    nodes = make_occ_edge_nodes(model, counts);
+  } catch (const Standard_Failure& e) {
+    throw Sweep_error(Error_code::invalid_surface, std::string("OpenCASCADE failed on the edges' nodes: ") + e.GetMessageString());
+  }
 
   // Meshing, in the order chosen; cap meshes kept in their faces' own (u,v) for reuse.
   std::map<std::size_t, Quad_mesh<K>> cap_meshes;
@@ -497,6 +507,9 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
       report.meshed = false;
       const std::string name = view.solid_name(s), what = e.what();
       report.refusal = what.compare(0, name.size(), name) == 0 ? what : name + ": " + what;
+    } catch (const Standard_Failure& e) {
+      report.meshed = false;
+      report.refusal = view.solid_name(s) + ": OpenCASCADE failed while meshing it: " + e.GetMessageString();
     }
   }
 

@@ -17,6 +17,7 @@
 #include <StepData_StepModel.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
+#include <Standard_Failure.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -108,33 +109,37 @@ inline Cad_file read_cad_file(const std::string& path) {
   }
   Cad_file result;
   const internal::Occ_quiet quiet;
-  if (step) {
-    result.format = "STEP";
-    STEPControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone) fail(Error_code::parse_error, "not a readable STEP file");
-    TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
-    reader.FileUnits(lengths, angles, solid_angles);
-    double factor = 1.0;
-    if (lengths.Length() > 0) {
-      result.length_unit = internal::lower_case(lengths(1).ToCString());
-      factor = internal::millimetres_per_unit(result.length_unit);
-      if (factor == 0) {
-        factor = 1.0;
-        result.length_unit = "millimetre (converted from the file's unit '" + result.length_unit + "')";
+  try {
+    if (step) {
+      result.format = "STEP";
+      STEPControl_Reader reader;
+      if (reader.ReadFile(path.c_str()) != IFSelect_RetDone) fail(Error_code::parse_error, "not a readable STEP file");
+      TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
+      reader.FileUnits(lengths, angles, solid_angles);
+      double factor = 1.0;
+      if (lengths.Length() > 0) {
+        result.length_unit = internal::lower_case(lengths(1).ToCString());
+        factor = internal::millimetres_per_unit(result.length_unit);
+        if (factor == 0) {
+          factor = 1.0;
+          result.length_unit = "millimetre (converted from the file's unit '" + result.length_unit + "')";
+        }
+      } else {
+        result.length_unit = "millimetre (the file names no length unit)";
       }
+      // Lengths come out in the file's unit: OpenCASCADE scales to this system unit (in mm).
+      reader.SetSystemLengthUnit(factor);
+      if (reader.NbRootsForTransfer() == 0) fail(Error_code::parse_error, "the STEP file holds no shape");
+      reader.TransferRoots();
+      if (reader.NbShapes() == 0) fail(Error_code::parse_error, "the STEP file holds no shape that OpenCASCADE can translate");
+      result.shape = reader.OneShape();
     } else {
-      result.length_unit = "millimetre (the file names no length unit)";
+      result.format = "BREP";
+      BRep_Builder builder;
+      if (!BRepTools::Read(result.shape, path.c_str(), builder)) fail(Error_code::parse_error, "not a readable BREP file");
     }
-    // Lengths come out in the file's unit: OpenCASCADE scales to this system unit (in mm).
-    reader.SetSystemLengthUnit(factor);
-    if (reader.NbRootsForTransfer() == 0) fail(Error_code::parse_error, "the STEP file holds no shape");
-    reader.TransferRoots();
-    if (reader.NbShapes() == 0) fail(Error_code::parse_error, "the STEP file holds no shape that OpenCASCADE can translate");
-    result.shape = reader.OneShape();
-  } else {
-    result.format = "BREP";
-    BRep_Builder builder;
-    if (!BRepTools::Read(result.shape, path.c_str(), builder)) fail(Error_code::parse_error, "not a readable BREP file");
+  } catch (const Standard_Failure& e) {
+    fail(Error_code::parse_error, std::string("OpenCASCADE could not read it: ") + e.GetMessageString());
   }
   if (result.shape.IsNull()) fail(Error_code::parse_error, "the file holds no shape");
   TopTools_IndexedMapOfShape solids, faces;
