@@ -36,3 +36,11 @@ add_test(NAME consumer_project_finds_installed_package
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+if(SWEEP_MESHER_3_HAS_CAD)
+  add_test(NAME consumer_project_finds_installed_cad_component
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_cad
+      -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer_cad
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()
