@@ -21,7 +21,9 @@
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <Bnd_Box.hxx>
 #include <TopExp_Explorer.hxx>
+#include <BRep_Builder.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -728,6 +730,27 @@ TEST(CadMesh, UnsweepableSolidsFailTheRunOrAreSkipped) {
   o.skip_unsweepable = false;
   o.solid = 0;
   EXPECT_EQ(mesh_cad_file(path, o).solids.size(), 1u);
+}
+
+// One layer fits a box but not a shaft of three stacked faces: the shaft alone is refused.
+TEST(CadMesh, IntervalsThatCannotAgreeRefuseThatSolidOnly) {
+  TopoDS_Compound both;
+  BRep_Builder b;
+  b.MakeCompound(both);
+  b.Add(both, BRepPrimAPI_MakeBox(gp_Pnt(100, 0, 0), 10, 8, 6).Shape());
+  b.Add(both, shaft());
+  const std::string path = scratch("box_and_shaft.step");
+  write_cad_file(both, path);
+  Cad_mesh_options o;
+  o.element_size = 2;
+  o.layers = 1;
+  o.skip_unsweepable = true;
+  const auto r = mesh_cad_file(path, o);
+  ASSERT_EQ(r.solids.size(), 2u);
+  EXPECT_TRUE(r.solids[0].meshed);
+  EXPECT_EQ(r.solids[0].layers, 1);
+  EXPECT_FALSE(r.solids[1].meshed);
+  EXPECT_NE(r.solids[1].refusal.find("cannot take 1 intervals"), std::string::npos) << r.solids[1].refusal;
 }
 
 TEST(CadMesh, ReportNamesTheChoiceAndTheUnit) {

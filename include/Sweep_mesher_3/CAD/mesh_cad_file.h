@@ -360,7 +360,8 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
   enum class Role { none, cap, linking };
   std::vector<Role> role(view.faces.size(), Role::none);
   std::vector<std::optional<Sweep_detection>> chosen(solids);
-  std::vector<std::size_t> order;
+  std::vector<std::size_t> order, group(solids, 0);  // group: the solids that touch, by shared faces
+  std::size_t groups = 0;
   {
     std::vector<bool> queued(solids, false);
     for (std::size_t seed : wanted) {
@@ -372,10 +373,12 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
         const std::size_t s = queue.front();
         queue.pop();
         order.push_back(s);
+        group[s] = groups;
         for (std::size_t f : view.solids[s].faces)
           for (std::size_t t : solids_of_face[f])
             if (!queued[t]) { queued[t] = true; queue.push(t); }
       }
+      ++groups;
     }
   }
   for (std::size_t s : order) {
@@ -406,21 +409,35 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
       role[f] = (f == chosen[s]->source || f == chosen[s]->target) ? Role::cap : Role::linking;
   }
 
-  // Intervals for all chosen sweeps together: shared edges get one count.
-  std::vector<Sweep_detection> sweeps;
-  for (std::size_t s : order)
-    if (chosen[s]) sweeps.push_back(*chosen[s]);
+  // Intervals for all chosen sweeps together: shared edges get one count. When they cannot
+  // agree, each group of touching solids on its own, so that one group's conflict refuses that
+  // group only.
   std::vector<std::size_t> counts;
   {
     const auto start = Clock::now();
-    try {
-      counts = assign_sweep_intervals(view, sweeps, result.element_size, options.layers);
-    } catch (const Sweep_error& e) {
+    const auto sweeps_of = [&](std::size_t g) {
+      std::vector<Sweep_detection> sweeps;
       for (std::size_t s : order)
-        if (chosen[s]) {
-          reports[s].refusal = e.what();
-          chosen[s].reset();
+        if (chosen[s] && (g == groups || group[s] == g)) sweeps.push_back(*chosen[s]);
+      return sweeps;
+    };
+    try {
+      counts = assign_sweep_intervals(view, sweeps_of(groups), result.element_size, options.layers);
+    } catch (const Sweep_error&) {
+      counts.assign(view.edges.size(), 0);
+      for (std::size_t g = 0; g < groups; ++g) {
+        try {
+          const auto c = assign_sweep_intervals(view, sweeps_of(g), result.element_size, options.layers);
+          for (std::size_t e = 0; e < c.size(); ++e)
+            if (c[e] > 0) counts[e] = c[e];
+        } catch (const Sweep_error& e) {
+          for (std::size_t s : order)
+            if (chosen[s] && group[s] == g) {
+              reports[s].refusal = e.what();
+              chosen[s].reset();
+            }
         }
+      }
     }
     result.seconds_intervals = seconds_since(start);
   }
