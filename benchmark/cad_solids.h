@@ -165,9 +165,11 @@ inline TopoDS_Shape glued(const std::vector<TopoDS_Shape>& solids) {
 inline TopoDS_Shape two_boxes() {
   return glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 7, 8, 6).Shape()});
 }
+// Three cylinders stacked along z (0 to 6, 6 to 15, 15 to 20): the middle one shares both caps.
 inline TopoDS_Shape stacked_cylinders() {
   return glued({BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 6).Shape(),
-                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 6), gp_Dir(0, 0, 1)), 5, 9).Shape()});
+                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 6), gp_Dir(0, 0, 1)), 5, 9).Shape(),
+                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 15), gp_Dir(0, 0, 1)), 5, 5).Shape()});
 }
 
 } // namespace cad_solids

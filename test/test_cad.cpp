@@ -671,25 +671,28 @@ TEST(CadMesh, BentBarKeepsItsRowsLevelAcrossItsFlatSides) {
   EXPECT_EQ(three, 2u);
 }
 
-TEST(CadMesh, SolidsSharingACapConform) {
+// The middle cylinder takes both caps from its neighbours' meshes (one of them a target mesh,
+// its (u,v) mirrored back when the neighbour's target was mirrored).
+TEST(CadMesh, SolidsSharingCapsConform) {
   const auto m = mesh_through_step(stacked_cylinders(), "mesh_stacked_cylinders", 1.5);
-  ASSERT_EQ(m.result.solids.size(), 2u);
+  ASSERT_EQ(m.result.solids.size(), 3u);
   EXPECT_TRUE(m.result.glued);
   expect_valid_mesh(m.result, m.shape, 1.5, 5);
-  // The shared disk is inside: no boundary face lies in z = 6.
+  // The shared disks are inside: no boundary face lies in z = 6 or z = 15.
   const auto boundary = expect_conforming(m.result.mesh);
   std::size_t at_interface = 0;
-  for (const auto& q : boundary) {
-    bool all = true;
-    for (auto v : q) all = all && std::abs(m.result.mesh.points[v].z() - 6) < 1e-9;
-    at_interface += all;
-  }
+  for (const auto& q : boundary)
+    for (double z : {6.0, 15.0}) {
+      bool all = true;
+      for (auto v : q) all = all && std::abs(m.result.mesh.points[v].z() - z) < 1e-9;
+      at_interface += all;
+    }
   EXPECT_EQ(at_interface, 0u);
   EXPECT_GT(m.result.shared_nodes, 0u);
   for (std::size_t h = 0; h < m.result.mesh.hexes.size(); ++h) {
     double z = 0;
     for (auto v : m.result.mesh.hexes[h]) z += m.result.mesh.points[v].z() / 8;
-    EXPECT_EQ(m.result.mesh.hex_volume[h], z < 6 ? 0 : 1);
+    EXPECT_EQ(m.result.mesh.hex_volume[h], z < 6 ? 0 : z < 15 ? 1 : 2);
   }
 }
 
