@@ -165,6 +165,13 @@ inline TopoDS_Shape glued(const std::vector<TopoDS_Shape>& solids) {
 inline TopoDS_Shape two_boxes() {
   return glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(), BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 7, 8, 6).Shape()});
 }
+// A box and a half cylinder on its +x face: the half cylinder sweeps only along y, between its
+// half disks, so the face they share must link in the box too.
+inline TopoDS_Shape box_and_half_cylinder() {
+  return glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(),
+                BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(10, 0, 3), gp_Dir(0, 1, 0), gp_Dir(0, 0, 1)), 3, 8, pi).Shape()});
+}
+
 // Three cylinders stacked along z (0 to 6, 6 to 15, 15 to 20): the middle one shares both caps.
 inline TopoDS_Shape stacked_cylinders() {
   return glued({BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 5, 6).Shape(),

@@ -714,6 +714,29 @@ TEST(CadMesh, SolidsSharingALinkingFaceConform) {
   }
 }
 
+// The half cylinder has two sweeps, the box six: the half cylinder chooses first, and the box
+// takes the one that keeps their shared face a linking face.
+TEST(CadMesh, TheMostConstrainedSolidChoosesFirst) {
+  const auto m = mesh_through_step(box_and_half_cylinder(), "mesh_box_and_half_cylinder", 1);
+  ASSERT_EQ(m.result.solids.size(), 2u);
+  expect_valid_mesh(m.result, m.shape, 1, 3);
+  const auto model = make_occ_brep_view(read_cad_file(scratch("mesh_box_and_half_cylinder.step")).shape);
+  for (const auto& s : m.result.solids) {
+    // Both sweep along y: the caps' centroids differ in y only.
+    const auto& a = model.view.faces.at(s.source_face).centroid;
+    const auto& b = model.view.faces.at(s.target_face).centroid;
+    EXPECT_NEAR(std::abs(a[1] - b[1]), 8, 1e-9) << "solid " << s.solid;
+  }
+  const auto boundary = expect_conforming(m.result.mesh);
+  std::size_t at_interface = 0;
+  for (const auto& q : boundary) {
+    bool all = true;
+    for (auto v : q) all = all && std::abs(m.result.mesh.points[v].x() - 10) < 1e-9;
+    at_interface += all;
+  }
+  EXPECT_EQ(at_interface, 0u);
+}
+
 TEST(CadMesh, UnsweepableSolidsFailTheRunOrAreSkipped) {
   const TopoDS_Shape both = glued({BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 8, 6).Shape(),
                                    BRepPrimAPI_MakeSphere(gp_Pnt(30, 0, 0), 4).Shape()});

@@ -360,17 +360,24 @@ inline Cad_mesh_result mesh_cad_shape(const TopoDS_Shape& input, const Cad_mesh_
   enum class Role { none, cap, linking };
   std::vector<Role> role(view.faces.size(), Role::none);
   std::vector<std::optional<Sweep_detection>> chosen(solids);
+  // The order: through each group of touching solids, always the reached solid with the fewest
+  // sweeps next, so that the most constrained ones choose first.
   std::vector<std::size_t> order, group(solids, 0);  // group: the solids that touch, by shared faces
   std::size_t groups = 0;
   {
+    const auto fewer = [&](std::size_t a, std::size_t b) {
+      return std::make_pair(candidates[a].sweeps.size(), a) > std::make_pair(candidates[b].sweeps.size(), b);
+    };
+    std::vector<std::size_t> seeds = wanted;
+    std::sort(seeds.begin(), seeds.end(), [&](std::size_t a, std::size_t b) { return fewer(b, a); });
     std::vector<bool> queued(solids, false);
-    for (std::size_t seed : wanted) {
+    for (std::size_t seed : seeds) {
       if (queued[seed]) continue;
-      std::queue<std::size_t> queue;
+      std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(fewer)> queue(fewer);
       queue.push(seed);
       queued[seed] = true;
       while (!queue.empty()) {
-        const std::size_t s = queue.front();
+        const std::size_t s = queue.top();
         queue.pop();
         order.push_back(s);
         group[s] = groups;
