@@ -13,18 +13,25 @@ find_program(SWEEP_MESHER_3_GMSHTOFOAM NAMES gmshToFoam)
 find_path(SWEEP_MESHER_3_OPENFOAM_DIR NAMES etc/controlDict HINTS ENV WM_PROJECT_DIR PATHS /usr/share/openfoam)
 
 # One executable per test_*.cpp: few translation units, since CGAL compiles slowly. The tests
-# of the case files, the built-in cases and the tool link the tool's library.
+# of the case files, the built-in cases and the tool link the tool's library; test_cad*.cpp
+# need the CAD component (OpenCASCADE).
 set(tests_of_the_tool test_assembly test_assembly_file test_bad_inputs test_case_file test_cases
     test_extreme_inputs test_profile_sweep test_smoothing)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^test_cad" AND NOT SWEEP_MESHER_3_HAS_CAD)
+    continue()
+  endif()
   add_executable(${name} ${source})
   sweep_mesher_3_program(${name})
   target_link_libraries(${name} PRIVATE Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json
                         GTest::gtest GTest::gtest_main)
   if(name IN_LIST tests_of_the_tool)
     target_link_libraries(${name} PRIVATE sweep_mesh_app)
+  endif()
+  if(name MATCHES "^test_cad")
+    target_link_libraries(${name} PRIVATE Sweep_mesher_3::CAD)
   endif()
   target_compile_definitions(${name} PRIVATE
     SWEEP_MESHER_3_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -70,3 +77,11 @@ foreach(case IN ITEMS
   # One build at a time in the build tree.
   set_tests_properties(compile_error_${name} PROPERTIES RESOURCE_LOCK build_tree)
 endforeach()
+if(SWEEP_MESHER_3_HAS_CAD)
+  add_test(NAME consumer_project_finds_installed_cad_component
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_cad
+      -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer_cad
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()

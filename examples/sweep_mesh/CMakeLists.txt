@@ -43,6 +43,13 @@ if(TARGET Sweep_mesher_3::Exodus)
   target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Exodus)
 endif()
 
+# STEP and BREP files when the CAD component is built (OpenCASCADE).
+if(SWEEP_MESHER_3_HAS_CAD)
+  target_sources(sweep_mesh_app PRIVATE cad_input.cpp)
+  target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::CAD)
+  target_compile_definitions(sweep_mesh_app PRIVATE SWEEP_MESH_WITH_CAD)
+endif()
+
 add_executable(sweep_mesh main.cpp)
 sweep_mesher_3_program(sweep_mesh)
 target_link_libraries(sweep_mesh PRIVATE sweep_mesh_app)

@@ -79,6 +79,14 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
 } // namespace
 
 Meshed mesh_input(const Options& o, const Progress& progress) {
+  if (!o.cad_file.empty()) {
+#ifdef SWEEP_MESH_WITH_CAD
+    return mesh_cad_input(o, progress);
+#else
+    usage_error("this sweep_mesh was built without the CAD component (Debian: libocct-*-dev and libtbb-dev): it "
+                "cannot read '" + o.cad_file + "'");
+#endif
+  }
   Meshed result;
   const auto step_parameters = [&](Edge_nodes edge_nodes) {
     const Layer_fit fit = o.layer_fit.value_or(o.method == Sweep_method::paper ? Layer_fit::knupp : Layer_fit::centred);

@@ -31,11 +31,15 @@ struct Meshed {
   Boundary_check boundary;
   Sweep_statistics statistics;  // an assembly's: its volumes' counts and times summed
   double seconds_cap = 0;       // a single volume's source cap
+  std::string details;          // JSON the report adds as "solids": a CAD file's per solid
 };
 
 // Reads the description (each file once), meshes it and reports on it: report.seconds is the
 // time from the start of reading to the mesh, without writing.
 Meshed mesh_input(const Options& options, const Progress& progress);
+
+// The same for a CAD file (cad_input.cpp, built with the CAD component only).
+Meshed mesh_cad_input(const Options& options, const Progress& progress);
 
 } // namespace tool
 } // namespace Sweep_mesher_3

@@ -15,7 +15,7 @@ namespace Sweep_mesher_3 {
 namespace tool {
 
 const char* const usage =
-    "usage: sweep_mesh [--case NAME | CASE.json | --source-cap S.off --target-cap T.off --layers N]\n"
+    "usage: sweep_mesh [--case NAME | CASE.json | PART.step | --source-cap S.off --target-cap T.off --layers N]\n"
     "                  [-o FILE] [options]\n"
     "Meshes a sweep volume with hexahedra (Roca, Sarrate and Huerta's projection method).\n"
     "\n"
@@ -23,14 +23,24 @@ const char* const usage =
     "  --list-cases         print the built-in case names, one a line\n"
     "  CASE.json            a case file (doc/case_file.md): one sweep volume, or an assembly of\n"
     "                       volumes meshed conformally (\"volumes\"); the built-in cases are in cases/\n"
+    "  PART.step, PART.stp, PART.brep, PART.brp\n"
+    "                       a CAD file (doc/cad.md): each solid swept between the faces found\n"
+    "                       for it, solids that share faces meshed conformally, one boundary\n"
+    "                       group per B-rep face (face_<index in the file>)\n"
+    "  --solid N            mesh solid N of the CAD file only (from 0, in the file's order)\n"
+    "  --source-face N, --target-face N\n"
+    "                       the caps to sweep between, by face index in the CAD file\n"
+    "  --skip-unsweepable   report a CAD solid that cannot be swept and mesh the others (default:\n"
+    "                       the run fails, naming each such solid and why)\n"
     "  --source-cap FILE    the source cap as a triangle mesh (.off, .stl, .ply, .obj), a disk\n"
     "                       with any holes; with --target-cap and --layers: the volume between\n"
     "                       the two caps, their loops joined by ruled sides\n"
     "  --target-cap FILE    the target cap as a triangle mesh\n"
-    "  --layers N           the number of layers between the two caps\n"
+    "  --layers N           the number of layers between the two caps (CAD: of every sweep)\n"
     "  --path FILE          a polyline from cap to cap, one \"x y z\" a line: the sides follow it\n"
     "  --element-size H     the boundary spacing and cap element size for triangle-mesh caps\n"
-    "                       (default: the source cap's mean boundary edge)\n"
+    "                       (default: the source cap's mean boundary edge) or a CAD file (in its\n"
+    "                       length unit; default: a twentieth of the bounding-box diagonal)\n"
     "  --source-mesh FILE   a quad mesh of the source cap (OFF or STOFF with (u,v)) instead of\n"
     "                       the generated one; its boundary must pass through the cap's loop nodes\n"
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
@@ -75,6 +85,18 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
   usage_error(option + ": unknown value '" + value + "'; expected one of " + known);
 }
 
+bool is_cad_file(const std::string& path) {
+  const std::string e = internal::lower_case_extension(path);
+  return e == ".step" || e == ".stp" || e == ".brep" || e == ".brp";
+}
+
+std::size_t parse_index(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < 0) usage_error(option + ": expected an index from 0, got '" + v + "'");
+  return std::size_t(n);
+}
+
 } // namespace
 
 Request parse_command_line(int argc, char** argv, Options& o) {
@@ -106,6 +128,13 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       if (v.empty() || *end != '\0' || !(o.element_size > 0) || !std::isfinite(o.element_size))
         usage_error("--element-size: expected a positive number, got '" + v + "'");
     } else if (a.size() > 5 && a.substr(a.size() - 5) == ".json" && a[0] != '-') o.case_file = a;
+    else if (a[0] != '-' && is_cad_file(a)) {
+      if (!o.cad_file.empty()) usage_error("two CAD files, '" + o.cad_file + "' and '" + a + "': give one");
+      o.cad_file = a;
+    } else if (a == "--solid") o.solid = parse_index(a, value());
+    else if (a == "--source-face") o.source_face = parse_index(a, value());
+    else if (a == "--target-face") o.target_face = parse_index(a, value());
+    else if (a == "--skip-unsweepable") o.skip_unsweepable = true;
     else if (a == "-o" || a == "--output") o.output = value();
     else if (a == "--report") o.report = value();
     else if (a == "--msh-ascii") o.msh_ascii = true;
@@ -164,6 +193,10 @@ Request parse_command_line(int argc, char** argv, Options& o) {
                                                     : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
   }
   if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
+  if (o.cad_file.empty() && (o.solid || o.source_face || o.target_face || o.skip_unsweepable))
+    usage_error("--solid, --source-face, --target-face and --skip-unsweepable go with a CAD file (.step, .stp, .brep, .brp)");
+  if (!o.cad_file.empty() && (o.layer >= 0 || o.level_surfaces))
+    usage_error("--layer and --level-surfaces do not apply to a CAD file: its solids' levels differ");
   return Request::mesh;
 }
 

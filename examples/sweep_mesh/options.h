@@ -21,6 +21,9 @@ extern const char* const usage;
 struct Options {
   std::string case_name;  // default: the first built-in case
   std::string case_file, source_cap, target_cap, path, source_mesh;
+  std::string cad_file;  // a STEP or BREP file
+  std::optional<std::size_t> solid, source_face, target_face;
+  bool skip_unsweepable = false;
   int layers = 0;
   double element_size = 0;
   std::string output, report;

@@ -22,6 +22,7 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   json["boundary_groups"] = nlohmann::json::array();
   for (const auto& group : meshed.mesh.boundary_groups)
     json["boundary_groups"].push_back({{"name", group.name}, {"faces", group.faces.size()}});
+  if (!meshed.details.empty()) json["solids"] = nlohmann::json::parse(meshed.details);
   json["paper_hexes"] = meshed.paper_hexes;
   json["folded_side_quads"] = s.folded_side_quads;
   json["min_side_quad_scaled_jacobian"] = s.min_side_quad_scaled_jacobian;

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Installs the package into WORK_DIR/prefix, then configures, builds and runs the consumer; checks
-# that the package does not bring nlohmann_json (the tool's dependency, not the library's); and
-# installs as the README says, from a plain configure with nothing built.
+# Installs the package into WORK_DIR/prefix, then configures, builds and runs the consumer
+# project in CONSUMER_DIR (test/consumer by default); for test/consumer, also checks that the
+# package does not bring nlohmann_json (the tool's dependency, not the library's), and installs
+# as the README says, from a plain configure with nothing built.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc)
@@ -10,10 +11,19 @@ function(run)
   endif()
 endfunction()
 run(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${WORK_DIR}/prefix)
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${WORK_DIR}/build
+if(NOT CONSUMER_DIR)
+  set(CONSUMER_DIR ${SOURCE_DIR}/test/consumer)
+endif()
+run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run(${WORK_DIR}/build/consumer)
+execute_process(COMMAND ${WORK_DIR}/build/consumer WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer failed (${rc})")
+endif()
+if(NOT CONSUMER_DIR STREQUAL "${SOURCE_DIR}/test/consumer")
+  return()
+endif()
 
 # Neither the installed headers and CMake files nor the consumer's configuration name it.
 file(GLOB_RECURSE installed ${WORK_DIR}/prefix/include/* ${WORK_DIR}/prefix/lib*/cmake/*)
