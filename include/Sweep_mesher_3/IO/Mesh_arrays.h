@@ -6,6 +6,7 @@
 #define SWEEP_MESHER_3_IO_MESH_ARRAYS_H
 
 #include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/Quadratic_hex_mesh.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <Sweep_mesher_3/internal/atomic_file.h>
 
@@ -45,15 +46,26 @@ struct Named_array {
 };
 
 // The boundary groups in flat form: group g holds faces [start[g], start[g + 1]), each a quad
-// of node indices counter-clockwise seen from outside its hex (outward_hex_faces).
+// of node indices counter-clockwise seen from outside its hex (outward_hex_faces); faces of
+// quadratic hexes also have their edge midpoints and (27-node hexes) centre, in the order of
+// quadratic_hex_faces, face_nodes - 4 of them a face in `mid_nodes`.
 struct Face_groups {
   std::vector<std::string> names;
   std::vector<std::size_t> start{0};
   std::vector<std::array<std::uint32_t, 4>> quads;
+  int face_nodes = 4;                     // 4, 8 or 9
+  std::vector<std::uint32_t> mid_nodes;   // face_nodes - 4 per face
   std::vector<std::uint32_t> hex;  // per face: the hex it bounds
   std::vector<std::uint8_t> face;  // per face: its row of outward_hex_faces
   std::size_t size() const { return names.size(); }
   std::size_t number_of_faces() const { return quads.size(); }
+  // All the nodes of face f, corners first.
+  std::vector<std::uint32_t> nodes(std::size_t f) const {
+    std::vector<std::uint32_t> all(quads[f].begin(), quads[f].end());
+    const std::size_t extra = std::size_t(face_nodes - 4);
+    all.insert(all.end(), mid_nodes.begin() + std::ptrdiff_t(f * extra), mid_nodes.begin() + std::ptrdiff_t((f + 1) * extra));
+    return all;
+  }
 };
 
 struct Mesh_arrays {
@@ -61,7 +73,8 @@ struct Mesh_arrays {
   std::size_t number_of_points = 0;
   const std::uint32_t* connectivity = nullptr;  // `corners` per cell, VTK order
   std::size_t number_of_cells = 0;
-  int corners = 8;                          // 8: hexahedra, 4: quadrilaterals
+  int corners = 8;                          // nodes per cell: 8, 20, 27 (hexahedra), 4, 8, 9 (quads)
+  int dim = 3;                              // 3: hexahedra, 2: quadrilaterals
   std::vector<Named_array<std::int32_t>> point_ints;
   std::vector<Named_array<std::int32_t>> cell_ints;
   std::vector<Named_array<double>> cell_doubles;
@@ -70,14 +83,22 @@ struct Mesh_arrays {
   std::vector<std::string> region_names;    // per region value that occurs (others empty)
   Face_groups groups;                       // hexahedral meshes only
   std::vector<std::pair<std::string, std::int32_t>> field_ints;  // one-value arrays (VTK field data)
-  int dimension() const { return corners == 8 ? 3 : 2; }
-  const char* region_prefix() const { return corners == 8 ? "volume_" : "surface_"; }
+  int dimension() const { return dim; }
+  bool linear() const { return corners == (dim == 3 ? 8 : 4); }
+  const char* region_prefix() const { return dim == 3 ? "volume_" : "surface_"; }
   std::string region_name(std::int32_t r) const {
     if (std::size_t(r) < region_names.size() && !region_names[std::size_t(r)].empty())
       return region_names[std::size_t(r)];
     return region_prefix() + std::to_string(r);
   }
 };
+
+// VTK's cell type of the cells: VTK_HEXAHEDRON, VTK_QUADRATIC_HEXAHEDRON,
+// VTK_TRIQUADRATIC_HEXAHEDRON, VTK_QUAD, VTK_QUADRATIC_QUAD, VTK_BIQUADRATIC_QUAD.
+inline unsigned char vtk_cell_type(const Mesh_arrays& m) {
+  if (m.dim == 3) return m.corners == 27 ? 29 : (m.corners == 20 ? 25 : 12);
+  return m.corners == 9 ? 28 : (m.corners == 8 ? 23 : 9);
+}
 
 // Names go unquoted into legacy VTK and XML attributes: keep them to a safe alphabet.
 inline void check_array_name(const std::string& name, const std::vector<std::string>& taken) {
@@ -271,6 +292,69 @@ Mesh_arrays hex_mesh_arrays(const Hex_mesh<Point>& mesh, const Cell_data& cell_d
   return arrays;
 }
 
+// The flat form of a quadratic hexahedral mesh (20 or 27 nodes a cell, VTK order), with
+// point data "half_level" and its groups' faces as quadratic quads; it points into `mesh`.
+template <class Point>
+Mesh_arrays quadratic_hex_mesh_arrays(const Quadratic_hex_mesh<Point>& mesh, const Cell_data& cell_data) {
+  const int nodes = mesh.nodes_per_hex;
+  if (nodes != 20 && nodes != 27)
+    throw Sweep_error(Error_code::invalid_mesh, "quadratic hex mesh: nodes_per_hex is " + std::to_string(nodes) +
+                                                    ", expected 20 or 27");
+  if (mesh.connectivity.size() % std::size_t(nodes) != 0)
+    throw Sweep_error(Error_code::invalid_mesh, "quadratic hex mesh: " + std::to_string(mesh.connectivity.size()) +
+                                                    " node indices, not a multiple of " + std::to_string(nodes));
+  if (mesh.points.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw Sweep_error(Error_code::invalid_argument, "too many points for the mesh formats (2^31 at most)");
+  Mesh_arrays arrays;
+  arrays.xyz = finite_coordinates(mesh.points);
+  arrays.number_of_points = mesh.points.size();
+  arrays.number_of_cells = mesh.number_of_hexes();
+  for (std::size_t i = 0; i < mesh.connectivity.size(); ++i)
+    if (mesh.connectivity[i] >= mesh.points.size())
+      throw Sweep_error(Error_code::invalid_mesh, "quadratic hexahedron " + std::to_string(i / std::size_t(nodes)) +
+                                                      " refers to point " + std::to_string(mesh.connectivity[i]) + " of " +
+                                                      std::to_string(mesh.points.size()));
+  arrays.connectivity = mesh.connectivity.empty() ? nullptr : mesh.connectivity.data();
+  arrays.corners = nodes;
+  arrays.dim = 3;
+  if (!mesh.node_half_level.empty()) {
+    check_array_size("half_level", mesh.node_half_level.size(), mesh.points.size(), "points");
+    arrays.point_ints.push_back({"half_level", mesh.node_half_level.data()});
+  }
+  std::vector<std::string> taken;
+  if (!mesh.hex_layer.empty()) {
+    check_array_size("layer", mesh.hex_layer.size(), arrays.number_of_cells, "hexahedra");
+    arrays.cell_ints.push_back({"layer", mesh.hex_layer.data()});
+    taken.push_back("layer");
+  }
+  std::size_t volumes = arrays.number_of_cells == 0 ? 0 : 1;
+  if (!mesh.hex_volume.empty()) {
+    check_array_size("volume", mesh.hex_volume.size(), arrays.number_of_cells, "hexahedra");
+    for (std::size_t h = 0; h < mesh.hex_volume.size(); ++h) {
+      if (mesh.hex_volume[h] < 0 || mesh.hex_volume[h] == std::numeric_limits<std::int32_t>::max())
+        throw Sweep_error(Error_code::invalid_argument, "hexahedron " + std::to_string(h) + " has volume " +
+                                                            std::to_string(mesh.hex_volume[h]) + "; volumes are numbered from 0");
+      volumes = std::max(volumes, std::size_t(mesh.hex_volume[h]) + 1);
+    }
+    arrays.cell_ints.push_back({"volume", mesh.hex_volume.data()});
+    arrays.region = mesh.hex_volume.data();
+    taken.push_back("volume");
+  }
+  add_cell_doubles(arrays, cell_data, taken);
+  arrays.region_names = checked_mesh_names(mesh.volume_names, volumes, mesh.boundary_groups);
+  // The corners' quads as face_groups() makes them, then the faces' other nodes.
+  std::vector<std::array<std::uint32_t, 8>> corners(arrays.number_of_cells);
+  for (std::size_t h = 0; h < corners.size(); ++h)
+    for (int k = 0; k < 8; ++k) corners[h][std::size_t(k)] = mesh.hex(h)[k];
+  arrays.groups = face_groups(mesh.boundary_groups, corners);
+  arrays.groups.face_nodes = nodes == 27 ? 9 : 8;
+  for (const Boundary_group& group : mesh.boundary_groups)
+    for (const Hex_face& f : group.faces)
+      for (int k = 4; k < arrays.groups.face_nodes; ++k)
+        arrays.groups.mid_nodes.push_back(mesh.hex(f.hex)[quadratic_hex_faces[f.face][std::size_t(k)]]);
+  return arrays;
+}
+
 // The boundary groups' faces as a quad surface of their own, for the formats that hold one
 // cell type a file (VTK): the nodes the faces use, in increasing index, with point data
 // "node_id" (the node's index in the hex mesh) and cell data "group" (its index in
@@ -283,6 +367,7 @@ public:
     std::vector<std::int32_t> number(volume.number_of_points, -1);
     for (const auto& quad : groups.quads)
       for (std::uint32_t v : quad) number[v] = 0;
+    for (std::uint32_t v : groups.mid_nodes) number[v] = 0;
     for (std::size_t v = 0; v < number.size(); ++v)
       if (number[v] == 0) {
         number[v] = std::int32_t(node_id_.size());
@@ -291,16 +376,15 @@ public:
       }
     for (std::size_t g = 0; g < groups.size(); ++g)
       for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
-        const auto& quad = groups.quads[f];
-        quads_.push_back({std::uint32_t(number[quad[0]]), std::uint32_t(number[quad[1]]), std::uint32_t(number[quad[2]]),
-                          std::uint32_t(number[quad[3]])});
+        for (std::uint32_t v : groups.nodes(f)) cells_.push_back(std::uint32_t(number[v]));
         group_.push_back(std::int32_t(g));
         hex_.push_back(std::int32_t(groups.hex[f]));
       }
     arrays_.number_of_points = node_id_.size();
-    arrays_.connectivity = quads_.empty() ? nullptr : quads_.front().data();
-    arrays_.number_of_cells = quads_.size();
-    arrays_.corners = 4;
+    arrays_.connectivity = cells_.empty() ? nullptr : cells_.data();
+    arrays_.number_of_cells = group_.size();
+    arrays_.corners = groups.face_nodes;
+    arrays_.dim = 2;
     arrays_.point_ints.push_back({"node_id", node_id_.data()});
     arrays_.cell_ints.push_back({"group", group_.data()});
     arrays_.cell_ints.push_back({"hex", hex_.data()});
@@ -312,7 +396,7 @@ public:
 
 private:
   std::vector<std::int32_t> node_id_, group_, hex_;
-  std::vector<std::array<std::uint32_t, 4>> quads_;
+  std::vector<std::uint32_t> cells_;
   Mesh_arrays arrays_;  // points into the vectors above
 };
 
@@ -344,6 +428,7 @@ Mesh_arrays quad_surface_arrays(const Points& points,
   arrays.connectivity = flat_connectivity(quads, points.size(), "quadrilateral");
   arrays.number_of_cells = quads.size();
   arrays.corners = 4;
+  arrays.dim = 2;
   std::vector<std::string> taken;
   for (const auto& [name, values] : point_data) {
     check_array_name(name, taken);

@@ -49,6 +49,10 @@ inline void put_abaqus_list(Atomic_file& file, const std::vector<std::uint64_t>&
 // corners, the bottom, top and vertical edges' midpoints, as VTK_QUADRATIC_HEXAHEDRON), 20
 // nodes (C3D20, C3D20R, ...).
 inline std::string abaqus_element_type(const std::string& given, int nodes) {
+  if (nodes != 8 && nodes != 20)
+    throw Sweep_error(Error_code::invalid_argument,
+                      "the Abaqus writer takes 8- and 20-node hexahedra (C3D8, C3D20), not " + std::to_string(nodes) +
+                          "-node ones: CalculiX has no 27-node brick");
   const std::string family = nodes == 20 ? "C3D20" : "C3D8";
   if (given.empty()) return family;
   const std::string type = upper_case(given);
@@ -146,7 +150,8 @@ inline void write_abaqus_arrays(const std::string& path, const Mesh_arrays& m, c
     for (std::size_t g = 0; g < groups.size(); ++g) {
       std::vector<std::uint64_t> nodes, elements;
       for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
-        nodes.insert(nodes.end(), groups.quads[f].begin(), groups.quads[f].end());
+        const std::vector<std::uint32_t> face = groups.nodes(f);
+        nodes.insert(nodes.end(), face.begin(), face.end());
         elements.push_back(groups.hex[f]);
       }
       file.write("*NSET, NSET=");

@@ -24,6 +24,14 @@ namespace Sweep_mesher_3 {
 // order): the bottom is side 5, the top side 6, the sides over edges 0-1 ... 3-0 sides 1 to 4.
 inline constexpr int exodus_hex_side[6] = {5, 6, 1, 2, 3, 4};
 
+/// Exodus's node order of HEX20 and HEX27 (after PATRAN's, as the Exodus element-type page
+/// says) as VTK node numbers (quadratic_hex_node_position): Exodus's node k is VTK's node
+/// exodus_hex_node[k]. Corners alike; then the bottom edges, the vertical edges 1-5 ... 4-8
+/// and the top edges; then the centre, the faces z = -1, z = 1, x = -1, x = 1, y = -1, y = 1.
+/// test_quadratic checks it through VTK's Exodus reader.
+inline constexpr int exodus_hex_node[27] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 16, 17,
+                                            18, 19, 12, 13, 14, 15, 26, 24, 25, 20, 21, 22, 23};
+
 namespace internal {
 
 // An open Exodus file that closes on leaving; calls that fail throw io_error naming the file.
@@ -121,13 +129,15 @@ inline void write_exodus_arrays(const std::string& path, const Mesh_arrays& m) {
     for (std::size_t b = 0; b < regions.size(); ++b) {
       const std::vector<int>& hexes = block_hexes[b];
       const ex_entity_id block = regions[b] + 1;
-      exo.check(ex_put_block(id, EX_ELEM_BLOCK, block, corners == 20 ? "HEX20" : "HEX8", std::int64_t(hexes.size()),
+      exo.check(ex_put_block(id, EX_ELEM_BLOCK, block, corners == 27 ? "HEX27" : (corners == 20 ? "HEX20" : "HEX8"),
+                             std::int64_t(hexes.size()),
                              std::int64_t(corners), 0, 0, 0),
                 "ex_put_block");
       std::vector<int> connectivity;
       connectivity.reserve(hexes.size() * corners);
       for (int h : hexes)
-        for (std::size_t k = 0; k < corners; ++k) connectivity.push_back(int(m.connectivity[std::size_t(h) * corners + k]) + 1);
+        for (std::size_t k = 0; k < corners; ++k)
+          connectivity.push_back(int(m.connectivity[std::size_t(h) * corners + std::size_t(exodus_hex_node[k])]) + 1);
       exo.check(ex_put_conn(id, EX_ELEM_BLOCK, block, connectivity.data(), nullptr, nullptr), "ex_put_conn");
       block_names.push_back(m.region_name(regions[b]));
     }
@@ -147,7 +157,7 @@ inline void write_exodus_arrays(const std::string& path, const Mesh_arrays& m) {
       for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
         elements.push_back(position[groups.hex[f]]);
         sides.push_back(exodus_hex_side[groups.face[f]]);
-        for (std::uint32_t v : groups.quads[f]) nodes.push_back(int(v) + 1);
+        for (std::uint32_t v : groups.nodes(f)) nodes.push_back(int(v) + 1);
       }
       std::sort(nodes.begin(), nodes.end());
       nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());

@@ -20,6 +20,10 @@ namespace internal {
 inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
   const std::size_t n = m.number_of_points, c = m.number_of_cells;
   const std::size_t corners = std::size_t(m.corners);
+  if (!m.linear())
+    throw Sweep_error(Error_code::invalid_argument,
+                      "cannot write '" + path + "': the Medit writer takes linear hexahedra and quads only, not " +
+                          std::to_string(m.corners) + "-node cells; write .vtu, .vtk, .msh, .inp or .exo");
   write_file_atomically(path, [&](Atomic_file& file) {
     file.write("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n");
     file.put_number(n);
@@ -33,7 +37,7 @@ inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
       file.put('\n');
     }
     file.put('\n');
-    if (m.corners == 8)
+    if (m.dim == 3)
       for (std::size_t r = 0; r < m.region_names.size(); ++r) {
         file.write("# volume ");
         file.put_number(r + 1);
@@ -41,7 +45,7 @@ inline void write_medit_arrays(const std::string& path, const Mesh_arrays& m) {
         file.write(m.region_names[r]);
         file.put('\n');
       }
-    file.write(m.corners == 8 ? "Hexahedra\n" : "Quadrilaterals\n");
+    file.write(m.dim == 3 ? "Hexahedra\n" : "Quadrilaterals\n");
     file.put_number(c);
     file.put('\n');
     for (std::size_t i = 0; i < c; ++i) {

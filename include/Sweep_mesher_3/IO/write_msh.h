@@ -21,7 +21,22 @@ namespace Sweep_mesher_3 {
 
 enum class Msh_encoding { binary, ascii };
 
+/// Gmsh's node order of its 20-node (type 17) and 27-node (type 12) hexahedra as VTK node
+/// numbers (quadratic_hex_node_position): Gmsh's node k is VTK's node gmsh_hex_node[k]. From
+/// Gmsh's reference manual (node ordering) and its own element properties, whose parametric
+/// node positions test_quadratic checks: corners alike, then the edges 0-1, 0-3, 0-4, 1-2,
+/// 1-5, 2-3, 2-6, 3-7, 4-5, 4-7, 5-6, 6-7, then the faces z = -1, y = -1, x = -1, x = 1,
+/// y = 1, z = 1 and the centre. Quadratic quads (16, 10) are in VTK's order.
+inline constexpr int gmsh_hex_node[27] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  11, 16, 9,  17, 10,
+                                          18, 19, 12, 15, 13, 14, 24, 22, 20, 21, 23, 25, 26};
+
 namespace internal {
+
+// Gmsh's element type of a cell of dimension `dim` with `nodes` nodes.
+inline std::int32_t gmsh_element_type(int dim, int nodes) {
+  if (dim == 3) return nodes == 27 ? 12 : (nodes == 20 ? 17 : 5);
+  return nodes == 9 ? 10 : (nodes == 8 ? 16 : 3);
+}
 
 // Writes MSH values either as native binary (data-size 8) or as space-separated text lines.
 class Msh_writer {
@@ -58,7 +73,7 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   const std::size_t n = m.number_of_points, c = m.number_of_cells;
   const std::size_t corners = std::size_t(m.corners);
   const int dim = m.dimension();
-  const std::int32_t element_type = m.corners == 8 ? 5 : 3;  // 8-node hexahedron, 4-node quad
+  const std::int32_t element_type = gmsh_element_type(dim, m.corners);
   const Face_groups& groups = m.groups;
   const std::size_t faces = groups.number_of_faces(), elements = c + faces;
   if (elements > std::size_t(std::numeric_limits<std::int32_t>::max()))
@@ -104,7 +119,7 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   std::vector<Box> group_boxes(groups.size(), empty_box);
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f)
-      for (std::uint32_t node : groups.quads[f]) extend(group_boxes[g], node);
+      for (std::uint32_t node : groups.nodes(f)) extend(group_boxes[g], node);
   for (auto* all : {&boxes, &group_boxes})
     for (auto& box : *all)
       if (box[0] > box[3]) box = {0, 0, 0, 0, 0, 0};  // no cells: a finite empty box
@@ -200,7 +215,8 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
       for (std::size_t position = block_start[s]; position < block_start[s + 1]; ++position) {
         const std::size_t i = order[position];
         out.size(position + 1);
-        for (std::size_t k = 0; k < corners; ++k) out.size(std::uint64_t(m.connectivity[i * corners + k]) + 1);
+        for (std::size_t k = 0; k < corners; ++k)
+          out.size(std::uint64_t(m.connectivity[i * corners + std::size_t(dim == 3 ? gmsh_hex_node[k] : int(k))]) + 1);
         out.end_line();
       }
     }
@@ -208,12 +224,12 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
       if (groups.start[g + 1] == groups.start[g]) continue;
       out.integer(2);
       out.integer(std::int32_t(first_group_tag + g));
-      out.integer(3);
+      out.integer(gmsh_element_type(2, groups.face_nodes));
       out.size(groups.start[g + 1] - groups.start[g]);
       out.end_line();
       for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
         out.size(c + f + 1);
-        for (std::uint32_t node : groups.quads[f]) out.size(std::uint64_t(node) + 1);
+        for (std::uint32_t node : groups.nodes(f)) out.size(std::uint64_t(node) + 1);
         out.end_line();
       }
     }

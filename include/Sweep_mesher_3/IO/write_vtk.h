@@ -25,7 +25,7 @@ inline void fill_vtk(Atomic_file& file, const Mesh_arrays& m) {
     file.write(" 1\nLOOKUP_TABLE default\n");
   };
   file.write("# vtk DataFile Version 4.2\n");
-  file.write(m.corners == 8 ? "Sweep_mesher_3 hexahedral mesh\n" : "Sweep_mesher_3 quadrilateral surface\n");
+  file.write(m.dim == 3 ? "Sweep_mesher_3 hexahedral mesh\n" : "Sweep_mesher_3 quadrilateral surface\n");
   file.write("BINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
   file.put_number(n);
   file.write(" double\n");
@@ -44,7 +44,7 @@ inline void fill_vtk(Atomic_file& file, const Mesh_arrays& m) {
   file.write("\nCELL_TYPES ");
   file.put_number(c);
   file.put('\n');
-  const std::int32_t type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
+  const std::int32_t type = vtk_cell_type(m);
   for (std::size_t i = 0; i < c; ++i) file.write_big_endian(type);
   file.put('\n');
   // Here rather than after DATASET: meshio files FIELD there as the dataset's own.

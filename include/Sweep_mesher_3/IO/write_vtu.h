@@ -87,7 +87,7 @@ inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
   file.write_native(std::uint64_t(8 * c));
   for (std::uint64_t i = 1; i <= c; ++i) file.write_native(std::int64_t(corners * i));
   file.write_native(std::uint64_t(c));
-  const unsigned char type = m.corners == 8 ? 12 : 9;  // VTK_HEXAHEDRON, VTK_QUAD
+  const unsigned char type = vtk_cell_type(m);
   for (std::uint64_t i = 0; i < c; ++i) file.write(&type, 1);
   // Readers (meshio) find the end of the raw block at the last newline before the tag.
   file.write("\n  </AppendedData>\n</VTKFile>\n");
