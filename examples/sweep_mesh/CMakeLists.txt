@@ -37,6 +37,10 @@ add_library(sweep_mesh_app STATIC
 # Users of the library write #include <sweep_mesh/read_case_file.h>.
 target_include_directories(sweep_mesh_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json)
+# Exodus II output (-o FILE.exo) when the library is there.
+if(TARGET Sweep_mesher_3::Exodus)
+  target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Exodus)
+endif()
 sweep_mesher_3_program(sweep_mesh_app)
 
 add_executable(sweep_mesh main.cpp)

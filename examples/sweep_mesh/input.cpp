@@ -10,6 +10,7 @@
 #include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
+#include <Sweep_mesher_3/quadratic_sweep.h>
 
 #include <cerrno>
 #include <chrono>
@@ -97,6 +98,7 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
   if (assembly || builtin_assembly_case) {
     const std::string what = assembly ? "an assembly" : "the " + o.case_name + " assembly";
     if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to " + what);
+    if (o.order == 2) usage_error("--order 2 does not apply to " + what + ": quadratic hexes are swept one volume at a time");
     if (o.layers > 0 || !o.path.empty() || o.element_size > 0)
       usage_error("--layers, --path and --element-size go with --source-cap and --target-cap");
     progress("assembly", 0);
@@ -137,16 +139,27 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
   progress("source cap", 0);
   auto [c, source] = load_case(o, file);
   const double seconds_cap = seconds_since(start);
-  auto swept = sweep<Kernel>(c.volume, source, step_parameters(o.edge_nodes_given ? o.edge_nodes : c.edge_nodes));
+  const auto parameters = step_parameters(o.edge_nodes_given ? o.edge_nodes : c.edge_nodes);
   result.name = c.name;
   result.about = c.about;
   result.paper_hexes = c.paper_hexes;
+  result.seconds_cap = seconds_cap;
+  if (o.order == 2) {
+    auto swept = sweep_quadratic<Kernel>(c.volume, source, Quadratic_hex(o.quadratic_nodes), parameters);
+    result.quadratic = std::move(swept.mesh);
+    result.mesh = std::move(swept.refined.mesh);
+    result.report = std::move(swept.report);
+    result.boundary = std::move(swept.refined.boundary);
+    result.statistics = swept.refined.statistics;
+    result.report.seconds = seconds_since(start);
+    return result;
+  }
+  auto swept = sweep<Kernel>(c.volume, source, parameters);
   result.mesh = std::move(swept.mesh);
   result.report = std::move(swept.report);
   result.boundary = std::move(swept.boundary);
   result.report.seconds += seconds_cap;
   result.statistics = swept.statistics;
-  result.seconds_cap = seconds_cap;
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "options.h"
 
 #include <Sweep_mesher_3/Hex_mesh.h>
+#include <Sweep_mesher_3/Quadratic_hex_mesh.h>
 #include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/quality.h>
 #include <Sweep_mesher_3/sweep.h>
@@ -14,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace Sweep_mesher_3 {
@@ -22,15 +24,20 @@ namespace tool {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Progress = std::function<void(const std::string& step, double fraction)>;
 
-// What was meshed: a single sweep volume, or an assembly.
+// What was meshed: a single sweep volume, or an assembly; with --order 2, the quadratic hexes
+// and, in `mesh`, the refined linear sweep whose nodes they regroup.
 struct Meshed {
   std::string name, about;
   std::size_t paper_hexes = 0;
   Hex_mesh<Kernel::Point_3> mesh;
-  Quality_report report;
+  std::optional<Quadratic_hex_mesh<Kernel::Point_3>> quadratic;
+  Quality_report report;  // the quadratic hexes' with --order 2
   Boundary_check boundary;
   Sweep_statistics statistics;  // an assembly's: its volumes' counts and times summed
   double seconds_cap = 0;       // a single volume's source cap
+
+  // Per hex of what is written: the quadratic hexes' layers with --order 2.
+  const Bulk_vector<std::int32_t>& hex_layer() const { return quadratic ? quadratic->hex_layer : mesh.hex_layer; }
 };
 
 // Reads the description (each file once), meshes it and reports on it: report.seconds is the

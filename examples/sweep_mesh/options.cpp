@@ -34,7 +34,13 @@ const char* const usage =
     "  --source-mesh FILE   a quad mesh of the source cap (OFF or STOFF with (u,v)) instead of\n"
     "                       the generated one; its boundary must pass through the cap's loop nodes\n"
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
-    "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit)\n"
+    "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit),\n"
+    "                       .inp (Abaqus, CalculiX), .exo or .e (Exodus II, when built with it)\n"
+    "  --order N            1: linear hexahedra (default); 2: quadratic hexahedra whose edge, face and\n"
+    "                       cell nodes lie on the caps, the linking sides and the level maps (single\n"
+    "                       volumes; .vtu, .vtk, .msh, .inp, .exo; the quality report samples the\n"
+    "                       Jacobian at the corners and Gauss points)\n"
+    "  --quadratic-nodes N  with --order 2: 20 (serendipity, default; .inp: C3D20) or 27 nodes a hex\n"
     "  --msh-ascii          write .msh as ASCII instead of binary\n"
     "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
     "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
@@ -77,6 +83,7 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
 
 Request parse_command_line(int argc, char** argv, Options& o) {
   o.case_name = builtin_case_names().front();
+  bool quadratic_nodes_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&]() -> std::string {
@@ -136,7 +143,16 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       o.projection = parse_choice<Cap_projection>(a, value(), {{"least_squares_uv", Cap_projection::least_squares_uv}, {"closest_point", Cap_projection::closest_point}});
     else if (a == "--method")
       o.method = parse_choice<Sweep_method>(a, value(), {{"corrected", Sweep_method::corrected}, {"paper", Sweep_method::paper}});
-    else if (a == "--threads") {
+    else if (a == "--order") {
+      const std::string v = value();
+      if (v != "1" && v != "2") usage_error("--order: expected 1 (linear) or 2 (quadratic hexahedra), got '" + v + "'");
+      o.order = v == "1" ? 1 : 2;
+    } else if (a == "--quadratic-nodes") {
+      const std::string v = value();
+      if (v != "20" && v != "27") usage_error("--quadratic-nodes: expected 20 or 27, got '" + v + "'");
+      o.quadratic_nodes = v == "20" ? 20 : 27;
+      quadratic_nodes_given = true;
+    } else if (a == "--threads") {
       const std::string v = value();
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
@@ -144,13 +160,23 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       o.threads = unsigned(n);
     } else usage_error("unknown argument '" + a + "'");
   }
+  if (quadratic_nodes_given && o.order != 2) usage_error("--quadratic-nodes goes with --order 2");
+  if (o.order == 2 && (o.layer >= 0 || o.level_surfaces))
+    usage_error("--layer and --level-surfaces write linear quads: they do not go with --order 2");
   // Fail on an unknown format before meshing, not after.
   if (!o.output.empty()) {
     const std::string extension = internal::lower_case_extension(o.output);
     const bool surface = o.layer >= 0;
+    const bool solver_format = extension == ".inp" || extension == ".exo" || extension == ".e";
     if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
-        !(surface && extension == ".off"))
-      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh");
+        !(surface && extension == ".off") && !(!surface && solver_format))
+      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
+    if (o.order == 2 && extension == ".mesh")
+      usage_error("cannot write '" + o.output + "': quadratic hexahedra are not written as Medit .mesh; "
+                  "write .vtu, .vtk, .msh, .inp or .exo");
+    if (o.order == 2 && o.quadratic_nodes == 27 && extension == ".inp")
+      usage_error("cannot write '" + o.output + "': Abaqus and CalculiX take 20-node quadratic hexahedra (C3D20), "
+                  "not 27-node ones; drop --quadratic-nodes 27");
   }
   if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
   return Request::mesh;

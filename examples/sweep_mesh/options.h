@@ -34,6 +34,8 @@ struct Options {
   Cap_projection projection = Cap_projection::least_squares_uv;
   Sweep_method method = Sweep_method::corrected;
   unsigned threads = 0;
+  int order = 1;            // 2: quadratic hexahedra (sweep_quadratic)
+  int quadratic_nodes = 20;  // with order 2: 20 or 27 nodes a hex
 
   // Whether the volume is the one between two triangle-mesh caps.
   bool caps() const { return !source_cap.empty() || !target_cap.empty(); }

@@ -2,6 +2,8 @@
 // The quality gate (quality_gate.h).
 #include "quality_gate.h"
 
+#include <Sweep_mesher_3/quadratic_quality.h>
+
 #include <algorithm>
 
 namespace Sweep_mesher_3 {
@@ -10,10 +12,10 @@ namespace tool {
 Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian) {
   const auto& mesh = meshed.mesh;
   Gate_result gate;
-  gate.scaled_jacobian = scaled_jacobians(mesh);
-  std::vector<bool> fails(mesh.hexes.size(), false);
+  gate.scaled_jacobian = meshed.quadratic ? quadratic_scaled_jacobians(*meshed.quadratic) : scaled_jacobians(mesh);
+  std::vector<bool> fails(gate.scaled_jacobian.size(), false);
   for (std::size_t h : meshed.report.inverted_hexes) fails[h] = true;
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+  for (std::size_t h = 0; h < fails.size(); ++h)
     if (gate.scaled_jacobian[h] <= min_scaled_jacobian) fails[h] = true;
   for (std::size_t h = 0; h < fails.size(); ++h)
     if (fails[h]) gate.failing.push_back(h);
@@ -28,7 +30,7 @@ void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_resu
     out << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
         << min_scaled_jacobian << " or inverted):";
     for (std::size_t i = 0; i < std::min<std::size_t>(failing.size(), 10); ++i)
-      out << " #" << failing[i] << " (layer " << meshed.mesh.hex_layer[failing[i]] << ", "
+      out << " #" << failing[i] << " (layer " << meshed.hex_layer()[failing[i]] << ", "
           << gate.scaled_jacobian[failing[i]] << ")";
     out << (failing.size() > 10 ? " ..." : "") << "\n";
   }

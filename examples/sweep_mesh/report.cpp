@@ -20,7 +20,7 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   for (const auto& [a, b] : meshed.boundary.intersections)
     json["intersecting_boundary_faces"].push_back({{{"hex", a.hex}, {"face", int(a.face)}}, {{"hex", b.hex}, {"face", int(b.face)}}});
   json["boundary_groups"] = nlohmann::json::array();
-  for (const auto& group : meshed.mesh.boundary_groups)
+  for (const auto& group : meshed.quadratic ? meshed.quadratic->boundary_groups : meshed.mesh.boundary_groups)
     json["boundary_groups"].push_back({{"name", group.name}, {"faces", group.faces.size()}});
   json["paper_hexes"] = meshed.paper_hexes;
   json["folded_side_quads"] = s.folded_side_quads;
@@ -28,6 +28,9 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   json["normal_constrained_fits"] = s.normal_constrained_fits;
   json["passes_quality_gate"] = passes_quality_gate;
   json["method"] = method == Sweep_method::paper ? "paper" : "corrected";
+  json["order"] = meshed.quadratic ? 2 : 1;
+  json["nodes_per_hex"] = meshed.quadratic ? meshed.quadratic->nodes_per_hex : 8;
+  if (meshed.quadratic) json["refined_linear_hexes"] = meshed.mesh.hexes.size();
   json["folded_target_quads_before_smoothing"] = s.folded_target_quads_before;
   json["folded_target_quads"] = s.folded_target_quads;
   json["smoothed_target_cap"] = s.smoothed_target_cap;
@@ -38,8 +41,12 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
 
 void print_report(std::ostream& out, const Meshed& meshed, bool verbose) {
   const auto& s = meshed.statistics;
-  out << "case " << meshed.name << ": " << meshed.about << "\n"
-      << to_text(meshed.report) << to_text(meshed.boundary) << "linking sides: " << s.folded_side_quads << " folded quads";
+  out << "case " << meshed.name << ": " << meshed.about << "\n";
+  if (meshed.quadratic)
+    out << "quadratic " << meshed.quadratic->nodes_per_hex << "-node hexahedra from a refined sweep of "
+        << meshed.mesh.hexes.size() << " linear ones; scaled Jacobian and inversion sampled at the corners and "
+        << "the 2x2x2 and 3x3x3 Gauss points\n";
+  out << to_text(meshed.report) << to_text(meshed.boundary) << "linking sides: " << s.folded_side_quads << " folded quads";
   if (std::isfinite(s.min_side_quad_scaled_jacobian)) out << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
   out << "\n";
   if (s.folded_target_quads_before > 0 || s.smoothed_target_cap)

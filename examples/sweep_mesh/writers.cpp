@@ -19,11 +19,16 @@ void write_outputs(const Options& o, const Meshed& meshed, const std::vector<dou
   if (o.layer >= 0) {
     const auto level = level_surface(mesh, o.layer);
     write_quad_surface(o.output, level.points, level.quads);
+  } else if (meshed.quadratic) {
+    write_hex_mesh(o.output, *meshed.quadratic, {{"scaled_jacobian", scaled_jacobian}},
+                   o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary);
   } else {
     write_hex_mesh(o.output, mesh, {{"scaled_jacobian", scaled_jacobian}},
                    o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary);
   }
-  if (!o.quiet) std::cout << "wrote " << o.output << "\n";
+  if (!o.quiet)
+    std::cout << "wrote " << o.output
+              << (meshed.quadratic ? " (" + std::to_string(meshed.quadratic->nodes_per_hex) + "-node hexahedra)" : "") << "\n";
   if (o.level_surfaces) {
     const std::filesystem::path path(o.output);
     const int levels = number_of_levels(mesh);
