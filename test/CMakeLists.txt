@@ -42,6 +42,7 @@ endforeach()
 if(TARGET Sweep_mesher_3::Exodus)
   target_link_libraries(test_io PRIVATE Sweep_mesher_3::Exodus)
   target_link_libraries(test_solvers PRIVATE Sweep_mesher_3::Exodus)
+  target_link_libraries(test_quadratic PRIVATE Sweep_mesher_3::Exodus)
 endif()
 
 # The installed package works for a consumer project: install into a scratch prefix, then
