@@ -41,6 +41,7 @@ const char* const usage =
     "                       volumes; .vtu, .vtk, .msh, .inp, .exo; the quality report samples the\n"
     "                       Jacobian at the corners and Gauss points)\n"
     "  --quadratic-nodes N  with --order 2: 20 (serendipity, default; .inp: C3D20) or 27 nodes a hex\n"
+    "                       (not .inp: CalculiX has no 27-node brick)\n"
     "  --msh-ascii          write .msh as ASCII instead of binary\n"
     "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
     "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
