@@ -35,14 +35,15 @@ const char* const usage =
     "                       the generated one; its boundary must pass through the cap's loop nodes\n"
     "  -o, --output FILE    write the hex mesh; the format follows the extension:\n"
     "                       .vtu (binary VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), .mesh (Medit),\n"
-    "                       .inp (Abaqus, CalculiX), .exo or .e (Exodus II, when built with it)\n"
+    "                       .inp (Abaqus, CalculiX), .exo or .e (Exodus II); each with the named\n"
+    "                       boundary groups (VTK: in FILE_boundary.vtu or .vtk beside it)\n"
     "  --order N            1: linear hexahedra (default); 2: quadratic hexahedra whose edge, face and\n"
     "                       cell nodes lie on the caps, the linking sides and the level maps (single\n"
     "                       volumes; .vtu, .vtk, .msh, .inp, .exo; the quality report samples the\n"
     "                       Jacobian at the corners and Gauss points)\n"
     "  --quadratic-nodes N  with --order 2: 20 (serendipity, default; .inp: C3D20) or 27 nodes a hex\n"
     "                       (not .inp: CalculiX has no 27-node brick)\n"
-    "  --msh-ascii          write .msh as ASCII instead of binary\n"
+    "  --msh-ascii          write every .msh as ASCII instead of binary (gmshToFoam reads ASCII only)\n"
     "  --layer K            write only the quads of level K (0: source cap, r: target cap) to -o\n"
     "  --level-surfaces     also write every level's quads, to FILE_level_K.EXT beside -o FILE\n"
     "  --report FILE.json   write the quality report as JSON\n"
@@ -168,10 +169,18 @@ Request parse_command_line(int argc, char** argv, Options& o) {
   if (!o.output.empty()) {
     const std::string extension = internal::lower_case_extension(o.output);
     const bool surface = o.layer >= 0;
-    const bool solver_format = extension == ".inp" || extension == ".exo" || extension == ".e";
+#ifdef SWEEP_MESHER_3_WITH_EXODUS
+    const bool volume_format = extension == ".inp" || extension == ".exo" || extension == ".e";
+#else
+    if (extension == ".exo" || extension == ".e")
+      usage_error("this sweep_mesh was built without the Exodus II library (Debian: libexodusii-dev): it cannot write '" +
+                  o.output + "'");
+    const bool volume_format = extension == ".inp";
+#endif
     if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
-        !(surface && extension == ".off") && !(!surface && solver_format))
-      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off" : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
+        !(surface && extension == ".off") && !(!surface && volume_format))
+      internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off"
+                                                    : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
     if (o.order == 2 && extension == ".mesh")
       usage_error("cannot write '" + o.output + "': quadratic hexahedra are not written as Medit .mesh; "
                   "write .vtu, .vtk, .msh, .inp or .exo");

@@ -14,6 +14,7 @@
 
 namespace Sweep_mesher_3 {
 
+/// \ingroup PkgSweepMesher3Meshes
 /// How many nodes a quadratic hexahedron has.
 enum class Quadratic_hex {
   /// 20 nodes: corners and edge midpoints (VTK_QUADRATIC_HEXAHEDRON, Abaqus C3D20, Gmsh 17,
@@ -24,6 +25,7 @@ enum class Quadratic_hex {
   triquadratic_27 = 27
 };
 
+/// \ingroup PkgSweepMesher3Meshes
 /// The parametric position in [-1,1]^3 of each node of a quadratic hex in VTK's order (VTK's
 /// vtkTriQuadraticHexahedron::GetParametricCoords, mapped from [0,1] to [-1,1]): corners 0-7
 /// as a linear hex's, then the midpoints of edges 0-1, 1-2, 2-3, 3-0, 4-5, 5-6, 6-7, 7-4, 0-4,
@@ -67,32 +69,48 @@ constexpr std::array<std::array<int, 9>, 6> make_quadratic_hex_faces() {
 
 } // namespace internal
 
+/// \ingroup PkgSweepMesher3Meshes
 /// The nodes of face f of a quadratic hex (f a row of outward_hex_faces), in the order of a
 /// quadratic quad (VTK_QUADRATIC_QUAD, VTK_BIQUADRATIC_QUAD): its four corners as
 /// outward_hex_faces[f] gives them (counter-clockwise seen from outside), the midpoints of its
 /// edges from corner k to corner k + 1, then (27-node hexes) its centre.
 inline constexpr std::array<std::array<int, 9>, 6> quadratic_hex_faces = internal::make_quadratic_hex_faces();
 
+/// \ingroup PkgSweepMesher3Meshes
+/// The quadratic hexahedral mesh sweep_quadratic() produces: `nodes_per_hex` node indices per
+/// hex in VTK's order, the per-node half level and the per-hex layer and volume that the
+/// writers carry as data, the volumes' names and the named boundary groups (faces of its hexes,
+/// whose nodes quadratic_hex_faces gives). The per-node and per-hex arrays are either empty or
+/// of full size.
+/// \tparam Point_3_ the point type, `Kernel::Point_3`
 template <class Point_3_>
 struct Quadratic_hex_mesh {
+  /// The point type.
   using Point_3 = Point_3_;
+  /// A node index.
   using Index = std::uint32_t;
 
   /// 20 or 27.
   int nodes_per_hex = 20;
+  /// The nodes.
   Bulk_vector<Point_3> points;
   /// nodes_per_hex node indices per hex, in VTK's order (quadratic_hex_node_position).
   std::vector<Index> connectivity;
   /// Per point: its position along the sweep in half levels, 2k on level k and 2k + 1 halfway
   /// between levels k and k + 1 (the sweep's levels 0..r give 0..2r).
   Bulk_vector<std::int32_t> node_half_level;
-  Bulk_vector<std::int32_t> hex_layer;   // per hex: k for the hexes between levels k and k+1
-  Bulk_vector<std::int32_t> hex_volume;  // per hex: the sweep volume (0 alone)
+  /// Per hex: k for the hexes between levels k and k + 1.
+  Bulk_vector<std::int32_t> hex_layer;
+  /// Per hex: the sweep volume (0 alone).
+  Bulk_vector<std::int32_t> hex_volume;
   /// Faces given by hex and row of outward_hex_faces; their nodes are quadratic_hex_faces'.
   std::vector<Boundary_group> boundary_groups;
-  std::vector<std::string> volume_names;  // per value of hex_volume; empty: "volume_<i>"
+  /// Per value of hex_volume; empty: "volume_<i>".
+  std::vector<std::string> volume_names;
 
+  /// The number of nodes.
   std::size_t number_of_points() const { return points.size(); }
+  /// The number of hexes.
   std::size_t number_of_hexes() const { return nodes_per_hex > 0 ? connectivity.size() / std::size_t(nodes_per_hex) : 0; }
   /// The node indices of hex h.
   const Index* hex(std::size_t h) const { return connectivity.data() + h * std::size_t(nodes_per_hex); }

@@ -19,7 +19,9 @@
 
 namespace Sweep_mesher_3 {
 
-/// The measures of one quadratic hex over its sample points (quadratic_hex_samples).
+/// \ingroup PkgSweepMesher3Quality
+/// The measures of one quadratic hex over its sample points: its 8 corners, its 2x2x2 and its
+/// 3x3x3 Gauss points.
 struct Quadratic_hex_quality {
   /// min over the samples of det J / (|dx/dr| |dx/ds| |dx/dt|): Verdict's scaled Jacobian when
   /// the hex is linear (its corners and centre), 1 for a cube, <= 0 when inverted at a sample.
@@ -174,6 +176,7 @@ std::array<Vec3, 27> quadratic_hex_points(const Quadratic_hex_mesh<Point_3>& mes
 
 } // namespace internal
 
+/// \ingroup PkgSweepMesher3Quality
 /// The quality of a quadratic hex from its nodes in VTK order (20 or 27 of `p`, as `nodes`
 /// says), sampled at its 8 corners and its 2x2x2 and 3x3x3 Gauss points.
 template <class Point_3, std::size_t N>
@@ -183,6 +186,7 @@ Quadratic_hex_quality quadratic_hex_quality(const std::array<Point_3, N>& p) {
   return internal::quadratic_hex_quality(int(N), v.data());
 }
 
+/// \ingroup PkgSweepMesher3Quality
 /// The volume of a quadratic hex (nodes in VTK order), by 3x3x3 Gauss quadrature of det J:
 /// exact for its polynomial map.
 template <class Point_3, std::size_t N>
@@ -198,7 +202,10 @@ double quadratic_hex_volume(const std::array<Point_3, N>& p) {
   return volume;
 }
 
+/// \ingroup PkgSweepMesher3Quality
 /// The scaled Jacobian (Quadratic_hex_quality::scaled_jacobian) of every hex, in mesh order.
+/// \throws Sweep_error (`Error_code::invalid_mesh`) when a hex refers to a missing node or the
+/// mesh's arrays do not fit its hexes.
 template <class Point_3>
 std::vector<double> quadratic_scaled_jacobians(const Quadratic_hex_mesh<Point_3>& mesh) {
   internal::check_quadratic_mesh(mesh);
@@ -214,6 +221,8 @@ std::vector<double> quadratic_scaled_jacobians(const Quadratic_hex_mesh<Point_3>
 /// no exact predicate decides the sign of a polynomial over the cube); the scaled Jacobian, the
 /// condition (over non-inverted hexes), per layer, and the worst hexes (centroid: the corners'
 /// mean). `worst_count` hexes are listed.
+/// \throws Sweep_error as quadratic_scaled_jacobians() does, and (`Error_code::invalid_argument`)
+/// on a non-finite node.
 template <class Point_3>
 Quality_report quadratic_quality_report(const Quadratic_hex_mesh<Point_3>& mesh, std::size_t worst_count = 10) {
   internal::check_quadratic_mesh(mesh);

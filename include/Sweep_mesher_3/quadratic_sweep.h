@@ -277,7 +277,13 @@ Quadratic_hex_mesh<typename Kernel::Point_3> regroup_quadratic(const Refined_swe
 /// them, smoothed as the linear sweep smooths. `nodes` chooses 20 or 27 nodes a hex.
 /// The corners are nodes of the refined sweep, whose levels are the coarse levels with their
 /// midpoints: they are not the linear sweep's nodes, whose maps are fitted on other loops.
-/// \throws Sweep_error as sweep() does, and when the volume's chains do not fit its loops.
+/// \tparam Kernel a model of `SweepTraits_3` (any CGAL kernel)
+/// \param nodes 20 (serendipity) or 27 (triquadratic) nodes a hex
+/// \param np the named parameters of sweep(), which runs with them on the refined volume; its
+/// `newton_tolerance` and `newton_max_iterations` also place the refined loops' new nodes in
+/// the caps' (u,v), and `compute_quality(false)` leaves `report` empty
+/// \throws Sweep_error as sweep() does, and (`Error_code::invalid_argument`) when the volume's
+/// chains or side parameters do not fit its loops.
 template <class Kernel, class NamedParameters = No_parameters>
 Quadratic_sweep_result<Kernel> sweep_quadratic(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,
                                                Quadratic_hex nodes = Quadratic_hex::serendipity_20,

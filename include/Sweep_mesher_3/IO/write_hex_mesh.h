@@ -44,10 +44,17 @@ inline std::string lower_case_extension(const std::string& path) {
 
 } // namespace internal
 
-// Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
-// extension names, with its boundary groups (the VTK formats put them in a second file,
-// boundary_file_path(path)). Medit has no slot for cell data: there only levels and volumes
-// survive; Abaqus gets C3D8 elements and no data (write_abaqus() chooses the element type).
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` (and `cell_data`, e.g. {"scaled_jacobian", values}) in the format its
+/// extension names, case-insensitively: .vtu (write_vtu()), .vtk (write_vtk()), .msh
+/// (write_msh(), binary unless `encoding` says ASCII), .mesh (write_medit()), .inp
+/// (write_abaqus()) and, with the CMake target Sweep_mesher_3::Exodus, .exo and .e
+/// (write_exodus()). With its boundary groups (the VTK formats put them in a second file,
+/// boundary_file_path(path)). Medit has no slot for cell data: there only levels and volumes
+/// survive; Abaqus gets C3D8 elements and no data (write_abaqus() chooses the element type).
+/// The file is written to a temporary and renamed when complete.
+/// \throws Sweep_error (`Error_code::invalid_argument`) on an unknown extension or .exo without
+/// the Exodus library, and as the format's writer does.
 template <class Point>
 void write_hex_mesh(const std::string& path, const Hex_mesh<Point>& mesh,
                     const Cell_data& cell_data = {}, Msh_encoding encoding = Msh_encoding::binary) {
@@ -77,14 +84,18 @@ void write_hex_mesh(const std::string& path, const Hex_mesh<Point>& mesh,
 #endif
 }
 
-// Writes the quadratic hexes of `mesh` in the format its extension names, with its boundary
-// groups as quadratic quads (8 or 9 nodes): .vtu and .vtk (VTK cell types 25 and 29, the
-// groups in boundary_file_path(path) as types 23 and 28), .msh (Gmsh types 17 and 12 in
-// Gmsh's node order, gmsh_hex_node, the groups as types 16 and 10), .inp (20-node hexes only:
-// C3D20, or `abaqus_element_type` such as C3D20R; the groups' node sets hold every node of
-// their faces) and, with the Exodus target, .exo and .e (HEX20, HEX27 in exodus_hex_node's
-// order). Point data "half_level", cell data "layer", "volume" and `cell_data`. Medit's
-// .mesh is refused: its quadratic hexahedra are not written here.
+/// \ingroup PkgSweepMesher3IO
+/// Writes the quadratic hexes of `mesh` in the format its extension names, with its boundary
+/// groups as quadratic quads (8 or 9 nodes): .vtu and .vtk (VTK cell types 25 and 29, the
+/// groups in boundary_file_path(path) as types 23 and 28), .msh (Gmsh types 17 and 12 in
+/// Gmsh's node order, gmsh_hex_node, the groups as types 16 and 10), .inp (20-node hexes only:
+/// C3D20, or `abaqus_element_type` such as C3D20R; the groups' node sets hold every node of
+/// their faces) and, with the Exodus target, .exo and .e (HEX20, HEX27 in exodus_hex_node's
+/// order). Point data "half_level", cell data "layer", "volume" and `cell_data`. Medit's
+/// .mesh is refused: its quadratic hexahedra are not written here.
+/// \throws Sweep_error (`Error_code::invalid_argument`) on .mesh, on .inp with 27 nodes, on an
+/// unknown extension or .exo without the Exodus library, before a file is opened; and as the
+/// format's writer does.
 template <class Point>
 void write_hex_mesh(const std::string& path, const Quadratic_hex_mesh<Point>& mesh, const Cell_data& cell_data = {},
                     Msh_encoding encoding = Msh_encoding::binary, const std::string& abaqus_element_type = "") {
