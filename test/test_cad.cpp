@@ -900,6 +900,8 @@ TEST(CadTool, RefusalsAndMisusesAreClearErrors) {
   EXPECT_NE(log.find("--solid, --source-face, --target-face and --skip-unsweepable go with a CAD file"), std::string::npos) << log;
   EXPECT_EQ(run_tool("refusals", "tool_box_and_sphere.step --method paper", log), 2) << log;
   EXPECT_NE(log.find("do not apply to a CAD file"), std::string::npos) << log;
+  EXPECT_EQ(run_tool("refusals", "tool_box_and_sphere.step --order 2", log), 2) << log;
+  EXPECT_NE(log.find("--order 2 does not apply to a CAD file"), std::string::npos) << log;
   EXPECT_EQ(run_tool("refusals", "missing.step", log), 2) << log;
   EXPECT_NE(log.find("missing.step"), std::string::npos) << log;
 }

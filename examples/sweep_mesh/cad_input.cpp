@@ -18,6 +18,7 @@ Meshed mesh_cad_input(const Options& o, const Progress& progress) {
   if (o.edge_nodes_given || o.layer_fit || o.method != Sweep_method::corrected)
     usage_error("--edge-nodes, --layer-fit and --method do not apply to a CAD file: its edges' nodes come from the "
                 "B-rep and its volumes use the corrected method");
+  if (o.order == 2) usage_error("--order 2 does not apply to a CAD file yet: quadratic hexes are swept from a case's volume");
   const auto start = std::chrono::steady_clock::now();
   progress("CAD solids", 0);
   Cad_mesh_options options;
