@@ -63,6 +63,37 @@ def lookup_table():
     return table
 
 
+def group_table(count):
+    """One distinct colour per boundary group (index 0 .. count - 1)."""
+    table = vtk.vtkLookupTable()
+    table.SetNumberOfTableValues(max(count, 1))
+    table.SetTableRange(-0.5, max(count, 1) - 0.5)
+    colours = [(0.89, 0.10, 0.11), (0.22, 0.49, 0.72), (0.30, 0.69, 0.29), (0.60, 0.31, 0.64),
+               (1.00, 0.50, 0.00), (0.90, 0.80, 0.20), (0.65, 0.34, 0.16), (0.97, 0.51, 0.75),
+               (0.40, 0.76, 0.65), (0.55, 0.63, 0.80), (0.65, 0.85, 0.33), (0.60, 0.60, 0.60)]
+    for i in range(max(count, 1)):
+        table.SetTableValue(i, *colours[i % len(colours)], 1.0)
+    table.Build()
+    return table
+
+
+def group_legend(names, table):
+    legend = vtk.vtkLegendBoxActor()
+    legend.SetNumberOfEntries(len(names))
+    square = vtk.vtkCubeSource()
+    square.Update()
+    for i, name in enumerate(names):
+        legend.SetEntry(i, square.GetOutput(), name, table.GetTableValue(i)[:3])
+    legend.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+    legend.GetPositionCoordinate().SetValue(0.78, 0.55)
+    legend.GetPosition2Coordinate().SetCoordinateSystemToNormalizedViewport()
+    legend.GetPosition2Coordinate().SetValue(0.2, 0.4)
+    legend.UseBackgroundOff()
+    legend.BorderOff()
+    legend.GetEntryTextProperty().SetColor(0.1, 0.1, 0.1)
+    return legend
+
+
 def surface_actor(data, array, table, edges=True, opacity=1.0, cell_data=True):
     surface = vtk.vtkDataSetSurfaceFilter()
     surface.SetInputData(data)
@@ -196,6 +227,8 @@ def main():
     parser.add_argument("--level", nargs=2, metavar=("LEVEL.vtu", "PNG"),
                         help="a level surface (sweep_mesh --layer K) inside the volume")
     parser.add_argument("--level-title", help="caption of the level figure (default: --title)")
+    parser.add_argument("--groups", metavar="PNG",
+                        help="the boundary coloured by group, from MESH_boundary.vtu beside MESH")
     parser.add_argument("--azimuth", type=float, default=35.0, help="degrees about the sweep")
     parser.add_argument("--elevation", type=float, default=20.0, help="degrees towards it")
     args = parser.parse_args()
@@ -218,6 +251,16 @@ def main():
         ghost.GetProperty().SetColor(0.6, 0.6, 0.6)
         render([surface_actor(half, "scaled_jacobian", table), ghost],
                [bar, caption(title + " (cut)")], centre, up, view, args.cut)
+    if args.groups:
+        boundary = read_vtu(args.mesh[:-len(".vtu")] + "_boundary.vtu")
+        fields = boundary.GetFieldData()
+        named = [(int(fields.GetArray(i).GetTuple1(0)), fields.GetArray(i).GetName())
+                 for i in range(fields.GetNumberOfArrays())]
+        names = [name for _, name in sorted(named)]
+        groups = group_table(len(names))
+        render([surface_actor(boundary, "group", groups)],
+               [group_legend(names, groups), caption(title + ": boundary groups")],
+               centre, up, view, args.groups)
     if args.level:
         level = quad_quality(read_vtu(args.level[0]))
         ghost = surface_actor(grid, None, table, edges=False, opacity=0.15)
