@@ -5,8 +5,11 @@
 #ifndef SWEEP_MESHER_3_SWEEP_STATISTICS_H
 #define SWEEP_MESHER_3_SWEEP_STATISTICS_H
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace Sweep_mesher_3 {
 
@@ -21,6 +24,21 @@ struct Sweep_statistics {
   /// The worst linking-side quad's scaled Jacobian in 3D (NaN when not computed, as with
   /// `compute_quality(false)`).
   double min_side_quad_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  /// Per layer: the turn of the cross-section about the sweep from level k to level k + 1, in
+  /// degrees, followed along the true linking sides; sweep() refuses a layer of 180 or more.
+  std::vector<double> layer_turn_degrees;
+  /// The largest turn of a layer, in degrees (0 when not known).
+  double max_layer_turn_degrees() const {
+    double largest = 0;
+    for (double turn : layer_turn_degrees) largest = std::max(largest, std::abs(turn));
+    return largest;
+  }
+  /// Per layer: the largest distance from a linking-side face's centre to the true side
+  /// surface, relative to the mean length of the face's two edges along the loops (the element
+  /// size across the side; empty with `compute_quality(false)`).
+  std::vector<double> side_deviation;
+  /// The largest of `side_deviation` (NaN when not computed).
+  double max_side_deviation = std::numeric_limits<double>::quiet_NaN();
   /// Level maps that fell back from the chosen fit to the normal-constrained one (planar loops).
   std::size_t normal_constrained_fits = 0;
   /// The source faces ran against the sweep and were reversed for positive hexes.

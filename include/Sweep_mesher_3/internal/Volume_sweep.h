@@ -13,6 +13,7 @@
 #include <Sweep_mesher_3/Sweep_volume_3.h>
 #include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/generate_layers.h>
+#include <Sweep_mesher_3/internal/side_fidelity.h>
 #include <Sweep_mesher_3/mesh_linking_sides.h>
 #include <Sweep_mesher_3/project_cap_mesh.h>
 #include <Sweep_mesher_3/quality.h>
@@ -205,6 +206,14 @@ public:
       }
     level_loops_ = mesh_linking_sides_impl<GeomTraits>(volume_, source_loop, target_loop, settings_.edge_nodes, traits_);
     statistics_.folded_side_quads = level_loops_.folded_side_quads;
+    // A layer that turns by 180 degrees or more would be meshed as another twist: refused.
+    statistics_.layer_turn_degrees = layer_turns(volume_, level_loops_);
+    check_layer_turns(statistics_.layer_turn_degrees);
+    // Measured before an assembly replaces the rows of shared sides by another volume's.
+    if (settings_.compute_quality) {
+      statistics_.side_deviation = side_deviation(volume_, level_loops_);
+      statistics_.max_side_deviation = *std::max_element(statistics_.side_deviation.begin(), statistics_.side_deviation.end());
+    }
     statistics_.seconds_sides = seconds_since(start);
   }
 
