@@ -353,7 +353,9 @@ TEST(Quality, bad_meshes_are_named) {
 }
 
 // Corner 0 of a hex positive by 1e-30 relative, in rational coordinates (thirds, sevenths) that
-// doubles cannot hold: the exact predicate decides, and the report agrees with it.
+// doubles cannot hold: the exact predicate tells the two signs apart, but in doubles, as VTK
+// measures it, the hex has no volume; by the one inversion rule (doc/quality.md) it is counted
+// inverted either way, by is_inverted and the report alike.
 TEST(Quality, epeck_corner_positive_by_a_tiny_margin) {
   using FT = Epeck::FT;
   const FT M[3][3] = {{FT(1), FT(1) / 3, FT(0)}, {FT(1) / 7, FT(1), FT(1) / 5}, {FT(0), FT(1) / 11, FT(1)}};
@@ -375,7 +377,7 @@ TEST(Quality, epeck_corner_positive_by_a_tiny_margin) {
       if (CGAL::sign(a * CGAL::cross_product(b, c)) != CGAL::POSITIVE) exact_inverted = true;
     }
     EXPECT_EQ(exact_inverted, sign < 0);
-    EXPECT_EQ(S::is_inverted<Epeck>(p), exact_inverted);
+    EXPECT_TRUE(S::is_inverted<Epeck>(p));
     // Premise: rounded to doubles, P4 and P0 coincide, so a double computation sees no volume.
     EXPECT_EQ(CGAL::to_double(p[4].x()), CGAL::to_double(p[0].x()));
     EXPECT_EQ(CGAL::to_double(p[4].z()), CGAL::to_double(p[0].z()));
@@ -384,7 +386,7 @@ TEST(Quality, epeck_corner_positive_by_a_tiny_margin) {
     S::Hex_mesh<Epeck::Point_3> mesh;
     mesh.points.assign(p.begin(), p.end());
     mesh.hexes.push_back({0, 1, 2, 3, 4, 5, 6, 7});
-    EXPECT_EQ(S::quality_report<Epeck>(mesh).inverted, exact_inverted ? 1u : 0u);
+    EXPECT_EQ(S::quality_report<Epeck>(mesh).inverted, 1u);
   }
 }
 

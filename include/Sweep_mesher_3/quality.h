@@ -80,7 +80,7 @@ struct Quality_report {
 
   /** @{ */
   /// The counts of hexes and nodes, and of inverted hexes: those with a corner tetrahedron
-  /// that is not positively oriented, decided exactly.
+  /// that is not positively oriented, decided exactly, or a scaled Jacobian that is not positive.
   std::size_t hexes = 0, nodes = 0, inverted = 0;
   /** @} */
   double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();  ///< over all hexes
@@ -392,14 +392,16 @@ Quad_quality quad_quality(const std::array<Point_3, 4>& points) {
 
 /// \ingroup PkgSweepMesher3Quality
 /// True unless all eight corner tetrahedra of the hex `p` (VTK order) are positively oriented by
-/// `Kernel().orientation_3_object()`: exact with exact predicates (Epick and Epeck alike).
+/// `Kernel().orientation_3_object()` (exact with exact predicates, Epick and Epeck alike) and its
+/// scaled Jacobian in double is positive: the package's one rule for inverted and degenerate
+/// hexes, which counts every hex VTK's scaled Jacobian finds not positive (doc/quality.md).
 /// \tparam Kernel a model of `SweepTraits_3`
 template <class Kernel>
 bool is_inverted(const std::array<typename Kernel::Point_3, 8>& p) {
   const auto orientation = Kernel().orientation_3_object();
   for (const auto& k : internal::hex_corners)
     if (orientation(p[k[0]], p[k[1]], p[k[2]], p[k[3]]) != CGAL::POSITIVE) return true;
-  return false;
+  return !(hex_scaled_jacobian(p) > 0);
 }
 
 /// \ingroup PkgSweepMesher3Quality
@@ -422,8 +424,9 @@ std::vector<double> scaled_jacobians(const Hex_mesh<Point_3>& mesh) {
 /// \ingroup PkgSweepMesher3Quality
 /// The quality of the hexes of `mesh` in one pass (the Verdict measures of doc/quality.md):
 /// counts, inverted hexes, scaled Jacobian statistics, the worst condition, per layer and the
-/// worst hexes. A hex is inverted when a corner's orientation is not positive: a double filter
-/// settles most corners and the kernel's exact orientation predicate decides the rest. The
+/// worst hexes. A hex is inverted when a corner's orientation is not positive (a double filter
+/// settles most corners and the kernel's exact orientation predicate decides the rest) or its
+/// scaled Jacobian is not positive: a hex VTK finds inverted is counted inverted. The
 /// boundary test is its own call, check_boundary (boundary_check.h).
 ///
 /// \param np an optional sequence of named parameters among the ones listed below
@@ -481,7 +484,9 @@ Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh, co
     }
     const internal::Hex_scan s = internal::scan_hex(p, r);
 
-    bool inverted = s.negative != 0;
+    // One rule with VTK's sign: a scaled Jacobian (centre included) that is not positive is an
+    // inverted hex too, even when every corner tetrahedron is positive.
+    bool inverted = s.negative != 0 || !(s.scaled_jacobian > 0);
     for (int i = 0; i < 8 && !inverted; ++i) {
       if (!(s.uncertain & (1u << i))) continue;
       const int* k = internal::hex_corners[i];
