@@ -8,10 +8,12 @@
 
 #include <sweep_mesh/Builtin_cases.h>
 #include <sweep_mesh/Sweep_case.h>
+#include <sweep_mesh/read_case_file.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -489,3 +491,55 @@ TEST_P(Mended_case, HasNoInvertedHexAndMinScaledJacobianAbove0_2) {
 INSTANTIATE_TEST_SUITE_P(Cases, Mended_case,
                          ::testing::Combine(::testing::Values("concave_target", "graded_box"),
                                             ::testing::Values(Mend::smooth, Mend::correct, Mend::untangle_hexes)));
+
+TEST(Hex_smoothing, KeepsItsBestIterateByTheGatesMeasure) {
+  // Ellipses twisted 540 degrees in 4 to 6 layers (135 to 90 degrees a layer), the poor
+  // meshes the default method smooths: what the smoother leaves is never worse than its start
+  // by the gate's measure (the worst scaled Jacobian, then the hexes below 0.2), and the start
+  // itself when no iterate is better.
+  using K = Epick;
+  const auto measure = [](const Hex_mesh<K::Point_3>& mesh) {
+    std::pair<double, std::size_t> m{2, 0};
+    for (double sj : scaled_jacobians(mesh)) m.first = std::min(m.first, sj), m.second += sj < 0.2;
+    return m;
+  };
+  for (int layers : {4, 5, 6})
+    for (const char* size : {"0.141", "0.25"}) {
+      SCOPED_TRACE(std::to_string(layers) + " layers, element size " + size);
+      const auto c = parse_case<K>(nlohmann::json::parse(
+          std::string(R"({"path": {"segment": {"from": [0,0,0], "to": [0,0,1]}},
+            "profile": {"outer": {"ellipse": {"a": 1, "b": 0.5}}}, "twist": {"degrees": 540},
+            "layers": )") + std::to_string(layers) + R"(, "mesher": {"unstructured": {"element_size": )" + size + "}}}"),
+          "ellipse.json");
+      // The unsmoothed mesh: a threshold below every scaled Jacobian.
+      auto raw = sweep<K>(c.volume, mesh_source_cap(c), parameters::hex_smoothing_threshold(-2));
+      ASSERT_FALSE(raw.statistics.smoothed_hexes);
+      ASSERT_EQ(raw.report.inverted, 0u);
+      ASSERT_LT(raw.report.min_scaled_jacobian, 0.2);  // premise: the default would smooth it
+      auto mesh = raw.mesh;
+      std::vector<bool> fixed(mesh.points.size(), false);
+      for (const auto& group : mesh.boundary_groups)
+        for (const auto& f : group.faces)
+          for (int i : outward_hex_faces[f.face]) fixed[mesh.hexes[f.hex][std::size_t(i)]] = true;
+      const auto before = measure(mesh);
+      const auto r = smooth_hex_mesh<K>(mesh, fixed, raw.report);
+      const auto after = measure(mesh);
+      EXPECT_TRUE(after.first > before.first || (after.first == before.first && after.second <= before.second))
+          << "min " << before.first << " -> " << after.first << ", below 0.2 " << before.second << " -> " << after.second;
+      EXPECT_EQ(r.after.min_scaled_jacobian, after.first);
+      ASSERT_GE(r.kept_iterate, 0);
+      ASSERT_LE(r.kept_iterate, 2);
+      if (r.kept_iterate == 0) {
+        EXPECT_EQ(r.moved_nodes, 0u);
+        EXPECT_TRUE(mesh.points == raw.mesh.points);
+      }
+      std::printf("ellipse, 540 degrees in %d layers at %s: min %.4f -> %.4f, below 0.2 %zu -> %zu, iterate %d kept\n",
+                  layers, size, before.first, after.first, before.second, after.second, r.kept_iterate);
+      // sweep() reports the iterate it kept and the quality before and after.
+      const auto smoothed = sweep<K>(c.volume, mesh_source_cap(c));
+      ASSERT_TRUE(smoothed.statistics.smoothed_hexes);
+      EXPECT_EQ(smoothed.statistics.smoothing_kept_iterate, r.kept_iterate);
+      EXPECT_EQ(smoothed.statistics.min_scaled_jacobian_before_smoothing, raw.report.min_scaled_jacobian);
+      EXPECT_EQ(smoothed.report.min_scaled_jacobian, after.first);
+    }
+}

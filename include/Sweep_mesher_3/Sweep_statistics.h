@@ -60,6 +60,9 @@ struct Sweep_statistics {
   /** @} */
   /// When the hexes were smoothed: the inverted hexes before.
   std::size_t inverted_before_smoothing = 0;
+  /// When the hexes were smoothed: the smoother's iterate kept, the best by the gate's measure
+  /// (Hex_smoothing_result::kept_iterate; 0: smoothing would have made the mesh worse).
+  int smoothing_kept_iterate = -1;
   /// When the hexes were smoothed: the minimum scaled Jacobian before.
   double min_scaled_jacobian_before_smoothing = std::numeric_limits<double>::quiet_NaN();
   /** @{ */

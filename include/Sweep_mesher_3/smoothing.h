@@ -43,8 +43,8 @@ struct Cap_smoothing_result {
 };
 
 /// \ingroup PkgSweepMesher3Steps
-/// What smooth_hex_mesh() did: `after` is the quality report of the smoothed mesh (the caller
-/// gave the one before).
+/// What smooth_hex_mesh() did: `after` is the quality report of the mesh it leaves, the best
+/// iterate by the gate's measure, never worse than the start (the caller gave the report before).
 struct Hex_smoothing_result {
   Quality_report after;  ///< quality_report() of the smoothed mesh, with the caller's named parameters
   /** @{ */
@@ -52,6 +52,10 @@ struct Hex_smoothing_result {
   int untangle_sweeps = 0, smoothing_sweeps = 0;
   /** @} */
   std::size_t moved_nodes = 0;  ///< the nodes that moved
+  /// Which iterate was kept, the best by the quality gate's measure (the higher minimum scaled
+  /// Jacobian, then the fewer hexes below 0.2): 0 the start (smoothing would have made the mesh
+  /// worse, nothing moved), 1 the untangled mesh, 2 the smoothed mesh.
+  int kept_iterate = 2;
 };
 
 namespace internal {
@@ -799,9 +803,42 @@ Hex_smoothing_result smooth_hex_mesh(Hex_mesh<typename Kernel::Point_3>& mesh, c
   }
   problem.index_nodes();
 
+  // The gate's measure of an iterate: its worst scaled Jacobian, then its hexes below 0.2.
+  const auto measure = [&mesh](const std::vector<Vec>& x) {
+    std::pair<double, std::size_t> m{std::numeric_limits<double>::infinity(), 0};
+    for (const auto& hex : mesh.hexes) {
+      internal::Vec3 p[8];
+      for (int i = 0; i < 8; ++i) p[i] = {x[hex[i]][0], x[hex[i]][1], x[hex[i]][2]};
+      const double sj = internal::hex_scaled_jacobian(p);
+      m.first = std::min(m.first, sj);
+      m.second += sj < 0.2;
+    }
+    return m;
+  };
+  const auto better = [](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  };
+  auto best_measure = measure(initial);
+  std::vector<Vec> best = initial;
+  result.kept_iterate = 0;
+  const auto consider = [&](int iterate) {
+    const auto m = measure(problem.x);
+    if (!better(m, best_measure)) return;
+    best_measure = m;
+    best = problem.x;
+    result.kept_iterate = iterate;
+  };
   const auto nothing = [] {};
-  if (options.untangle) result.untangle_sweeps = internal::untangle<3>(problem, scale, options, nothing);
-  if (options.iterations > 0) result.smoothing_sweeps = internal::smooth_barrier<3>(problem, scale, options, nothing);
+  if (options.untangle) {
+    result.untangle_sweeps = internal::untangle<3>(problem, scale, options, nothing);
+    consider(1);
+  }
+  if (options.iterations > 0) {
+    // Smoothing starts from the untangled mesh even when untangling alone did not help.
+    result.smoothing_sweeps = internal::smooth_barrier<3>(problem, scale, options, nothing);
+    consider(2);
+  }
+  problem.x = std::move(best);
 
   for (std::size_t i = 0; i < problem.x.size(); ++i) {
     if (problem.x[i] == initial[i]) continue;

@@ -210,6 +210,7 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
       stats.smoothed_hexes = true;
       stats.inverted_before_smoothing = before.inverted;
       stats.min_scaled_jacobian_before_smoothing = before.min_scaled_jacobian;
+      stats.smoothing_kept_iterate = smoothing.kept_iterate;
       // The boundary nodes stay, so the boundary test's result stands.
       if (settings.compute_quality) result.report = std::move(smoothing.after);
     }
