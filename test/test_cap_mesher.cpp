@@ -12,6 +12,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <gtest/gtest.h>
+
+#include <sstream>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -366,7 +368,21 @@ TEST(Cap_mesher, Bad_loops_are_errors) {
                "every other node (the coarse boundary the mesher triangulates) encloses no area");
   std::vector<Point_2> crossing;
   for (const auto& p : polar_loop([](double) { return 0.4; }, 26, true)) crossing.emplace_back(p.x() + 0.8, p.y());
-  expect_error({polar_loop([](double) { return 1.0; }, 64), crossing}, "cross each other or themselves");
+  expect_error({polar_loop([](double) { return 1.0; }, 64), crossing}, "cross each other: the outer loop and hole loop 1 cross at (u,v) = (");
+  // The position named is where the circles of radius 1 and 0.4 about (0.8, 0) cross.
+  try {
+    SM::mesh_cap_unstructured<K>(xy_plane(), {polar_loop([](double) { return 1.0; }, 64), crossing});
+  } catch (const SM::Sweep_error& e) {
+    const std::string m = e.what();
+    const auto at = m.find("(u,v) = (");
+    ASSERT_NE(at, std::string::npos) << m;
+    std::istringstream in(m.substr(at + 9));
+    double u = 0, v = 0;
+    char comma = 0;
+    in >> u >> comma >> v;
+    EXPECT_NEAR(u, 0.925, 0.05) << m;
+    EXPECT_NEAR(std::abs(v), 0.38, 0.05) << m;
+  }
 }
 
 TEST(Cap_mesher, Four_node_loop_is_one_quad) {

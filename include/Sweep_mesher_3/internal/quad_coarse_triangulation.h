@@ -20,6 +20,8 @@
 #include <queue>
 #include <string>
 #include <unordered_map>
+#include <set>
+#include <sstream>
 #include <vector>
 
 namespace Sweep_mesher_3 {
@@ -129,26 +131,53 @@ Coarse_cap_mesh coarse_cap_mesh(const std::vector<Uv_2>& fine_uv,
   using Face_handle = typename CDT::Face_handle;
 
   CDT cdt;
-  std::size_t expected = 0;
-  std::vector<std::vector<Vertex_handle>> handles(coarse_loops.size());
-  for (std::size_t l = 0; l < coarse_loops.size(); ++l) {
-    for (int f : coarse_loops[l]) {
-      const Uv_2 s = scaling.to_scaled(fine_uv[f]);
-      const Vertex_handle vh = cdt.insert(K::Point_2(s[0], s[1]));
-      vh->info().fine = f;
-      handles[l].push_back(vh);
-    }
-    expected += coarse_loops[l].size();
-  }
+  std::unordered_map<int, std::size_t> loop_of;  // fine node -> its loop
+  for (std::size_t l = 0; l < coarse_loops.size(); ++l)
+    for (int f : coarse_loops[l]) loop_of[f] = l;
+  const auto loop_name = [](std::size_t l) { return l == 0 ? std::string("the outer loop") : "hole loop " + std::to_string(l); };
+  // Where the problem is, in the cap's (u,v): the scaling undone.
+  const auto where = [&scaling](const K::Point_2& p) {
+    const Uv_2 uv = scaling.to_uv({p.x(), p.y()});
+    std::ostringstream text;
+    text << "(u,v) = (" << uv[0] << ", " << uv[1] << ")";
+    return text.str();
+  };
   const auto crossing = [](const std::string& what) {
     throw Sweep_error(Error_code::invalid_argument,
                       "the boundary loops " + what + " (checked on every other node, the coarse "
                       "loops the mesher triangulates)");
   };
-  if (cdt.number_of_vertices() != expected) crossing("repeat a node");
+  std::vector<std::vector<Vertex_handle>> handles(coarse_loops.size());
+  for (std::size_t l = 0; l < coarse_loops.size(); ++l) {
+    for (int f : coarse_loops[l]) {
+      const Uv_2 s = scaling.to_scaled(fine_uv[f]);
+      const Vertex_handle vh = cdt.insert(K::Point_2(s[0], s[1]));
+      if (vh->info().fine >= 0)
+        crossing("repeat a node: " + loop_name(l) + " passes again through a node of " +
+                 loop_name(loop_of.at(vh->info().fine)) + " at " + where(vh->point()));
+      vh->info().fine = f;
+      handles[l].push_back(vh);
+    }
+  }
   for (const auto& loop : handles)
     for (std::size_t k = 0; k < loop.size(); ++k) cdt.insert_constraint(loop[k], loop[(k + 1) % loop.size()]);
-  if (cdt.number_of_vertices() != expected) crossing("cross each other or themselves");
+  // A crossing leaves a vertex of no loop where two constraints meet.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    if (v->info().fine >= 0) continue;
+    std::set<std::size_t> loops;
+    auto e = cdt.incident_edges(v), end = e;
+    do {
+      if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) {
+        const Vertex_handle a = e->first->vertex(cdt.ccw(e->second)), b = e->first->vertex(cdt.cw(e->second));
+        const Vertex_handle other = a == Vertex_handle(v) ? b : a;
+        if (other->info().fine >= 0) loops.insert(loop_of.at(other->info().fine));
+      }
+    } while (++e != end);
+    std::string which;
+    for (std::size_t l : loops) which += (which.empty() ? "" : " and ") + loop_name(l);
+    crossing(loops.size() == 1 ? "cross themselves: " + which + " crosses itself at " + where(v->point())
+                               : "cross each other: " + which + " cross at " + where(v->point()));
+  }
 
   // Nesting depth across constraints from the outside, region by region: odd depth is the cap.
   std::unordered_map<Face_handle, int> depth;
