@@ -14,6 +14,7 @@
 
 #include <sweep_mesh/read_case_file.h>
 #include <sweep_mesh/Sweep_case.h>
+#include <sweep_mesh/Builtin_cases.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -670,4 +672,244 @@ TEST(BadCaseFile, ElementSizeThatAsksForTooManySegments) {
   j["profile"]["outer"]["polygon"]["vertices"][1] = {2.8e16, -0.5};
   j["element_size"] = 0.081;
   expect_error([&] { parse_case<K>(j, "c.json"); }, Error_code::parse_error, "asks for more than 10^7 segments");
+}
+
+// ---------------------------------------------------------------- fidelity (issue 15)
+
+namespace {
+
+// base_case() twisted by `degrees` in `layers` layers, 4 segments a side.
+fs::path twisted_case_file(const std::string& name, int degrees, int layers) {
+  nlohmann::json j = base_case();
+  j["profile"]["outer"]["polygon"]["segments"] = 4;
+  j["twist"] = {{"degrees", degrees}};
+  j["layers"] = layers;
+  return write_file(name, j.dump());
+}
+
+} // namespace
+
+TEST(BadTwist, LayerThatTurnsByMoreThanHalfATurnIsRefusedSayingHowManyLayersWouldDo) {
+  const fs::path dir = scratch_dir() / "twist270";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto r = run_tool(twisted_case_file("twist270/case.json", 270, 1).string() + " --quiet -o " +
+                          (dir / "mesh.vtu").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("layer 0 turns by 270 degrees about the sweep (a layer must turn by less than 180); "
+                       "2 layers or more would mesh this twist"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"case.json"});
+}
+
+TEST(BadTwist, SideFacesFarFromTheTwistedSidesFailTheGate) {
+  // 150 degrees in one layer: the straight hex edges cut deep inside the twisted volume.
+  const fs::path dir = scratch_dir() / "twist150";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = twisted_case_file("twist150/case.json", 150, 1).string();
+  const auto r = run_tool(file + " --quiet -o " + (dir / "mesh.vtu").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("linking-side faces of layer 0 lie"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("times their size from the true side surface (--max-deviation 0.5)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a layer turns by up to 150 degrees"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"case.json"});
+  // A looser bound lets the deviation through (the boundary, which crosses itself here, still
+  // fails); the layers the message estimates pass the default bound.
+  const auto loose = run_tool(file + " --quiet --max-deviation 100");
+  EXPECT_EQ(loose.err.find("times their size"), std::string::npos) << loose.err;
+  const auto at = r.err.find("about ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const int layers = std::stoi(r.err.substr(at + 6));
+  const auto fine = run_tool(twisted_case_file("twist150/fine.json", 150, layers).string() + " --quiet");
+  EXPECT_EQ(fine.status, 0) << layers << " layers: " << fine.err;
+}
+
+TEST(BadTwist, ReportGivesTheFidelityPerLayer) {
+  const fs::path report = scratch_dir() / "twist_report.json";
+  const auto r = run_tool(twisted_case_file("twist60.json", 60, 3).string() + " --quiet --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  ASSERT_EQ(json["layer_turn_degrees"].size(), 3u);
+  for (const auto& turn : json["layer_turn_degrees"]) EXPECT_NEAR(turn.get<double>(), 20, 1e-6);
+  ASSERT_EQ(json["side_deviation_per_layer"].size(), 3u);
+  double largest = 0;
+  for (const auto& d : json["side_deviation_per_layer"]) largest = std::max(largest, d.get<double>());
+  EXPECT_EQ(json["max_side_deviation"].get<double>(), largest);
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(largest, 0.5);
+}
+
+TEST(BadTool, MaxDeviationMustBePositive) {
+  const auto r = run_tool("--case twisted_squares --max-deviation 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--max-deviation: expected a positive number, got '0'"), std::string::npos) << r.err;
+}
+
+// ---------------------------------------------------------------- honest reports (issue 15)
+
+namespace {
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = scratch_dir() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+} // namespace
+
+TEST(HonestReport, MeshWrittenIsTrueOnlyWhenTheMeshIsOnDisk) {
+  const fs::path dir = fresh_dir("report_written");
+  const auto r = run_tool("--case twisted_squares --quiet -o " + (dir / "mesh.vtu").string() + " --report " +
+                          (dir / "r.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "mesh.vtu"));
+  const auto json = read_json(dir / "r.json");
+  EXPECT_TRUE(json.at("mesh_written").get<bool>());
+  EXPECT_FALSE(json.contains("mesh_not_written_because"));
+}
+
+TEST(HonestReport, GateFailureSaysTheMeshWasNotWritten) {
+  const fs::path dir = fresh_dir("report_gate");
+  const auto r = run_tool(twisted_case_file("report_gate/case.json", 150, 1).string() + " --quiet -o " +
+                          (dir / "mesh.vtu").string() + " --report " + (dir / "r.json").string());
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "mesh.vtu"));
+  const auto json = read_json(dir / "r.json");
+  EXPECT_FALSE(json.at("passes_quality_gate").get<bool>());
+  EXPECT_FALSE(json.at("mesh_written").get<bool>());
+  EXPECT_EQ(json.at("mesh_not_written_because").get<std::string>(), "the mesh fails the quality gate");
+}
+
+TEST(HonestReport, WriteErrorSaysTheMeshWasNotWrittenAndWhy) {
+  const fs::path dir = fresh_dir("report_write_error");
+  const fs::path out = dir / "no_such_dir" / "mesh.vtu";
+  const auto r = run_tool("--case twisted_squares --quiet -o " + out.string() + " --report " + (dir / "r.json").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_FALSE(fs::exists(out.parent_path()));
+  const auto json = read_json(dir / "r.json");
+  EXPECT_TRUE(json.at("passes_quality_gate").get<bool>());
+  EXPECT_FALSE(json.at("mesh_written").get<bool>());
+  const std::string because = json.at("mesh_not_written_because").get<std::string>();
+  EXPECT_EQ(because.rfind("write error: ", 0), 0u) << because;
+  EXPECT_NE(because.find(out.string()), std::string::npos) << because;
+}
+
+TEST(HonestReport, ReportOntoTheMeshIsRefused) {
+  const fs::path dir = fresh_dir("report_same");
+  const std::string mesh = (dir / "mesh.vtu").string();
+  const auto r = run_tool("--case twisted_squares --quiet -o " + mesh + " --report " + mesh);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--report and -o name the same file '" + mesh + "'"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_in(dir).empty());
+  // The same file by another spelling.
+  const auto again = run_tool("--case twisted_squares --quiet -o " + mesh + " --report " + (dir / "." / "mesh.vtu").string());
+  EXPECT_EQ(again.status, 2) << again.err;
+}
+
+TEST(HonestReport, PaperMethodReportsNoSmoothing) {
+  const fs::path dir = fresh_dir("report_paper");
+  ASSERT_EQ(run_tool("--case twisted_squares --quiet --method paper --report " + (dir / "paper.json").string()).status, 0);
+  const auto paper = read_json(dir / "paper.json");
+  for (const char* field : {"smoothed_hexes", "smoothed_target_cap", "inverted_before_smoothing",
+                            "min_scaled_jacobian_before_smoothing", "folded_target_quads_before_smoothing"})
+    EXPECT_FALSE(paper.contains(field)) << field;
+  EXPECT_TRUE(paper.contains("folded_target_quads"));
+  ASSERT_EQ(run_tool("--case twisted_squares --quiet --report " + (dir / "corrected.json").string()).status, 0);
+  const auto corrected = read_json(dir / "corrected.json");
+  EXPECT_TRUE(corrected.contains("smoothed_hexes"));
+  // Counts before smoothing only when there was smoothing.
+  EXPECT_EQ(corrected.contains("inverted_before_smoothing"), corrected.at("smoothed_hexes").get<bool>());
+}
+
+TEST(BadTool, OutputOntoAnExistingDirectoryIsNamedAsOne) {
+  const fs::path dir = fresh_dir("out_is_dir");
+  const auto r = run_tool("--case twisted_squares --quiet -o " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot write '" + dir.string() + "': is a directory"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_in(dir).empty());
+}
+
+// ---------------------------------------------------------------- messages that say where (issue 15)
+
+TEST(BadTool, UnknownCaseListsEveryCaseAssembliesToo) {
+  const auto r = run_tool("--case no_such");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown built-in case \"no_such\""), std::string::npos) << r.err;
+  const auto names = builtin_case_names();
+  ASSERT_NE(std::find(names.begin(), names.end(), "power_chain"), names.end());
+  for (const auto& name : names) EXPECT_NE(r.err.find(name), std::string::npos) << name << ": " << r.err;
+}
+
+TEST(BadTool, PathFileWithARepeatedPointNamesTheLine) {
+  const fs::path path = write_file("repeated_path.txt", "# a path\n0 0 0\n0 0 1\n\n0 0 1\n0 0 2\n");
+  const auto r = run_tool("--source-cap a.off --target-cap b.off --layers 2 --path " + path.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'" + path.string() + "', line 5: the point repeats the one on line 3"), std::string::npos) << r.err;
+}
+
+// ---------------------------------------------------------------- size guards (issue 15)
+
+TEST(BadSize, CaseFileWithTenMillionLayersIsRefusedWithTheNumbers) {
+  nlohmann::json j = base_case();
+  j["profile"]["outer"]["polygon"]["segments"] = 4;
+  j["layers"] = 10000000;
+  const auto r = run_tool(write_file("ten_million_layers.json", j.dump()).string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("the mesh would have about 160000000 hexahedra (10000000 layers of 16 cap quads"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("more than --max-hexes 50000000 (raise it to mesh this)"), std::string::npos) << r.err;
+  // The bound is the user's; raised, the machine's memory still refuses 1.6e10 hexes (2.6 TB),
+  // with its own numbers.
+  j["profile"]["outer"]["polygon"]["segments"] = 40;
+  const auto raised = run_tool(write_file("ten_million_layers.json", j.dump()).string() + " --quiet --max-hexes 1e11");
+  EXPECT_EQ(raised.status, 2) << raised.err;
+  EXPECT_NE(raised.err.find("GB, more than this machine's"), std::string::npos) << raised.err;
+}
+
+TEST(BadSize, HugeStructuredCapIsRefusedBeforeItIsMeshed) {
+  nlohmann::json j = base_case();
+  j["profile"]["outer"]["polygon"]["segments"] = 1000000;
+  const auto r = run_tool(write_file("huge_cap.json", j.dump()).string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("hexahedra (2 layers of 1000000000000 cap quads, estimated from the loops)"), std::string::npos)
+      << r.err;
+}
+
+TEST(BadSize, CommandLineBoundAppliesToBuiltInCases) {
+  const auto r = run_tool("--case twisted_squares --quiet --max-hexes 100");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("more than --max-hexes 100 (raise it to mesh this)"), std::string::npos) << r.err;
+  EXPECT_EQ(run_tool("--case twisted_squares --quiet --max-hexes abc").status, 2);
+}
+
+TEST(BadSize, TinyElementSizeOnTriangleCapsIsRefusedWithTheNumbers) {
+  const std::string square = "OFF\n4 2 0\n0 0 Z\n1 0 Z\n1 1 Z\n0 1 Z\n3 0 1 2\n3 0 2 3\n";
+  std::string bottom = square, top = square;
+  for (auto* text : {&bottom, &top})
+    for (auto at = text->find('Z'); at != std::string::npos; at = text->find('Z')) text->replace(at, 1, text == &bottom ? "0" : "1");
+  const auto source = write_file("tiny_bottom.off", bottom), target = write_file("tiny_top.off", top);
+  const auto r = run_tool("--source-cap " + source.string() + " --target-cap " + target.string() +
+                          " --layers 2 --element-size 1e-9 --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cap quads, at most)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
+  // The same caps at a sensible size mesh.
+  EXPECT_EQ(run_tool("--source-cap " + source.string() + " --target-cap " + target.string() +
+                     " --layers 2 --element-size 0.25 --quiet").status, 0);
+}
+
+TEST(BadSize, ElementSizeInMessagesKeepsItsDigits) {
+  nlohmann::json j = base_case();
+  j["profile"]["outer"]["polygon"].erase("segments");
+  j["element_size"] = 1e-9;
+  const auto r = run_tool(write_file("tiny_element.json", j.dump()).string() + " --quiet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("over the element size 1e-09 asks for more than 10^7 segments"), std::string::npos) << r.err;
 }

@@ -11,9 +11,12 @@
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <algorithm>
 #include <fstream>
@@ -34,6 +37,7 @@ std::vector<Path_kernel::Point_3> read_path(const std::string& path) {
   if (!in) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': " + std::strerror(errno));
   std::vector<Path_kernel::Point_3> points;
   std::string line;
+  int previous_line = 0;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
     std::istringstream words(line);
@@ -42,10 +46,74 @@ std::vector<Path_kernel::Point_3> read_path(const std::string& path) {
     if (!(words >> x >> y >> z) || (words >> rest) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       throw Sweep_error(Error_code::parse_error, "'" + path + "', line " + std::to_string(number) +
                                                      ": expected three finite numbers \"x y z\"");
+    // A point equal to the one before gives the path no direction there.
+    if (!points.empty() && points.back() == Path_kernel::Point_3(x, y, z))
+      throw Sweep_error(Error_code::parse_error, "'" + path + "', line " + std::to_string(number) +
+                                                     ": the point repeats the one on line " +
+                                                     std::to_string(previous_line) + "; a path's points must differ");
     points.emplace_back(x, y, z);
+    previous_line = number;
   }
   if (points.size() < 2) throw Sweep_error(Error_code::parse_error, "'" + path + "': a path needs at least 2 points");
   return points;
+}
+
+// About what the tool holds per hexahedron at its peak (mesh, quality, gate, writer): 150 bytes
+// on extrusion_1m written to .vtu or .msh. The memory estimate of the size guard.
+constexpr double bytes_per_hex = 160;
+
+std::string count_text(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, n < 1e15 ? "%.0f" : "%.3g", n);
+  return text;
+}
+
+std::string gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", bytes / 1e9);
+  return text;
+}
+
+// Refuses, before anything is allocated, a mesh of about `cap_quads` quads per layer in
+// `layers` layers that exceeds --max-hexes or this machine's memory.
+void check_size(const Options& o, double cap_quads, int layers, const std::string& what) {
+  const double hexes = cap_quads * double(layers), bytes = hexes * bytes_per_hex;
+  const double memory = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
+  const std::string numbers = "about " + count_text(hexes) + " hexahedra (" + std::to_string(layers) + " layers of " +
+                              count_text(cap_quads) + " " + what + ") needing about " + gigabytes(bytes) + " GB";
+  if (hexes > o.max_hexes)
+    throw Sweep_error(Error_code::invalid_argument, "the mesh would have " + numbers + ", more than --max-hexes " +
+                                                        count_text(o.max_hexes) + " (raise it to mesh this)");
+  if (memory > 0 && bytes > memory)
+    throw Sweep_error(Error_code::invalid_argument, "the mesh would have " + numbers + ", more than this machine's " +
+                                                        gigabytes(memory) + " GB of memory");
+}
+
+// The quads a cap mesher makes of `c`'s source cap, estimated from its loops: the structured
+// grid's count, or the loops' area in (u,v) over the square of the element size there.
+template <class Case>
+double estimated_cap_quads(const Case& c) {
+  const auto& cap = c.volume.source;
+  if (cap.loops.empty()) return 0;
+  if (c.structured_cap) {
+    const auto& k = c.cap_corners;
+    return double(k[1] - k[0]) * double(k[2] - k[1]);
+  }
+  double area = 0, uv_length = 0, length = 0;
+  std::size_t nodes = 0;
+  for (const auto& loop : cap.loops) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const auto& a = loop[i];
+      const auto& b = loop[(i + 1) % loop.size()];
+      area += (CGAL::to_double(a.x()) * CGAL::to_double(b.y()) - CGAL::to_double(b.x()) * CGAL::to_double(a.y())) / 2;
+      uv_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(cap.surface(a.x(), a.y()), cap.surface(b.x(), b.y()))));
+    }
+    nodes += loop.size();
+  }
+  // The element size in (u,v): the given one scaled as the loops are, else the loops' spacing.
+  const double h = c.element_size > 0 && length > 0 ? c.element_size * uv_length / length : uv_length / double(nodes);
+  return h > 0 ? std::abs(area) / (h * h) : 0;
 }
 
 // The single volume to mesh and its source cap mesh: between two caps, from the case file
@@ -64,15 +132,22 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
     // Without a size, the source cap's own mean boundary edge.
     const double element_size =
         o.element_size > 0 ? o.element_size : source_surface.loop_length(0) / double(source_surface.loop_vertices(0).size());
+    // A cap is no larger than the disk of its outer boundary's length (in the plane).
+    const double perimeter = source_surface.loop_length(0) / element_size;
+    check_size(o, perimeter * perimeter / (4 * 3.14159265358979323846), o.layers, "cap quads, at most");
     auto v = make_cap_to_cap_volume<Kernel>(source_surface, target_surface, o.layers,
                                             parameters::element_size(element_size).path(path));
     Sweep_case<Kernel> c{"cap_to_cap", v.note, v.volume};
     c.element_size = v.element_size;
     auto mesh = o.source_mesh.empty() ? mesh_source_cap(v) : read_source_mesh<Kernel>(o.source_mesh, c.volume);
+    check_size(o, double(mesh.number_of_faces()), o.layers, "cap quads");
     return {std::move(c), std::move(mesh)};
   }
   auto c = file ? parse_case<Kernel>(*file, o.case_file) : builtin_case<Kernel>(o.case_name);
+  const int layers = c.volume.levels.layers();
+  if (o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
   auto mesh = o.source_mesh.empty() ? mesh_source_cap(c) : read_source_mesh<Kernel>(o.source_mesh, c.volume);
+  check_size(o, double(mesh.number_of_faces()), layers, "cap quads");
   return {std::move(c), std::move(mesh)};
 }
 
@@ -119,6 +194,9 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
       total.folded_target_quads += s.folded_target_quads;
       total.smoothed_target_cap = total.smoothed_target_cap || s.smoothed_target_cap;
       total.cap_residual = std::max(total.cap_residual, s.cap_residual);
+      if (std::isfinite(s.max_side_deviation))
+        total.max_side_deviation = std::isfinite(total.max_side_deviation) ? std::max(total.max_side_deviation, s.max_side_deviation)
+                                                                           : s.max_side_deviation;
       total.level_residual = std::max(total.level_residual, s.level_residual);
       if (std::isfinite(s.min_side_quad_scaled_jacobian))
         total.min_side_quad_scaled_jacobian = std::isfinite(total.min_side_quad_scaled_jacobian)

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 
 namespace Sweep_mesher_3 {
@@ -45,6 +46,10 @@ const char* const usage =
     "                       quality gate: fail (exit 1, no mesh written) when a hex has a scaled\n"
     "                       Jacobian <= X or is inverted (default 0), or when the mesh's boundary\n"
     "                       intersects itself (the volume overlaps itself)\n"
+    "  --max-deviation F    quality gate: fail when a linking-side face's centre lies farther than F\n"
+    "                       times the face's size from the true side surface (default 0.5)\n"
+    "  --max-hexes N        refuse, before meshing, a mesh estimated above N hexahedra or above this\n"
+    "                       machine's memory (default 50000000)\n"
     "  --keep-invalid       write the mesh even when it fails the quality gate\n"
     "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
     "                       the opposite edge, default), equidistant, parameter\n"
@@ -126,6 +131,20 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       if (v.empty() || *end != '\0' || !(o.min_scaled_jacobian >= -1 && o.min_scaled_jacobian < 1))
         usage_error("--min-scaled-jacobian: expected a number in [-1, 1), got '" + v + "'");
     }
+    else if (a == "--max-deviation") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.max_deviation = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.max_deviation > 0) || !std::isfinite(o.max_deviation))
+        usage_error("--max-deviation: expected a positive number, got '" + v + "'");
+    }
+    else if (a == "--max-hexes") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.max_hexes = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(o.max_hexes >= 1) || !std::isfinite(o.max_hexes))
+        usage_error("--max-hexes: expected a count of at least 1, got '" + v + "'");
+    }
     else if (a == "--edge-nodes") {
       o.edge_nodes = parse_choice<Edge_nodes>(a, value(), {{"follow", Edge_nodes::follow}, {"equidistant", Edge_nodes::equidistant}, {"parameter", Edge_nodes::parameter}});
       o.edge_nodes_given = true;
@@ -146,6 +165,13 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       o.threads = unsigned(n);
     } else usage_error("unknown argument '" + a + "'");
   }
+  namespace fs = std::filesystem;
+  std::error_code ignored;
+  if (!o.output.empty() && fs::is_directory(o.output, ignored))
+    throw Sweep_error(Error_code::io_error, "cannot write '" + o.output + "': is a directory");
+  if (!o.report.empty() && !o.output.empty() &&
+      fs::weakly_canonical(o.report, ignored) == fs::weakly_canonical(o.output, ignored))
+    usage_error("--report and -o name the same file '" + o.output + "'; the report would replace the mesh");
   // Fail on an unknown format before meshing, not after.
   if (!o.output.empty()) {
     const std::string extension = internal::lower_case_extension(o.output);

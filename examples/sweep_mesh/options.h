@@ -28,6 +28,9 @@ struct Options {
   bool level_surfaces = false, keep_invalid = false;
   int layer = -1;
   double min_scaled_jacobian = 0;
+  double max_deviation = 0.5;
+  // Meshes above this are refused before anything is allocated (a user raises it on purpose).
+  double max_hexes = 50e6;  // linking-side faces from the true sides, in element sizes
   Edge_nodes edge_nodes = Edge_nodes::follow;
   std::optional<Layer_fit> layer_fit;  // default: centred, knupp with --method paper
   Blend_weight blend = Blend_weight::level_ratio;

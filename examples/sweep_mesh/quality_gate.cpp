@@ -3,11 +3,12 @@
 #include "quality_gate.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace Sweep_mesher_3 {
 namespace tool {
 
-Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian) {
+Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian, double max_deviation) {
   const auto& mesh = meshed.mesh;
   Gate_result gate;
   gate.scaled_jacobian = scaled_jacobians(mesh);
@@ -18,11 +19,15 @@ Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian) {
   for (std::size_t h = 0; h < fails.size(); ++h)
     if (fails[h]) gate.failing.push_back(h);
   // A volume that overlaps itself may consist of valid hexes only: its boundary shows it.
-  gate.passes = gate.failing.empty() && meshed.report.inverted == 0 && meshed.boundary.intersecting_pairs == 0;
+  // A mesh of valid hexes may still miss the volume: faces far from the true sides.
+  gate.strays = meshed.statistics.max_side_deviation > max_deviation;
+  gate.passes = gate.failing.empty() && meshed.report.inverted == 0 && meshed.boundary.intersecting_pairs == 0 &&
+                !gate.strays;
   return gate;
 }
 
-void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_result& gate, double min_scaled_jacobian) {
+void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_result& gate, double min_scaled_jacobian,
+                        double max_deviation) {
   const auto& failing = gate.failing;
   if (!failing.empty()) {
     out << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
@@ -41,6 +46,22 @@ void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_resu
     for (std::size_t i = 0; i < std::min<std::size_t>(pairs.size(), 5); ++i)
       out << " (#" << pairs[i].first.hex << ", #" << pairs[i].second.hex << ")";
     out << (boundary.intersecting_pairs > 5 ? " ..." : "") << "\n";
+  }
+  if (gate.strays) {
+    const auto& s = meshed.statistics;
+    const auto& deviation = s.side_deviation;
+    out << "sweep_mesh: linking-side faces";
+    if (!deviation.empty())
+      out << " of layer " << std::max_element(deviation.begin(), deviation.end()) - deviation.begin();
+    out << " lie " << s.max_side_deviation << " times their size from the true side surface (--max-deviation "
+        << max_deviation << "): the mesh misses the volume.";
+    if (!deviation.empty()) {
+      // A chord's distance from its arc falls with the square of its length.
+      const double estimate = std::ceil(double(deviation.size()) * std::sqrt(s.max_side_deviation / max_deviation));
+      out << " When the turn or bend along the sweep causes it (a layer turns by up to " << s.max_layer_turn_degrees()
+          << " degrees), about " << estimate << " layers would do; when the loops' curvature, a finer element size.";
+    }
+    out << "\n";
   }
 }
 

@@ -10,7 +10,8 @@
 namespace Sweep_mesher_3 {
 namespace tool {
 
-void write_json_report(const std::string& path, const Meshed& meshed, Sweep_method method, bool passes_quality_gate) {
+void write_json_report(const std::string& path, const Meshed& meshed, Sweep_method method, bool passes_quality_gate,
+                       const std::string& not_written) {
   const auto& s = meshed.statistics;
   auto json = nlohmann::json::parse(to_json(meshed.report));
   json["case"] = meshed.name;
@@ -26,28 +27,50 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   json["folded_side_quads"] = s.folded_side_quads;
   json["min_side_quad_scaled_jacobian"] = s.min_side_quad_scaled_jacobian;
   json["normal_constrained_fits"] = s.normal_constrained_fits;
+  json["max_side_deviation"] = s.max_side_deviation;
+  json["side_deviation_per_layer"] = s.side_deviation;
+  json["layer_turn_degrees"] = s.layer_turn_degrees;
   json["passes_quality_gate"] = passes_quality_gate;
+  json["mesh_written"] = not_written.empty();
+  if (!not_written.empty()) json["mesh_not_written_because"] = not_written;
   json["method"] = method == Sweep_method::paper ? "paper" : "corrected";
-  json["folded_target_quads_before_smoothing"] = s.folded_target_quads_before;
   json["folded_target_quads"] = s.folded_target_quads;
-  json["smoothed_target_cap"] = s.smoothed_target_cap;
-  json["smoothed_hexes"] = s.smoothed_hexes;
-  json["inverted_before_smoothing"] = s.inverted_before_smoothing;
+  // The published method smooths nothing: no smoothing fields.
+  if (method == Sweep_method::corrected) {
+    json["folded_target_quads_before_smoothing"] = s.folded_target_quads_before;
+    json["smoothed_target_cap"] = s.smoothed_target_cap;
+    json["smoothed_hexes"] = s.smoothed_hexes;
+    if (s.smoothed_hexes) {
+      json["inverted_before_smoothing"] = s.inverted_before_smoothing;
+      json["min_scaled_jacobian_before_smoothing"] = s.min_scaled_jacobian_before_smoothing;
+      json["smoothing_kept_iterate"] = s.smoothing_kept_iterate;
+    }
+  }
   internal::write_file_atomically(path, [&](internal::Atomic_file& file) { file.write(json.dump(2) + "\n"); });
 }
 
 void print_report(std::ostream& out, const Meshed& meshed, bool verbose) {
   const auto& s = meshed.statistics;
   out << "case " << meshed.name << ": " << meshed.about << "\n"
-      << to_text(meshed.report) << to_text(meshed.boundary) << "linking sides: " << s.folded_side_quads << " folded quads";
-  if (std::isfinite(s.min_side_quad_scaled_jacobian)) out << ", min scaled Jacobian " << s.min_side_quad_scaled_jacobian;
+      << to_text(meshed.report) << to_text(meshed.boundary) << "linking sides: " << s.folded_side_quads << " quads folded in their (s,t)";
+  if (std::isfinite(s.min_side_quad_scaled_jacobian))
+    out << ", worst quad scaled Jacobian in space " << s.min_side_quad_scaled_jacobian;
   out << "\n";
+  if (std::isfinite(s.max_side_deviation)) {
+    out << "fidelity: linking-side faces within " << s.max_side_deviation << " of their size of the true sides";
+    if (!s.layer_turn_degrees.empty()) out << ", a layer turns by up to " << s.max_layer_turn_degrees() << " degrees";
+    out << "\n";
+  }
   if (s.folded_target_quads_before > 0 || s.smoothed_target_cap)
     out << "target cap: " << s.folded_target_quads_before << " folded quads from the affine map"
         << (s.smoothed_target_cap ? ", " + std::to_string(s.folded_target_quads) + " after smoothing" : "") << "\n";
-  if (s.smoothed_hexes)
-    out << "hex smoothing: " << s.inverted_before_smoothing << " inverted before, min scaled Jacobian "
-        << s.min_scaled_jacobian_before_smoothing << " before\n";
+  if (s.smoothed_hexes) {
+    out << "hex smoothing: " << s.inverted_before_smoothing << " inverted before, " << meshed.report.inverted
+        << " after; min scaled Jacobian " << s.min_scaled_jacobian_before_smoothing << " before, "
+        << meshed.report.min_scaled_jacobian << " after";
+    if (s.smoothing_kept_iterate == 0) out << " (smoothing made it no better: the unsmoothed mesh is kept)";
+    out << "\n";
+  }
   if (meshed.paper_hexes > 0) out << "paper: " << meshed.paper_hexes << " hexes\n";
   if (verbose) {
     out << "steps (s): source cap " << meshed.seconds_cap << ", target cap " << s.seconds_target << ", linking sides "

@@ -12,8 +12,10 @@
 namespace Sweep_mesher_3 {
 namespace tool {
 
-// Written to a temporary and renamed: nothing half-written on failure.
-void write_json_report(const std::string& path, const Meshed& meshed, Sweep_method method, bool passes_quality_gate);
+// Written to a temporary and renamed: nothing half-written on failure. `not_written`: why the
+// mesh was not written (empty: it was). Fields of a step the method did not run are left out.
+void write_json_report(const std::string& path, const Meshed& meshed, Sweep_method method, bool passes_quality_gate,
+                       const std::string& not_written);
 
 // `verbose`: also the time of each step and the quality per layer.
 void print_report(std::ostream& out, const Meshed& meshed, bool verbose);

@@ -9,6 +9,7 @@
 #include <Sweep_mesher_3/paths/Rotation_minimizing_frame.h>
 #include <Sweep_mesher_3/paths/Sweep_path.h>
 #include <Sweep_mesher_3/paths/Sweep_profile.h>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -180,6 +181,12 @@ private:
   [[noreturn]] static void fail(const std::string& m, Error_code code = Error_code::invalid_argument) {
     throw Sweep_error(code, "profile sweep: " + m);
   }
+  // Six significant digits: 1e-09, not 0.000000.
+  static std::string number_text(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    return text;
+  }
   static std::string loop_name(std::size_t l) { return l == 0 ? "the outer loop" : "hole loop " + std::to_string(l); }
 
   static const Sweep_path& checked_path(const Sweep_path& path) {
@@ -255,8 +262,8 @@ private:
           // Bounded like a given count (the case file's limit), before any allocation.
           const double n = mean_length[c] / d_.element_size;
           if (!(n <= 1e7))
-            fail(name + ": its length " + std::to_string(mean_length[c]) + " over the element size " +
-                 std::to_string(d_.element_size) + " asks for more than 10^7 segments");
+            fail(name + ": its length " + number_text(mean_length[c]) + " over the element size " +
+                 number_text(d_.element_size) + " asks for more than 10^7 segments");
           count[c] = std::max<std::size_t>(1, std::size_t(std::lround(n)));
         }
         else fail(name + " has no node count and the sweep no element size");
