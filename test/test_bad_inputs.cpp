@@ -913,3 +913,28 @@ TEST(BadSize, ElementSizeInMessagesKeepsItsDigits) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("over the element size 1e-09 asks for more than 10^7 segments"), std::string::npos) << r.err;
 }
+
+TEST(BadTool, ResampledTriangleCapLoopsAreReported) {
+  const std::string square = "OFF\n4 2 0\n0 0 Z\n1 0 Z\n1 1 Z\n0 1 Z\n3 0 1 2\n3 0 2 3\n";
+  std::string bottom = square, top = square;
+  for (auto* text : {&bottom, &top})
+    for (auto at = text->find('Z'); at != std::string::npos; at = text->find('Z')) text->replace(at, 1, text == &bottom ? "0" : "1");
+  const auto source = write_file("resampled_bottom.off", bottom), target = write_file("resampled_top.off", top);
+  const auto r = run_tool("--source-cap " + source.string() + " --target-cap " + target.string() +
+                          " --layers 2 --element-size 0.25");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("the source cap's outer loop resampled from 4 to 16 nodes (element size 0.25)"), std::string::npos)
+      << r.out;
+}
+
+TEST(BadTool, CrossingLoopsInACaseFileNameTheFileTheLoopsAndWhere) {
+  nlohmann::json j = base_case();
+  j["profile"] = nlohmann::json::parse(R"({"outer": {"circle": {"radius": 1, "segments": 64}},
+                                           "holes": [{"circle": {"centre": [0.8, 0], "radius": 0.4, "segments": 26}}]})");
+  j["mesher"] = nlohmann::json::parse(R"({"unstructured": {"element_size": 0.2}})");
+  const fs::path file = write_file("crossing_loops.json", j.dump());
+  const auto r = run_tool(file.string() + " --quiet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'" + file.string() + "', /profile: the source cap: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the outer loop and hole loop 1 cross at (u,v) = ("), std::string::npos) << r.err;
+}

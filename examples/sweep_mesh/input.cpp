@@ -68,11 +68,13 @@ std::string count_text(double n) {
   return text;
 }
 
-std::string gigabytes(double bytes) {
+std::string significant(double x, int digits) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3g", bytes / 1e9);
+  std::snprintf(text, sizeof text, "%.*g", digits, x);
   return text;
 }
+
+std::string gigabytes(double bytes) { return significant(bytes / 1e9, 3); }
 
 // Refuses, before anything is allocated, a mesh of about `cap_quads` quads per layer in
 // `layers` layers that exceeds --max-hexes or this machine's memory.
@@ -137,7 +139,14 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
     check_size(o, perimeter * perimeter / (4 * 3.14159265358979323846), o.layers, "cap quads, at most");
     auto v = make_cap_to_cap_volume<Kernel>(source_surface, target_surface, o.layers,
                                             parameters::element_size(element_size).path(path));
-    Sweep_case<Kernel> c{"cap_to_cap", v.note, v.volume};
+    // The caps' loops are resampled at the element size: say so, with the counts.
+    std::string resampled;
+    for (std::size_t l = 0; l < v.volume.source.loops.size(); ++l)
+      resampled += std::string(l == 0 ? "the source cap's outer loop" : "; its hole loop " + std::to_string(l)) +
+                   " resampled from " + std::to_string(source_surface.loop_vertices(l).size()) + " to " +
+                   std::to_string(v.volume.source.loops[l].size()) + " nodes";
+    Sweep_case<Kernel> c{"cap_to_cap", resampled + " (element size " + significant(element_size, 6) + "); " + v.note,
+                         v.volume};
     c.element_size = v.element_size;
     auto mesh = o.source_mesh.empty() ? mesh_source_cap(v) : read_source_mesh<Kernel>(o.source_mesh, c.volume);
     check_size(o, double(mesh.number_of_faces()), o.layers, "cap quads");
@@ -146,7 +155,16 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
   auto c = file ? parse_case<Kernel>(*file, o.case_file) : builtin_case<Kernel>(o.case_name);
   const int layers = c.volume.levels.layers();
   if (o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
-  auto mesh = o.source_mesh.empty() ? mesh_source_cap(c) : read_source_mesh<Kernel>(o.source_mesh, c.volume);
+  const auto mesh_cap = [&] {
+    try {
+      return mesh_source_cap(c);
+    } catch (const Sweep_error& e) {
+      // The cap mesher knows the loops, not where they came from.
+      const std::string where = file ? "'" + o.case_file + "'" : "built-in case " + o.case_name;
+      throw Sweep_error(e.code(), where + ", /profile: the source cap: " + e.what());
+    }
+  };
+  auto mesh = o.source_mesh.empty() ? mesh_cap() : read_source_mesh<Kernel>(o.source_mesh, c.volume);
   check_size(o, double(mesh.number_of_faces()), layers, "cap quads");
   return {std::move(c), std::move(mesh)};
 }
