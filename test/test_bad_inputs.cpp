@@ -938,3 +938,19 @@ TEST(BadTool, CrossingLoopsInACaseFileNameTheFileTheLoopsAndWhere) {
   EXPECT_NE(r.err.find("'" + file.string() + "', /profile: the source cap: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the outer loop and hole loop 1 cross at (u,v) = ("), std::string::npos) << r.err;
 }
+
+TEST(BadTool, FullRevolveIsRefusedRatherThanMeshedWithTwoUnjoinedCaps) {
+  // Closed sweeps are not supported (issue 15, item 2): a revolve by 360 degrees gave a mesh
+  // whose coinciding caps were not merged.
+  nlohmann::json j = arc_case(0.3);
+  j["path"]["arc"]["angle_degrees"] = 360;
+  j["layers"] = 12;
+  const fs::path dir = fresh_dir("revolve360");
+  const auto r = run_tool(write_file("revolve360/case.json", j.dump()).string() + " --quiet -o " + (dir / "ring.vtu").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("the target cap lies on the source cap (a closed sweep"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"case.json"});
+  // Short of a full turn, it meshes.
+  j["path"]["arc"]["angle_degrees"] = 350;
+  EXPECT_EQ(run_tool(write_file("revolve350.json", j.dump()).string() + " --quiet").status, 0);
+}

@@ -204,6 +204,7 @@ public:
         source_loop[loop_slot_[c]] = source_nodes_[c];
         target_loop[loop_slot_[c]] = target_nodes_[c];
       }
+    check_caps_apart(source_loop, target_loop);
     level_loops_ = mesh_linking_sides_impl<GeomTraits>(volume_, source_loop, target_loop, settings_.edge_nodes, traits_);
     statistics_.folded_side_quads = level_loops_.folded_side_quads;
     // A layer that turns by 180 degrees or more would be meshed as another twist: refused.
