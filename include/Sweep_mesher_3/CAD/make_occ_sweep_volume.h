@@ -9,6 +9,7 @@
 #define SWEEP_MESHER_3_CAD_MAKE_OCC_SWEEP_VOLUME_H
 
 #include <Sweep_mesher_3/CAD/internal/before_opencascade.h>
+#include <Sweep_mesher_3/Brep_sweep_result.h>
 #include <Sweep_mesher_3/Cap_3.h>
 #include <Sweep_mesher_3/Sweep_volume_3.h>
 #include <Sweep_mesher_3/sweep_detection.h>
@@ -189,33 +190,9 @@ inline double uv_extent(const TopoDS_Face& face) {
 
 } // namespace internal
 
-// What make_occ_sweep_volume built besides the volume: the source cap's mesher, which face of
-// the model holds every boundary node, and whether the target's u is mirrored.
+// What make_occ_sweep_volume builds besides the volume (Brep_sweep_result.h).
 template <class Kernel>
-struct Occ_sweep_volume {
-  Sweep_volume_3<Kernel> volume;
-  int layers = 0;
-  bool structured_source = false;
-  std::array<std::size_t, 4> source_corner_nodes{};  // for mesh_cap_structured
-  bool target_mirrored = false;
-  // Per loop and chain: the column's faces and the level each starts at (the last ends at
-  // `layers`); loop node i of chain c lies on them between levels.
-  struct Column {
-    std::vector<std::size_t> faces;
-    std::vector<int> first_level;
-  };
-  std::vector<std::vector<Column>> columns;
-
-  // The face that holds node `i` of loop `l` at level `k` (0 < k < layers).
-  std::size_t face_of(std::size_t l, std::size_t i, int k) const {
-    const auto& starts = volume.chain_starts[l];
-    const std::size_t c = std::size_t(std::upper_bound(starts.begin(), starts.end(), i) - starts.begin()) - 1;
-    const Column& col = columns[l][c];
-    std::size_t j = 0;
-    while (j + 1 < col.faces.size() && k >= col.first_level[j + 1]) ++j;
-    return col.faces[j];
-  }
-};
+using Occ_sweep_volume = Brep_sweep_volume<Kernel>;
 
 // The sweep volume of detection `d` of `model` with the edges' nodes `nodes`. The source cap
 // keeps its face's (u,v); the target's u is mirrored when its loops would run the other way.

@@ -89,23 +89,16 @@ triangle_mesh_from_soup(const std::vector<internal::Soup_point>& points,
   return mesh;
 }
 
-/// \ingroup PkgSweepMesher3IO
-/// Reads `path` (.off, .stl, .ply, .obj) as a triangulated disk with holes: OFF by the
-/// package's own parser, an error for every way the file can be wrong; STL, PLY and OBJ by
-/// CGAL's polygon soup readers.
-/// \throws Sweep_error with `Error_code::io_error` (cannot open), `parse_error` (not the format,
-/// truncated, NaN), `invalid_argument` (an unknown extension) or `invalid_mesh` (not triangles,
-/// non-manifold, isolated vertices, closed, several pieces, handles), the message starting with
-/// the path.
-template <class Kernel>
-CGAL::Surface_mesh<typename Kernel::Point_3> read_triangle_mesh(const std::string& path) {
+namespace internal {
+
+// The polygon soup of `path` (.off, .stl, .ply, .obj), with the errors read_triangle_mesh lists.
+inline void read_triangle_soup(const std::string& path, std::vector<Soup_point>& points,
+                               std::vector<std::vector<std::size_t>>& faces) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Sweep_error(Error_code::io_error, "cannot read '" + path + "': " + std::strerror(errno));
-  const std::string ext = internal::lower_extension(path);
-  std::vector<internal::Soup_point> points;
-  std::vector<std::vector<std::size_t>> faces;
+  const std::string ext = lower_extension(path);
   if (ext == "off") {
-    internal::read_off_soup(path, in, points, faces);
+    read_off_soup(path, in, points, faces);
   } else if (ext == "stl" || ext == "ply" || ext == "obj") {
     in.seekg(0, std::ios::end);
     if (in.tellg() == 0) throw Sweep_error(Error_code::parse_error, "'" + path + "': the file is empty");
@@ -117,6 +110,23 @@ CGAL::Surface_mesh<typename Kernel::Point_3> read_triangle_mesh(const std::strin
     throw Sweep_error(Error_code::invalid_argument, "'" + path + "': unknown mesh format '" + ext +
                                                        "'; expected .off, .stl, .ply or .obj");
   }
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3IO
+/// Reads `path` (.off, .stl, .ply, .obj) as a triangulated disk with holes: OFF by the
+/// package's own parser, an error for every way the file can be wrong; STL, PLY and OBJ by
+/// CGAL's polygon soup readers.
+/// \throws Sweep_error with `Error_code::io_error` (cannot open), `parse_error` (not the format,
+/// truncated, NaN), `invalid_argument` (an unknown extension) or `invalid_mesh` (not triangles,
+/// non-manifold, isolated vertices, closed, several pieces, handles), the message starting with
+/// the path.
+template <class Kernel>
+CGAL::Surface_mesh<typename Kernel::Point_3> read_triangle_mesh(const std::string& path) {
+  std::vector<internal::Soup_point> points;
+  std::vector<std::vector<std::size_t>> faces;
+  internal::read_triangle_soup(path, points, faces);
   return triangle_mesh_from_soup<Kernel>(points, faces, "'" + path + "'");
 }
 

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <algorithm>
 #include <array>
@@ -136,7 +137,40 @@ public:
       throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: the outside tolerance must be >= 0");
     Data& d = *data_;
     d.tolerance = outside_tolerance;
-    build(mesh, d);
+    build(mesh, d, nullptr);
+  }
+
+  /// Parameterizes a triangulated disk (one boundary loop) onto the unit square, the vertices
+  /// `corners` (numbers in the order of mesh.vertices(), in the loop's order) at its corners and
+  /// the rest of the boundary by arc length between them: a topological quadrilateral, such as a
+  /// linking face of a sweep, on which transfinite interpolation works as on a CAD face.
+  /// \throws Sweep_error as the other constructor, and when the mesh has more than one boundary
+  /// loop or a corner is not on it.
+  Triangle_mesh_surface_3(const Mesh& mesh, const std::array<std::size_t, 4>& corners, double outside_tolerance = 1e-9)
+    : data_(std::make_shared<Data>())
+  {
+    check_triangle_disk_mesh<Kernel>(mesh, "triangle-mesh surface");
+    if (!(outside_tolerance >= 0) || !std::isfinite(outside_tolerance))
+      throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: the outside tolerance must be >= 0");
+    data_->tolerance = outside_tolerance;
+    build(mesh, *data_, &corners);
+  }
+
+  /// Takes the parameterization as given: `uv[i]` for vertex i (in the order of
+  /// mesh.vertices()), such as the co-ordinates of a planar face in its own plane.
+  /// \throws Sweep_error as the other constructors, and when `uv` has the wrong size or folds a
+  /// triangle.
+  Triangle_mesh_surface_3(const Mesh& mesh, const std::vector<Point_2>& uv, double outside_tolerance = 1e-9)
+    : data_(std::make_shared<Data>())
+  {
+    check_triangle_disk_mesh<Kernel>(mesh, "triangle-mesh surface");
+    if (!(outside_tolerance >= 0) || !std::isfinite(outside_tolerance))
+      throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: the outside tolerance must be >= 0");
+    if (uv.size() != mesh.number_of_vertices())
+      throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: " + std::to_string(uv.size()) + " (u,v) for " +
+                                                         std::to_string(mesh.number_of_vertices()) + " vertices");
+    data_->tolerance = outside_tolerance;
+    build(mesh, *data_, nullptr, &uv);
   }
 
   /// phi(u, v): the point at (u,v)'s barycentric co-ordinates in the triangle that holds it.
@@ -259,7 +293,8 @@ private:
     return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
   }
 
-  static void build(const Mesh& mesh, Data& d) {
+  static void build(const Mesh& mesh, Data& d, const std::array<std::size_t, 4>* corners,
+                    const std::vector<Point_2>* given = nullptr) {
     using DPoint_3 = Double_kernel::Point_3;
     using DPoint_2 = Double_kernel::Point_2;
     using Halfedge = typename Double_mesh::Halfedge_index;
@@ -328,10 +363,32 @@ private:
 
     namespace SMP = CGAL::Surface_mesh_parameterization;
     using Solver = CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int>>>;
-    using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<
-        Double_mesh, SMP::Circular_border_arc_length_parameterizer_3<Double_mesh>, Solver>;
     auto uv_pm = copy.add_property_map<typename Double_mesh::Vertex_index, DPoint_2>("v:uv", DPoint_2(0, 0)).first;
-    const SMP::Error_code status = SMP::parameterize(copy, Parameterizer(), outer_border, uv_pm);
+    SMP::Error_code status = SMP::OK;
+    if (given) {
+      for (std::size_t i = 0; i < n; ++i)
+        uv_pm[typename Double_mesh::Vertex_index(std::uint32_t(i))] =
+            DPoint_2(CGAL::to_double((*given)[i].x()), CGAL::to_double((*given)[i].y()));
+    } else if (corners) {
+      if (borders.size() != 1)
+        throw Sweep_error(Error_code::invalid_mesh, "triangle-mesh surface: a square parameterization needs one boundary loop, not " +
+                                                       std::to_string(borders.size()));
+      std::array<typename Double_mesh::Vertex_index, 4> c;
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t i = (*corners)[k];
+        if (i >= n || std::find(d.loops[0].begin(), d.loops[0].end(), i) == d.loops[0].end())
+          throw Sweep_error(Error_code::invalid_argument, "triangle-mesh surface: corner vertex " + std::to_string(i) +
+                                                             " is not on the boundary");
+        c[k] = typename Double_mesh::Vertex_index(std::uint32_t(i));
+      }
+      using Border = SMP::Square_border_arc_length_parameterizer_3<Double_mesh>;
+      using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Double_mesh, Border, Solver>;
+      status = SMP::parameterize(copy, Parameterizer(Border(c[0], c[1], c[2], c[3])), outer_border, uv_pm);
+    } else {
+      using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<
+          Double_mesh, SMP::Circular_border_arc_length_parameterizer_3<Double_mesh>, Solver>;
+      status = SMP::parameterize(copy, Parameterizer(), outer_border, uv_pm);
+    }
     if (status != SMP::OK)
       throw Sweep_error(Error_code::invalid_surface, std::string("triangle-mesh surface: the parameterization failed: ") +
                                                        SMP::get_error_message(status));
