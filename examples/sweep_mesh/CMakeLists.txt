@@ -33,7 +33,7 @@ add_custom_command(OUTPUT ${embedded}
 
 add_library(sweep_mesh_app STATIC
   Builtin_cases.cpp Case_file_parser.cpp Sweep_case.cpp read_assembly_file.cpp read_case_file.cpp
-  input.cpp options.cpp quality_gate.cpp report.cpp writers.cpp ${embedded})
+  input.cpp options.cpp quality_gate.cpp report.cpp triangle_input.cpp writers.cpp ${embedded})
 # Users of the library write #include <sweep_mesh/read_case_file.h>.
 target_include_directories(sweep_mesh_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweep_mesh_app PUBLIC Sweep_mesher_3::Sweep_mesher_3 nlohmann_json::nlohmann_json)

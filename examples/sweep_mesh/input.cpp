@@ -79,6 +79,7 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
 } // namespace
 
 Meshed mesh_input(const Options& o, const Progress& progress) {
+  if (!o.solid_file.empty()) return mesh_triangle_solid_input(o, progress);
   if (!o.cad_file.empty()) {
 #ifdef SWEEP_MESH_WITH_CAD
     return mesh_cad_input(o, progress);

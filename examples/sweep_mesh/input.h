@@ -40,6 +40,8 @@ Meshed mesh_input(const Options& options, const Progress& progress);
 
 // The same for a CAD file (cad_input.cpp, built with the CAD component only).
 Meshed mesh_cad_input(const Options& options, const Progress& progress);
+// The same for a solid given as a closed triangle mesh (triangle_input.cpp).
+Meshed mesh_triangle_solid_input(const Options& options, const Progress& progress);
 
 } // namespace tool
 } // namespace Sweep_mesher_3

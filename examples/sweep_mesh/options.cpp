@@ -27,9 +27,15 @@ const char* const usage =
     "                       a CAD file (doc/cad.md): each solid swept between the faces found\n"
     "                       for it, solids that share faces meshed conformally, one boundary\n"
     "                       group per B-rep face (face_<index in the file>)\n"
+    "  PART.stl, PART.off, PART.ply, PART.obj\n"
+    "                       a solid as a closed triangle mesh (doc/triangle_solids.md): cut into\n"
+    "                       faces at sharp edges, swept as a CAD solid, one group per face\n"
+    "  --feature-angle DEG  edges sharper than this bound the faces of a triangle-mesh solid\n"
+    "                       (default 40)\n"
     "  --solid N            mesh solid N of the CAD file only (from 0, in the file's order)\n"
     "  --source-face N, --target-face N\n"
-    "                       the caps to sweep between, by face index in the CAD file\n"
+    "                       the caps to sweep between, by face index in the CAD file (or in\n"
+    "                       the segmentation of a triangle-mesh solid)\n"
     "  --skip-unsweepable   report a CAD solid that cannot be swept and mesh the others (default:\n"
     "                       the run fails, naming each such solid and why)\n"
     "  --source-cap FILE    the source cap as a triangle mesh (.off, .stl, .ply, .obj), a disk\n"
@@ -85,6 +91,11 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
   usage_error(option + ": unknown value '" + value + "'; expected one of " + known);
 }
 
+bool is_triangle_mesh_file(const std::string& path) {
+  const std::string e = internal::lower_case_extension(path);
+  return e == ".off" || e == ".stl" || e == ".ply" || e == ".obj";
+}
+
 bool is_cad_file(const std::string& path) {
   const std::string e = internal::lower_case_extension(path);
   return e == ".step" || e == ".stp" || e == ".brep" || e == ".brp";
@@ -131,6 +142,17 @@ Request parse_command_line(int argc, char** argv, Options& o) {
     else if (a[0] != '-' && is_cad_file(a)) {
       if (!o.cad_file.empty()) usage_error("two CAD files, '" + o.cad_file + "' and '" + a + "': give one");
       o.cad_file = a;
+    } else if (a[0] != '-' && is_triangle_mesh_file(a)) {
+      // A triangle mesh given alone (not after --source-cap or --target-cap) is a solid.
+      if (!o.solid_file.empty()) usage_error("two triangle-mesh solids, '" + o.solid_file + "' and '" + a + "': give one");
+      o.solid_file = a;
+    } else if (a == "--feature-angle") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double angle = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(angle > 0 && angle < 180))
+        usage_error("--feature-angle: expected degrees between 0 and 180, got '" + v + "'");
+      o.feature_angle = angle;
     } else if (a == "--solid") o.solid = parse_index(a, value());
     else if (a == "--source-face") o.source_face = parse_index(a, value());
     else if (a == "--target-face") o.target_face = parse_index(a, value());
@@ -193,8 +215,14 @@ Request parse_command_line(int argc, char** argv, Options& o) {
                                                     : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
   }
   if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
-  if (o.cad_file.empty() && (o.solid || o.source_face || o.target_face || o.skip_unsweepable))
+  if (o.feature_angle && o.solid_file.empty())
+    usage_error("--feature-angle goes with a triangle-mesh solid (.stl, .off, .ply, .obj given alone)");
+  if (!o.solid_file.empty() && (o.solid || o.skip_unsweepable))
+    usage_error("--solid and --skip-unsweepable go with a CAD file; a triangle-mesh solid is one solid");
+  if (o.cad_file.empty() && o.solid_file.empty() && (o.solid || o.source_face || o.target_face || o.skip_unsweepable))
     usage_error("--solid, --source-face, --target-face and --skip-unsweepable go with a CAD file (.step, .stp, .brep, .brp)");
+  if (!o.solid_file.empty() && (o.layer >= 0 || o.level_surfaces))
+    usage_error("--layer and --level-surfaces do not apply to a triangle-mesh solid");
   if (!o.cad_file.empty() && (o.layer >= 0 || o.level_surfaces))
     usage_error("--layer and --level-surfaces do not apply to a CAD file: its solids' levels differ");
   return Request::mesh;

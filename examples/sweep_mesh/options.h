@@ -22,6 +22,8 @@ struct Options {
   std::string case_name;  // default: the first built-in case
   std::string case_file, source_cap, target_cap, path, source_mesh;
   std::string cad_file;  // a STEP or BREP file
+  std::string solid_file;  // a closed triangle mesh (.off, .stl, .ply, .obj): a solid
+  std::optional<double> feature_angle;  // degrees, for solid_file
   std::optional<std::size_t> solid, source_face, target_face;
   bool skip_unsweepable = false;
   int layers = 0;

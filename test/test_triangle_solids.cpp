@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Solids given as closed triangle meshes: segmentation into a B-rep view (faces, corners,
+// seams), the sweep found and meshed as for CAD solids (source, target, kind, counts from the
+// element size, valid hexes, nodes on the triangles, volume against the enclosed one, one group
+// per face), the refusals (open, self-intersecting, inconsistently oriented, not sweepable),
+// and the tool on an STL file.
+#include <Sweep_mesher_3/mesh_triangle_solid.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace Sweep_mesher_3;
+using K = Triangle_solid_kernel;
+using Mesh = Triangle_solid_mesh;
+using Point_3 = K::Point_3;
+namespace fs = std::filesystem;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+const double pi = std::acos(-1.0);
+
+// The extrusion of `polygon` (counter-clockwise in xy) to height h: each polygon edge cut into
+// m segments, the height into nz rows, the caps triangulated; normals outward.
+Mesh extrusion(const std::vector<std::array<double, 2>>& polygon, double h, int m, int nz) {
+  std::vector<std::array<double, 2>> ring;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& a = polygon[i];
+    const auto& b = polygon[(i + 1) % polygon.size()];
+    for (int k = 0; k < m; ++k) ring.push_back({a[0] + (b[0] - a[0]) * k / m, a[1] + (b[1] - a[1]) * k / m});
+  }
+  const std::size_t n = ring.size();
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> v;
+  for (int k = 0; k <= nz; ++k)
+    for (const auto& p : ring) v.push_back(mesh.add_vertex(Point_3(p[0], p[1], h * k / nz)));
+  const auto at = [&](int k, std::size_t i) { return v[std::size_t(k) * n + i % n]; };
+  for (int k = 0; k < nz; ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      mesh.add_face(at(k, i), at(k, i + 1), at(k + 1, i + 1));
+      mesh.add_face(at(k, i), at(k + 1, i + 1), at(k + 1, i));
+    }
+  std::vector<Mesh::Vertex_index> bottom, top;
+  for (std::size_t i = 0; i < n; ++i) {
+    bottom.push_back(at(0, n - 1 - i));
+    top.push_back(at(nz, i));
+  }
+  mesh.add_face(bottom);
+  mesh.add_face(top);
+  PMP::triangulate_faces(mesh);
+  return mesh;
+}
+
+std::vector<std::array<double, 2>> regular_polygon(int n, double r) {
+  std::vector<std::array<double, 2>> p;
+  for (int k = 0; k < n; ++k) p.push_back({r * std::cos(2 * pi * k / n), r * std::sin(2 * pi * k / n)});
+  return p;
+}
+
+const std::vector<std::array<double, 2>> rectangle{{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+const std::vector<std::array<double, 2>> ell{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+
+// An icosahedron's faces split four times, pushed onto the unit sphere.
+Mesh sphere() {
+  std::vector<Point_3> p;
+  std::vector<std::array<std::size_t, 3>> f;
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  for (auto q : {Point_3(-1, t, 0), Point_3(1, t, 0), Point_3(-1, -t, 0), Point_3(1, -t, 0), Point_3(0, -1, t), Point_3(0, 1, t),
+                 Point_3(0, -1, -t), Point_3(0, 1, -t), Point_3(t, 0, -1), Point_3(t, 0, 1), Point_3(-t, 0, -1), Point_3(-t, 0, 1)})
+    p.push_back(q);
+  f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+       {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int round = 0; round < 2; ++round) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    const auto mid = [&](std::size_t a, std::size_t b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto it = middle.find(key);
+      if (it != middle.end()) return it->second;
+      p.push_back(CGAL::midpoint(p[a], p[b]));
+      return middle[key] = p.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> g;
+    for (const auto& t3 : f) {
+      const std::size_t a = mid(t3[0], t3[1]), b = mid(t3[1], t3[2]), c = mid(t3[2], t3[0]);
+      g.push_back({t3[0], a, c});
+      g.push_back({t3[1], b, a});
+      g.push_back({t3[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f = g;
+  }
+  Mesh mesh;
+  for (const auto& q : p) {
+    const auto d = q - CGAL::ORIGIN;
+    mesh.add_vertex(CGAL::ORIGIN + d / std::sqrt(d.squared_length()));
+  }
+  for (const auto& t3 : f)
+    mesh.add_face(Mesh::Vertex_index(std::uint32_t(t3[0])), Mesh::Vertex_index(std::uint32_t(t3[1])),
+                  Mesh::Vertex_index(std::uint32_t(t3[2])));
+  return mesh;
+}
+
+std::string refusal(const Mesh& mesh, const Triangle_solid_options& o = {}) {
+  try {
+    mesh_triangle_mesh_solid(mesh, o);
+  } catch (const Sweep_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Every check a user relies on, independent of the report where it can be: no inverted hex,
+// every node of every boundary group on the input's triangles, the groups (one per face of the
+// segmentation) tile the boundary with no two faces crossing, the volume near the enclosed one.
+void check_solid(const Mesh& input, const Cad_mesh_result& r, double volume_tolerance) {
+  ASSERT_EQ(r.solids.size(), 1u);
+  const Cad_solid_report& s = r.solids[0];
+  ASSERT_TRUE(s.meshed);
+  EXPECT_EQ(r.quality.inverted, 0u);
+  EXPECT_GT(r.quality.min_scaled_jacobian, 0.2);
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  const Tree tree(faces(input).first, faces(input).second, input);
+  double worst = 0;
+  std::size_t grouped = 0;
+  std::set<std::string> names;
+  for (const auto& g : r.mesh.boundary_groups) {
+    EXPECT_EQ(g.kind, Boundary_group::Kind::brep_face);
+    EXPECT_TRUE(names.insert(g.name).second) << g.name;
+    grouped += g.faces.size();
+    for (const Hex_face& f : g.faces)
+      for (int c : outward_hex_faces[f.face])
+        worst = std::max(worst, std::sqrt(tree.squared_distance(r.mesh.points[r.mesh.hexes[f.hex][std::size_t(c)]])));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(s.max_boundary_distance, 1e-9);
+  EXPECT_EQ(grouped, boundary_faces(r.mesh).size());
+  EXPECT_EQ(r.boundary.intersecting_pairs, 0u);
+  EXPECT_NEAR(s.solid_volume, PMP::volume(input), 1e-12 * std::abs(s.solid_volume));
+  EXPECT_NEAR(s.mesh_volume, s.solid_volume, volume_tolerance * s.solid_volume);
+}
+
+} // namespace
+
+TEST(TriangleSolidSegmentation, BoxHasSixFourSidedFacesAndRightAngles) {
+  for (int m : {1, 4}) {
+    const Triangle_brep_model model = make_triangle_brep(extrusion(rectangle, 1.5, m, m));
+    const Brep_view& view = model.view;
+    ASSERT_EQ(view.faces.size(), 6u);
+    EXPECT_EQ(view.edges.size(), 12u);
+    EXPECT_EQ(view.vertices.size(), 8u);
+    EXPECT_EQ(model.seams, 0u);
+    double area = 0;
+    for (std::size_t f = 0; f < 6; ++f) {
+      EXPECT_TRUE(view.faces[f].planar);
+      ASSERT_EQ(view.faces[f].loops.size(), 1u);
+      ASSERT_EQ(view.faces[f].loops[0].coedges.size(), 4u);
+      for (const auto& c : view.faces[f].loops[0].coedges) EXPECT_NEAR(c.angle, pi / 2, 1e-12);
+      EXPECT_TRUE(four_sided_corners(view, f).four_sided);
+      area += view.faces[f].area;
+    }
+    EXPECT_NEAR(area, 2 * (2 * 1 + 2 * 1.5 + 1 * 1.5), 1e-12);
+    // Every edge bounds two faces, walked once each way.
+    std::map<std::size_t, std::pair<int, int>> uses;
+    for (const auto& face : view.faces)
+      for (const auto& c : face.loops[0].coedges) (c.reversed ? uses[c.edge].second : uses[c.edge].first)++;
+    for (const auto& [e, u] : uses) EXPECT_EQ(u, std::make_pair(1, 1)) << "edge " << e;
+  }
+}
+
+TEST(TriangleSolidSegmentation, CylinderSideIsCutByASeam) {
+  const Triangle_brep_model model = make_triangle_brep(extrusion(regular_polygon(32, 1), 2, 1, 3));
+  const Brep_view& view = model.view;
+  ASSERT_EQ(view.faces.size(), 3u);
+  EXPECT_EQ(model.seams, 1u);
+  std::size_t planar = 0;
+  for (std::size_t f = 0; f < 3; ++f) {
+    const auto& face = view.faces[f];
+    ASSERT_EQ(face.loops.size(), 1u);
+    if (face.planar) {
+      ++planar;
+      ASSERT_EQ(face.loops[0].coedges.size(), 1u);  // the circle, one closed edge
+      EXPECT_NEAR(face.loops[0].coedges[0].angle, pi - 2 * pi / 32, 1e-9);  // the 32-gon's angle: a side vertex
+      continue;
+    }
+    // The side: bottom circle, seam up, top circle, seam down; four right angles.
+    const auto& loop = face.loops[0].coedges;
+    ASSERT_EQ(loop.size(), 4u);
+    EXPECT_EQ(loop[1].edge, loop[3].edge);
+    EXPECT_NE(loop[1].reversed, loop[3].reversed);
+    for (const auto& c : loop) EXPECT_NEAR(c.angle, pi / 2, 1e-9);
+    EXPECT_TRUE(four_sided_corners(view, f).four_sided);
+    EXPECT_NEAR(view.edges[loop[1].edge].length, 2, 1e-12);
+  }
+  EXPECT_EQ(planar, 2u);
+}
+
+TEST(TriangleSolid, BoxAtTwoResolutions) {
+  for (int m : {1, 3}) {
+    const Mesh mesh = extrusion(rectangle, 1.5, m, m);
+    Triangle_solid_options o;
+    o.element_size = 0.25;
+    const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+    check_solid(mesh, r, 1e-9);
+    const auto& s = r.solids[0];
+    EXPECT_EQ(s.kind, Sweep_kind::translation);
+    EXPECT_TRUE(s.structured_source);
+    // 8 x 4 x 6 intervals of 0.25 whichever pair of opposite faces is swept.
+    EXPECT_EQ(s.hexes, 8u * 4u * 6u);
+    EXPECT_EQ(r.mesh.boundary_groups.size(), 6u);
+  }
+}
+
+TEST(TriangleSolid, HexagonalPrismSweepsBetweenItsHexagons) {
+  for (int m : {1, 3}) {
+    const Mesh mesh = extrusion(regular_polygon(6, 1), 2, m, 2 * m);
+    Triangle_solid_options o;
+    o.element_size = 0.2;
+    const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+    check_solid(mesh, r, 1e-9);
+    const auto& s = r.solids[0];
+    EXPECT_EQ(s.kind, Sweep_kind::translation);
+    EXPECT_FALSE(s.structured_source);
+    EXPECT_EQ(s.source_surface, "plane");
+    EXPECT_EQ(s.layers, 10);  // height 2 at 0.2
+    EXPECT_EQ(r.mesh.boundary_groups.size(), 8u);
+  }
+}
+
+TEST(TriangleSolid, LShapedExtrusion) {
+  for (int m : {1, 2}) {
+    const Mesh mesh = extrusion(ell, 1, m, m);
+    Triangle_solid_options o;
+    o.element_size = 0.25;
+    o.source_face = std::nullopt;
+    const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+    check_solid(mesh, r, 1e-9);
+    const auto& s = r.solids[0];
+    EXPECT_EQ(s.kind, Sweep_kind::translation);
+    EXPECT_EQ(s.layers, 4);
+    // The L's caps are the only faces that are not four-sided: they are source and target.
+    const Triangle_brep_model model = make_triangle_brep(mesh);
+    EXPECT_FALSE(four_sided_corners(model.view, s.source_face).four_sided);
+    EXPECT_FALSE(four_sided_corners(model.view, s.target_face).four_sided);
+  }
+}
+
+TEST(TriangleSolid, CylinderAtTwoResolutions) {
+  for (int n : {24, 64}) {
+    const Mesh mesh = extrusion(regular_polygon(n, 1), 2, 1, n / 8);
+    Triangle_solid_options o;
+    o.element_size = 0.2;
+    const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+    // The hexes' faces are chords of the triangles' polygon: a relative error of about h^2 / (4 R).
+    check_solid(mesh, r, 0.02);
+    const auto& s = r.solids[0];
+    EXPECT_EQ(s.kind, Sweep_kind::translation);
+    EXPECT_EQ(s.layers, 10);
+    EXPECT_EQ(s.source_surface, "plane");
+    EXPECT_EQ(s.target_surface, "plane");
+  }
+}
+
+TEST(TriangleSolid, ChosenFacesAndLayers) {
+  const Mesh mesh = extrusion(rectangle, 1.5, 2, 2);
+  const Triangle_brep_model model = make_triangle_brep(mesh);
+  // The two faces normal to x.
+  std::vector<std::size_t> ends;
+  for (std::size_t f = 0; f < model.view.faces.size(); ++f)
+    if (std::abs(model.view.faces[f].centroid[0] - 1) > 0.9) ends.push_back(f);
+  ASSERT_EQ(ends.size(), 2u);
+  Triangle_solid_options o;
+  o.element_size = 0.25;
+  o.source_face = ends[0];
+  o.target_face = ends[1];
+  o.layers = 5;
+  const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+  check_solid(mesh, r, 1e-9);
+  EXPECT_EQ(r.solids[0].source_face, ends[0]);
+  EXPECT_EQ(r.solids[0].target_face, ends[1]);
+  EXPECT_EQ(r.solids[0].layers, 5);
+  EXPECT_EQ(r.solids[0].hexes, 5u * 4u * 6u);
+  o.source_face = 99;
+  EXPECT_NE(refusal(mesh, o).find("there is no face 99; the segmentation found 6"), std::string::npos);
+}
+
+TEST(TriangleSolid, Refusals) {
+  Mesh open = extrusion(rectangle, 1, 1, 1);
+  open.remove_face(*open.faces().begin());
+  open.collect_garbage();
+  EXPECT_NE(refusal(open).find("the surface is open: the edge from vertex"), std::string::npos) << refusal(open);
+
+  // Two boxes in one mesh, the second through the first.
+  Mesh crossing = extrusion(rectangle, 1, 1, 1);
+  Mesh other = extrusion(rectangle, 1, 1, 1);
+  for (auto v : other.vertices()) other.point(v) = other.point(v) + K::Vector_3(0.5, 0.3, 0.4);
+  crossing.join(other);
+  EXPECT_NE(refusal(crossing).find("the surface intersects itself: triangles"), std::string::npos) << refusal(crossing);
+
+  const std::string round = refusal(sphere());
+  EXPECT_NE(round.find("solid 0 is one smooth face"), std::string::npos) << round;
+
+  // A tetrahedron: four three-sided faces, as the CAD route refuses it.
+  Mesh tet;
+  const auto a = tet.add_vertex(Point_3(0, 0, 0)), b = tet.add_vertex(Point_3(1, 0, 0)), c = tet.add_vertex(Point_3(0, 1, 0)),
+             d = tet.add_vertex(Point_3(0, 0, 1));
+  tet.add_face(a, c, b);
+  tet.add_face(a, b, d);
+  tet.add_face(b, c, d);
+  tet.add_face(c, a, d);
+  const std::string t = refusal(tet);
+  EXPECT_NE(t.find("solid 0 is not one-to-one sweepable: 4 faces cannot be linking faces"), std::string::npos) << t;
+}
+
+TEST(TriangleSolidFile, ReadsOffAndStlAndRefusesBadSoups) {
+  const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids";
+  fs::create_directories(dir);
+  const Mesh box = extrusion(rectangle, 1.5, 2, 2);
+  for (const char* name : {"box.off", "box.stl"}) {
+    const std::string path = (dir / name).string();
+    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(path, box, CGAL::parameters::stream_precision(17)));
+    const Mesh back = read_triangle_solid(path);
+    EXPECT_EQ(back.number_of_faces(), box.number_of_faces()) << name;
+    EXPECT_EQ(back.number_of_vertices(), box.number_of_vertices()) << name;
+  }
+  const auto refused = [&](const std::string& text) {
+    const std::string path = (dir / "bad.off").string();
+    std::ofstream(path) << text;
+    try {
+      read_triangle_solid(path);
+    } catch (const Sweep_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string tet = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  EXPECT_NE(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"), "");  // valid: refused by nothing here
+  EXPECT_EQ(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n").find("'"), std::string::npos);
+  EXPECT_NE(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 2 3\n").find("not consistently oriented: two walk the edge from vertex 0"),
+            std::string::npos);
+  EXPECT_NE(refused("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n").find("the surface is open"),
+            std::string::npos);
+}
+
+TEST(TriangleSolidTool, MeshesAnStlFile) {
+  const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids_tool";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string stl = (dir / "part.stl").string(), msh = (dir / "part.msh").string(), log = (dir / "log.txt").string();
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(stl, extrusion(ell, 1, 2, 2)));
+  const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + stl + " --element-size 0.25 --feature-angle 30 -o " + msh +
+                              " > " + log + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << std::ifstream(log).rdbuf();
+  std::stringstream out;
+  out << std::ifstream(log).rdbuf();
+  EXPECT_NE(out.str().find("translation sweep from face"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("4 layers"), std::string::npos) << out.str();
+  std::stringstream mesh;
+  mesh << std::ifstream(msh).rdbuf();
+  EXPECT_NE(mesh.str().find("face_0"), std::string::npos);
+
+  // An open surface is refused with the reason, and nothing is written.
+  Mesh open = extrusion(rectangle, 1, 1, 1);
+  open.remove_face(*open.faces().begin());
+  open.collect_garbage();
+  const std::string bad = (dir / "open.stl").string(), none = (dir / "open.msh").string();
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(bad, open));
+  const std::string refuse = std::string(SWEEP_MESHER_3_TOOL) + " " + bad + " -o " + none + " > " + log + " 2>&1";
+  EXPECT_NE(std::system(refuse.c_str()), 0);
+  std::stringstream why;
+  why << std::ifstream(log).rdbuf();
+  EXPECT_NE(why.str().find("the surface is open"), std::string::npos) << why.str();
+  EXPECT_FALSE(fs::exists(none));
+}
