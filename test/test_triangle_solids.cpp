@@ -345,8 +345,7 @@ TEST(TriangleSolidFile, ReadsOffAndStlAndRefusesBadSoups) {
     return std::string();
   };
   const std::string tet = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
-  EXPECT_NE(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"), "");  // valid: refused by nothing here
-  EXPECT_EQ(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n").find("'"), std::string::npos);
+  EXPECT_EQ(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"), "");  // a closed, consistent tetrahedron
   EXPECT_NE(refused(tet + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 2 3\n").find("not consistently oriented: two walk the edge from vertex 0"),
             std::string::npos);
   EXPECT_NE(refused("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n").find("the surface is open"),
