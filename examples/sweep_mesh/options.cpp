@@ -15,7 +15,8 @@ namespace Sweep_mesher_3 {
 namespace tool {
 
 const char* const usage =
-    "usage: sweep_mesh [--case NAME | CASE.json | PART.step | --source-cap S.off --target-cap T.off --layers N]\n"
+    "usage: sweep_mesh [--case NAME | CASE.json | PART.step | PART.stl\n"
+    "                   | --source-cap S.off --target-cap T.off --layers N]\n"
     "                  [-o FILE] [options]\n"
     "Meshes a sweep volume with hexahedra (Roca, Sarrate and Huerta's projection method).\n"
     "\n"
