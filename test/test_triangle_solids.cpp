@@ -9,9 +9,11 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -20,6 +22,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <sys/wait.h>
 
 using namespace Sweep_mesher_3;
 using K = Triangle_solid_kernel;
@@ -297,9 +300,13 @@ TEST(TriangleSolid, ChosenFacesAndLayers) {
 
 TEST(TriangleSolid, Refusals) {
   Mesh open = extrusion(rectangle, 1, 1, 1);
-  open.remove_face(*open.faces().begin());
+  CGAL::Euler::remove_face(open.halfedge(*open.faces().begin()), open);  // a hole: its edges become border
   open.collect_garbage();
   EXPECT_NE(refusal(open).find("the surface is open: the edge from vertex"), std::string::npos) << refusal(open);
+  // A face removed from the structure alone (Surface_mesh::remove_face) leaves a broken mesh.
+  Mesh broken = extrusion(rectangle, 1, 1, 1);
+  broken.remove_face(*broken.faces().begin());
+  EXPECT_NE(refusal(broken).find("the mesh is not a valid halfedge structure"), std::string::npos) << refusal(broken);
 
   // Two boxes in one mesh, the second through the first.
   Mesh crossing = extrusion(rectangle, 1, 1, 1);
@@ -309,7 +316,7 @@ TEST(TriangleSolid, Refusals) {
   EXPECT_NE(refusal(crossing).find("the surface intersects itself: triangles"), std::string::npos) << refusal(crossing);
 
   const std::string round = refusal(sphere());
-  EXPECT_NE(round.find("solid 0 is one smooth face"), std::string::npos) << round;
+  EXPECT_NE(round.find("solid 0 is one smooth face (no edge is sharper than the feature angle of 40 degrees)"), std::string::npos) << round;
 
   // A tetrahedron: four three-sided faces, as the CAD route refuses it.
   Mesh tet;
@@ -356,29 +363,69 @@ TEST(TriangleSolidTool, MeshesAnStlFile) {
   const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids_tool";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string stl = (dir / "part.stl").string(), msh = (dir / "part.msh").string(), log = (dir / "log.txt").string();
-  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(stl, extrusion(ell, 1, 2, 2)));
-  const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + stl + " --element-size 0.25 --feature-angle 30 -o " + msh +
-                              " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << std::ifstream(log).rdbuf();
-  std::stringstream out;
-  out << std::ifstream(log).rdbuf();
-  EXPECT_NE(out.str().find("translation sweep from face"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("4 layers"), std::string::npos) << out.str();
-  std::stringstream mesh;
-  mesh << std::ifstream(msh).rdbuf();
-  EXPECT_NE(mesh.str().find("face_0"), std::string::npos);
+  const auto run = [&](const std::string& arguments, std::string& output) {
+    const std::string log = (dir / "log.txt").string();
+    const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " > " + log + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::stringstream out;
+    out << std::ifstream(log).rdbuf();
+    output = out.str();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  const std::string stl = (dir / "part.stl").string(), msh = (dir / "part.msh").string(), json = (dir / "r.json").string();
+  const Mesh part = extrusion(ell, 1, 2, 2);
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(stl, part, CGAL::parameters::stream_precision(17)));
+  std::string out;
+  ASSERT_EQ(run(stl + " --element-size 0.25 --feature-angle 30 -o " + msh + " --msh-ascii --report " + json, out), 0) << out;
+  EXPECT_NE(out.find("translation sweep from face"), std::string::npos) << out;
+  EXPECT_NE(out.find("4 layers"), std::string::npos) << out;
 
-  // An open surface is refused with the reason, and nothing is written.
+  // The report: the solid's sweep, its hexes as many as the mesh's, nodes on the triangles.
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(json));
+  ASSERT_EQ(report.at("solids").size(), 1u);
+  const auto& solid = report.at("solids")[0];
+  EXPECT_EQ(solid.at("sweep_kind"), "translation");
+  EXPECT_EQ(solid.at("layers"), 4);
+  EXPECT_EQ(solid.at("inverted"), 0);
+  EXPECT_EQ(solid.at("hexes"), report.at("hexes"));
+  EXPECT_LT(solid.at("max_boundary_distance").get<double>(), 1e-9);
+  EXPECT_NEAR(solid.at("solid_volume").get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(solid.at("mesh_volume").get<double>(), 3.0, 1e-9);
+
+  // The mesh: one physical surface group face_<n> per face of the segmentation (the L: 8).
+  std::ifstream in(msh);
+  std::string line;
+  while (std::getline(in, line) && line != "$PhysicalNames") {}
+  std::size_t names = 0;
+  ASSERT_TRUE(in >> names);
+  std::set<std::string> groups;
+  for (std::size_t k = 0; k < names; ++k) {
+    int dim = 0, tag = 0;
+    std::string name;
+    ASSERT_TRUE(in >> dim >> tag >> name);
+    if (dim == 2) groups.insert(name);
+  }
+  std::set<std::string> faces;
+  for (int f = 0; f < 8; ++f) faces.insert("\"face_" + std::to_string(f) + "\"");
+  EXPECT_EQ(groups, faces);
+
+  // Refusals: the reason on stderr, status 2 (bad input), nothing written.
+  const auto refused = [&](const std::string& name, const Mesh& mesh, const std::string& reason) {
+    const std::string file = (dir / (name + ".stl")).string(), none = (dir / (name + ".msh")).string();
+    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(file, mesh, CGAL::parameters::stream_precision(17)));
+    std::string why;
+    EXPECT_EQ(run(file + " -o " + none, why), 2) << why;
+    EXPECT_NE(why.find(reason), std::string::npos) << why;
+    EXPECT_FALSE(fs::exists(none)) << name;
+  };
   Mesh open = extrusion(rectangle, 1, 1, 1);
-  open.remove_face(*open.faces().begin());
+  CGAL::Euler::remove_face(open.halfedge(*open.faces().begin()), open);  // a hole: its edges become border
   open.collect_garbage();
-  const std::string bad = (dir / "open.stl").string(), none = (dir / "open.msh").string();
-  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(bad, open));
-  const std::string refuse = std::string(SWEEP_MESHER_3_TOOL) + " " + bad + " -o " + none + " > " + log + " 2>&1";
-  EXPECT_NE(std::system(refuse.c_str()), 0);
-  std::stringstream why;
-  why << std::ifstream(log).rdbuf();
-  EXPECT_NE(why.str().find("the surface is open"), std::string::npos) << why.str();
-  EXPECT_FALSE(fs::exists(none));
+  refused("open", open, "the surface is open");
+  refused("sphere", sphere(), "sphere.stl': solid 0 is one smooth face");
+  Mesh crossing = extrusion(rectangle, 1, 1, 1);
+  Mesh other = extrusion(rectangle, 1, 1, 1);
+  for (auto v : other.vertices()) other.point(v) = other.point(v) + K::Vector_3(0.5, 0.3, 0.4);
+  crossing.join(other);
+  refused("crossing", crossing, "crossing.stl': triangle solid: the surface intersects itself: triangles");
 }

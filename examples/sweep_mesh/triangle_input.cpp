@@ -27,7 +27,13 @@ Meshed mesh_triangle_solid_input(const Options& o, const Progress& progress) {
   options.source_face = o.source_face;
   options.target_face = o.target_face;
   options.threads = o.threads;
-  Cad_mesh_result solid = mesh_triangle_mesh_solid(read_triangle_solid(o.solid_file), options);
+  const Triangle_solid_mesh surface = read_triangle_solid(o.solid_file);  // its errors name the file already
+  Cad_mesh_result solid;
+  try {
+    solid = mesh_triangle_mesh_solid(surface, options);
+  } catch (const Sweep_error& e) {
+    throw Sweep_error(e.code(), "'" + o.solid_file + "': " + e.what());
+  }
   solid.format = internal::lower_extension(o.solid_file);
   Meshed result;
   result.name = o.solid_file;

@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -68,7 +69,9 @@ inline void check_closed_triangle_mesh(const Triangle_solid_mesh& mesh) {
   const auto fail = [](const std::string& m) { throw Sweep_error(Error_code::invalid_mesh, "triangle solid: " + m); };
   const auto vertex = [&](Mesh::Vertex_index v) { return "vertex " + std::to_string(std::size_t(v)) + " " + point_to_string(mesh.point(v)); };
   if (mesh.number_of_faces() == 0) fail("the mesh has no triangles");
-  if (mesh.has_garbage()) fail("the mesh has removed elements; call collect_garbage() first");
+  // Surface_mesh::remove_face() without the Euler operations leaves halfedges on a removed face.
+  if (!CGAL::is_valid_polygon_mesh(mesh))
+    fail("the mesh is not a valid halfedge structure (CGAL::is_valid_polygon_mesh fails): edit it with CGAL::Euler operations");
   for (auto f : mesh.faces())
     if (mesh.degree(f) != 3)
       fail("face " + std::to_string(std::size_t(f)) + " has " + std::to_string(mesh.degree(f)) + " vertices; only triangles are accepted");
@@ -135,20 +138,25 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
   using Point = Triangle_solid_kernel::Point_3;
   if (!(options.feature_angle > 0 && options.feature_angle < 180))
     throw Sweep_error(Error_code::invalid_argument, "the feature angle must lie in (0, 180) degrees");
-  internal::check_closed_triangle_mesh(input);
   Triangle_brep_model model;
   Mesh& mesh = model.mesh;
   mesh = input;
+  // What PMP::triangulate_faces and other editing leave removed; the numbers in messages are
+  // those of the mesh without them.
+  mesh.collect_garbage();
+  internal::check_closed_triangle_mesh(mesh);
   if (PMP::volume(mesh) < 0) PMP::reverse_face_orientations(mesh);  // normals out of the solid
 
   auto feature_map = mesh.add_property_map<Mesh::Edge_index, bool>("e:sweep_feature", false).first;
   auto patch_map = mesh.add_property_map<Face, std::size_t>("f:sweep_patch", 0).first;
   const std::size_t patches = PMP::sharp_edges_segmentation(mesh, options.feature_angle, feature_map, patch_map,
                                                                   CGAL::parameters::first_index(0));
-  if (patches < 2)
-    throw Sweep_error(Error_code::not_sweepable, "solid 0 is one smooth face (no edge is sharper than the feature angle of " +
-                                                     std::to_string(options.feature_angle) + " degrees); a sweep needs a source, "
-                                                     "a target and at least one linking face");
+  if (patches < 2) {
+    std::ostringstream m;
+    m << "solid 0 is one smooth face (no edge is sharper than the feature angle of " << options.feature_angle
+      << " degrees); a sweep needs a source, a target and at least one linking face";
+    throw Sweep_error(Error_code::not_sweepable, m.str());
+  }
   const auto patch = [&](Halfedge h) { return patch_map[mesh.face(h)]; };
   // A feature edge separates two faces; a sharp edge inside one face (a crease that closes no
   // region) is not one.
