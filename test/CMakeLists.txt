@@ -51,6 +51,11 @@ if(TARGET Sweep_mesher_3::Exodus)
   target_link_libraries(test_solvers PRIVATE Sweep_mesher_3::Exodus)
 endif()
 
+# BRepMesh tessellates the CAD solids that test_cad_triangle_solids meshes as triangle meshes.
+if(TARGET test_cad_triangle_solids)
+  target_link_libraries(test_cad_triangle_solids PRIVATE TKMesh)
+endif()
+
 # The installed package works for a consumer project: install into a scratch prefix, then
 # configure and build test/consumer against it with find_package(Sweep_mesher_3).
 add_test(NAME consumer_project_finds_installed_package
