@@ -128,7 +128,8 @@ public:
     if (is_factored()) return;
     // Row i: sum_j w_ij (r_j - r_i) = 0, w_ij the mean-value weights of Floater; the tangent of
     // half the angle at i of a fan triangle counts once for each of its sides.
-    matrix_ = Matrix(interior_count_, interior_count_);
+    // The square constructor: CGAL 5.5's rectangular one reads its symmetry flag unset (UBSan).
+    matrix_ = Matrix(interior_count_);
     boundary_weights_.assign(interior_count_, {});
     std::vector<std::pair<std::size_t, double>> w;
     for (std::size_t row = 0; row < interior_count_; ++row) {
