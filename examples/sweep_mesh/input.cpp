@@ -60,8 +60,9 @@ std::vector<Path_kernel::Point_3> read_path(const std::string& path) {
 }
 
 // About what the tool holds per hexahedron at its peak (mesh, quality, gate, writer): 150 bytes
-// on extrusion_1m written to .vtu or .msh. The memory estimate of the size guard.
-constexpr double bytes_per_hex = 160;
+// on extrusion_1m written to .vtu or .msh; streamed, the scaled Jacobians, the boundary and the
+// window. The memory estimates of the size guard.
+constexpr double bytes_per_hex = 160, streamed_bytes_per_hex = 12;
 
 std::string count_text(double n) {
   char text[32];
@@ -77,11 +78,20 @@ std::string significant(double x, int digits) {
 
 std::string gigabytes(double bytes) { return significant(bytes / 1e9, 3); }
 
+double physical_memory() { return double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE)); }
+
+// Whether a mesh of `hexes` is streamed: on --stream, or when it would take more than half of
+// this machine's memory and its output can be streamed.
+bool streams(const Options& o, double hexes) {
+  return o.stream || (o.streamable_output() && hexes * bytes_per_hex > physical_memory() / 2);
+}
+
 // Refuses, before anything is allocated, a mesh of about `cap_quads` quads per layer in
 // `layers` layers that exceeds --max-hexes or this machine's memory.
 void check_size(const Options& o, double cap_quads, int layers, const std::string& what) {
-  const double hexes = cap_quads * double(layers), bytes = hexes * bytes_per_hex;
-  const double memory = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
+  const double hexes = cap_quads * double(layers);
+  const double bytes = hexes * (streams(o, hexes) ? streamed_bytes_per_hex : bytes_per_hex);
+  const double memory = physical_memory();
   const std::string numbers = "about " + count_text(hexes) + " hexahedra (" + std::to_string(layers) + " layers of " +
                               count_text(cap_quads) + " " + what + ") needing about " + gigabytes(bytes) + " GB";
   if (hexes > o.max_hexes)
@@ -89,7 +99,9 @@ void check_size(const Options& o, double cap_quads, int layers, const std::strin
                                                         count_text(o.max_hexes) + " (raise it to mesh this)");
   if (memory > 0 && bytes > memory)
     throw Sweep_error(Error_code::invalid_argument, "the mesh would have " + numbers + ", more than this machine's " +
-                                                        gigabytes(memory) + " GB of memory");
+                                                        gigabytes(memory) + " GB of memory" +
+                                                        (streams(o, hexes) ? "" : " (--stream to a binary .msh or a .vtu "
+                                                                                  "needs far less)"));
 }
 
 // The quads a cap mesher makes of `c`'s source cap, estimated from its loops: the structured
@@ -199,6 +211,7 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
 
   if (assembly || builtin_assembly_case) {
     const std::string what = assembly ? "an assembly" : "the " + o.case_name + " assembly";
+    if (o.stream) usage_error("--stream applies to one sweep volume, not to " + what);
     if (!o.source_mesh.empty()) usage_error("--source-mesh does not apply to " + what);
     if (o.order == 2) usage_error("--order 2 does not apply to " + what + ": quadratic hexes are swept one volume at a time");
     if (o.layers > 0 || !o.path.empty() || o.element_size > 0)
@@ -257,6 +270,19 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
     result.boundary = std::move(swept.refined.boundary);
     result.statistics = swept.refined.statistics;
     result.report.seconds = seconds_since(start);
+    return result;
+  }
+  const int layers = c.volume.levels.layers();
+  if (streams(o, double(source.number_of_faces()) * layers)) {
+    if (!o.streamable_output())
+      usage_error("this mesh is streamed (--stream, or too large for memory): -o must be a binary .msh or a .vtu");
+    auto streamed = stream_sweep<Kernel>(c.volume, source, o.output, parameters);
+    result.report = streamed.report;
+    result.boundary = streamed.boundary;
+    result.statistics = streamed.statistics;
+    result.report.seconds += seconds_cap;
+    result.streamed_hexes_per_layer = std::size_t(source.number_of_faces());
+    result.streamed = std::move(streamed);
     return result;
   }
   auto swept = sweep<Kernel>(c.volume, source, parameters);

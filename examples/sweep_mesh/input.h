@@ -10,6 +10,7 @@
 #include <Sweep_mesher_3/Quadratic_hex_mesh.h>
 #include <Sweep_mesher_3/boundary_check.h>
 #include <Sweep_mesher_3/quality.h>
+#include <Sweep_mesher_3/stream_sweep.h>
 #include <Sweep_mesher_3/sweep.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -36,9 +37,19 @@ struct Meshed {
   Sweep_statistics statistics;  // an assembly's: its volumes' counts and times summed
   double seconds_cap = 0;       // a single volume's source cap
   std::string details;          // JSON the report adds as "solids": a CAD file's per solid
+  // Streamed (--stream, or a mesh too large for memory): the file written but not committed,
+  // and its hexes' scaled Jacobians; `mesh` stays empty.
+  std::optional<Streamed_sweep> streamed;
+  std::size_t streamed_hexes_per_layer = 0;
 
-  // Per hex of what is written: the quadratic hexes' layers with --order 2.
-  const Bulk_vector<std::int32_t>& hex_layer() const { return quadratic ? quadratic->hex_layer : mesh.hex_layer; }
+  // The layer of hex h of what is written: the quadratic hexes' with --order 2.
+  std::int32_t layer_of(std::size_t h) const {
+    if (streamed) return std::int32_t(h / streamed_hexes_per_layer);
+    return quadratic ? quadratic->hex_layer[h] : mesh.hex_layer[h];
+  }
+  const std::vector<Boundary_group>& boundary_groups() const {
+    return streamed ? streamed->boundary_groups : quadratic ? quadratic->boundary_groups : mesh.boundary_groups;
+  }
 };
 
 // Reads the description (each file once), meshes it and reports on it: report.seconds is the

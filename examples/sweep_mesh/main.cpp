@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
   const auto progress = [&](const std::string& step, double fraction) {
     if (show_progress) std::fprintf(stderr, "\r%-14s %3.0f%%", step.c_str(), 100 * fraction), std::fflush(stderr);
   };
-  const Meshed meshed = mesh_input(o, progress);
+  Meshed meshed = mesh_input(o, progress);
   if (show_progress) std::fprintf(stderr, "\r%-20s\r", "");
 
   const Gate_result gate = quality_gate(meshed, o.min_scaled_jacobian, o.max_deviation);
@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
     }
   }
   try {
-    write_outputs(o, meshed, gate.scaled_jacobian);
+    write_outputs(o, meshed, scaled_jacobians_of(meshed, gate));
   } catch (const Sweep_error& e) {
     report(std::string("write error: ") + e.what());
     throw;

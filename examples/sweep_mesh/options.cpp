@@ -74,6 +74,9 @@ const char* const usage =
     "  --max-hexes N        refuse, before meshing, a mesh estimated above N hexahedra or above this\n"
     "                       machine's memory (default 50000000)\n"
     "  --keep-invalid       write the mesh even when it fails the quality gate\n"
+    "  --stream             write the levels to -o as they are made, keeping only a few in memory\n"
+    "                       (binary .msh or .vtu, one sweep volume; done by itself when the mesh\n"
+    "                       would take more than half of this machine's memory)\n"
     "  --edge-nodes MODE    nodes on the linking sides' edges: follow (the edge mesher that follows\n"
     "                       the opposite edge, default), equidistant, parameter\n"
     "  --layer-fit FIT      the inner levels' maps: centred (default), knupp (the paper's eq.\n"
@@ -177,6 +180,7 @@ Request parse_command_line(int argc, char** argv, Options& o) {
     else if (a == "--verbose") o.verbose = true;
     else if (a == "--level-surfaces") o.level_surfaces = true;
     else if (a == "--keep-invalid") o.keep_invalid = true;
+    else if (a == "--stream") o.stream = true;
     else if (a == "--layer") {
       const std::string v = value();
       char* end = nullptr;
@@ -277,7 +281,17 @@ Request parse_command_line(int argc, char** argv, Options& o) {
     usage_error("--layer and --level-surfaces do not apply to a triangle-mesh solid");
   if (!o.cad_file.empty() && (o.layer >= 0 || o.level_surfaces))
     usage_error("--layer and --level-surfaces do not apply to a CAD file: its solids' levels differ");
+  if (o.stream && !o.streamable_output())
+    usage_error("--stream writes -o FILE as binary .msh or as .vtu, all levels of linear hexahedra (not with "
+                "--msh-ascii, --order 2, --layer or --level-surfaces)");
+  if (o.stream && (!o.cad_file.empty() || !o.solid_file.empty()))
+    usage_error("--stream applies to one sweep volume (a built-in case, a case file or two caps), not to a solid");
   return Request::mesh;
+}
+
+bool Options::streamable_output() const {
+  const std::string extension = internal::lower_case_extension(output);
+  return (extension == ".vtu" || (extension == ".msh" && !msh_ascii)) && order == 1 && layer < 0 && !level_surfaces;
 }
 
 } // namespace tool

@@ -31,6 +31,7 @@ struct Options {
   std::string output, report;
   bool msh_ascii = false, quiet = false, verbose = false, edge_nodes_given = false;
   bool level_surfaces = false, keep_invalid = false;
+  bool stream = false;  // write the levels as they are made (stream_sweep)
   int layer = -1;
   double min_scaled_jacobian = 0;
   double max_deviation = 0.5;
@@ -47,6 +48,8 @@ struct Options {
 
   // Whether the volume is the one between two triangle-mesh caps.
   bool caps() const { return !source_cap.empty() || !target_cap.empty(); }
+  // Whether the output can be streamed: binary .msh or .vtu of linear hexes, all levels.
+  bool streamable_output() const;
 };
 
 enum class Request { mesh, help, list_cases };

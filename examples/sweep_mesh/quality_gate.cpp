@@ -10,14 +10,20 @@
 namespace Sweep_mesher_3 {
 namespace tool {
 
+const std::vector<double>& scaled_jacobians_of(const Meshed& meshed, const Gate_result& gate) {
+  return meshed.streamed ? meshed.streamed->scaled_jacobian : gate.scaled_jacobian;
+}
+
 Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian, double max_deviation) {
   const auto& mesh = meshed.mesh;
   Gate_result gate;
-  gate.scaled_jacobian = meshed.quadratic ? quadratic_scaled_jacobians(*meshed.quadratic) : scaled_jacobians(mesh);
-  std::vector<bool> fails(gate.scaled_jacobian.size(), false);
+  if (!meshed.streamed)
+    gate.scaled_jacobian = meshed.quadratic ? quadratic_scaled_jacobians(*meshed.quadratic) : scaled_jacobians(mesh);
+  const std::vector<double>& scaled_jacobian = scaled_jacobians_of(meshed, gate);
+  std::vector<bool> fails(scaled_jacobian.size(), false);
   for (std::size_t h : meshed.report.inverted_hexes) fails[h] = true;
   for (std::size_t h = 0; h < fails.size(); ++h)
-    if (gate.scaled_jacobian[h] <= min_scaled_jacobian) fails[h] = true;
+    if (scaled_jacobian[h] <= min_scaled_jacobian) fails[h] = true;
   for (std::size_t h = 0; h < fails.size(); ++h)
     if (fails[h]) gate.failing.push_back(h);
   // A volume that overlaps itself may consist of valid hexes only: its boundary shows it.
@@ -35,8 +41,8 @@ void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_resu
     out << "sweep_mesh: " << failing.size() << " hexahedra fail the quality gate (scaled Jacobian <= "
         << min_scaled_jacobian << " or inverted):";
     for (std::size_t i = 0; i < std::min<std::size_t>(failing.size(), 10); ++i)
-      out << " #" << failing[i] << " (layer " << meshed.hex_layer()[failing[i]] << ", "
-          << gate.scaled_jacobian[failing[i]] << ")";
+      out << " #" << failing[i] << " (layer " << meshed.layer_of(failing[i]) << ", "
+          << scaled_jacobians_of(meshed, gate)[failing[i]] << ")";
     out << (failing.size() > 10 ? " ..." : "") << "\n";
   }
   const auto& boundary = meshed.boundary;

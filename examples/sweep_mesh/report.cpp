@@ -21,7 +21,7 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   for (const auto& [a, b] : meshed.boundary.intersections)
     json["intersecting_boundary_faces"].push_back({{{"hex", a.hex}, {"face", int(a.face)}}, {{"hex", b.hex}, {"face", int(b.face)}}});
   json["boundary_groups"] = nlohmann::json::array();
-  for (const auto& group : meshed.quadratic ? meshed.quadratic->boundary_groups : meshed.mesh.boundary_groups)
+  for (const auto& group : meshed.boundary_groups())
     json["boundary_groups"].push_back({{"name", group.name}, {"faces", group.faces.size()}});
   if (!meshed.details.empty()) json["solids"] = nlohmann::json::parse(meshed.details);
   json["paper_hexes"] = meshed.paper_hexes;
@@ -36,6 +36,8 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   if (!not_written.empty()) json["mesh_not_written_because"] = not_written;
   json["method"] = method == Sweep_method::paper ? "paper" : "corrected";
   json["order"] = meshed.quadratic ? 2 : 1;
+  json["streamed"] = meshed.streamed.has_value();
+  if (meshed.streamed) json["levels_in_memory"] = meshed.streamed->levels_in_memory;
   json["nodes_per_hex"] = meshed.quadratic ? meshed.quadratic->nodes_per_hex : 8;
   if (meshed.quadratic) json["refined_linear_hexes"] = meshed.mesh.hexes.size();
   json["folded_target_quads"] = s.folded_target_quads;
@@ -79,6 +81,8 @@ void print_report(std::ostream& out, const Meshed& meshed, bool verbose) {
     if (s.smoothing_kept_iterate == 0) out << " (smoothing made it no better: the unsmoothed mesh is kept)";
     out << "\n";
   }
+  if (meshed.streamed)
+    out << "streamed: written level by level, " << meshed.streamed->levels_in_memory << " levels in memory at a time\n";
   if (meshed.paper_hexes > 0) out << "paper: " << meshed.paper_hexes << " hexes\n";
   if (verbose) {
     out << "steps (s): source cap " << meshed.seconds_cap << ", target cap " << s.seconds_target << ", linking sides "

@@ -13,8 +13,13 @@
 namespace Sweep_mesher_3 {
 namespace tool {
 
-void write_outputs(const Options& o, const Meshed& meshed, const std::vector<double>& scaled_jacobian) {
+void write_outputs(const Options& o, Meshed& meshed, const std::vector<double>& scaled_jacobian) {
   if (o.output.empty()) return;
+  if (meshed.streamed) {  // written already: it takes its place
+    meshed.streamed->commit();
+    if (!o.quiet) std::cout << "wrote " << o.output << " (streamed)\n";
+    return;
+  }
   const auto& mesh = meshed.mesh;
   const Msh_encoding encoding = o.msh_ascii ? Msh_encoding::ascii : Msh_encoding::binary;
   if (o.layer >= 0) {

@@ -12,7 +12,7 @@ namespace Sweep_mesher_3 {
 namespace tool {
 
 // Writes what the options ask for (nothing without -o) and, unless quiet, says so on stdout.
-void write_outputs(const Options& options, const Meshed& meshed, const std::vector<double>& scaled_jacobian);
+void write_outputs(const Options& options, Meshed& meshed, const std::vector<double>& scaled_jacobian);
 
 } // namespace tool
 } // namespace Sweep_mesher_3

@@ -86,19 +86,12 @@ std::vector<Hex_face> boundary_faces(const Hex_mesh<Point_3>& mesh) {
   return boundary;
 }
 
-/// \ingroup PkgSweepMesher3Quality
-/// Whether the boundary `faces` of `mesh` intersects itself away from where faces meet: a
-/// swept volume that overlaps itself (a path that comes back on itself, a profile too large for
-/// it) can consist of valid hexes only, so the inversion test alone does not see it. Pairs of
-/// faces that share a node are left out, since a fold between neighbours inverts a hex, which
-/// the quality report counts. Each face is split into two triangles along the diagonal from its
-/// first node; candidate pairs come from a box intersection (O(n log n + pairs) for n faces; on
-/// a smooth boundary a face's box meets only those of faces that share its nodes) and are
-/// decided by exact predicates on the double co-ordinates. sweep() passes the faces of its
-/// boundary groups.
-/// \throws Sweep_error on a face or node that is not in the mesh.
-template <class Point_3>
-Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<Hex_face>& faces) {
+namespace internal {
+
+// check_boundary() on faces given by `corners(i, nodes, points)`, which fills face i's four
+// node numbers and double points: a mesh in memory, or a streamed sweep's boundary nodes.
+template <class Corners>
+Boundary_check check_boundary_faces(const std::vector<Hex_face>& faces, const Corners& corners) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
   Boundary_check check;
@@ -109,21 +102,10 @@ Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<H
   nodes.reserve(faces.size());
   triangles.reserve(faces.size());
   boxes.reserve(faces.size());
-  for (const Hex_face& f : faces) {
-    if (f.hex >= mesh.hexes.size() || f.face >= 6)
-      throw Sweep_error(Error_code::invalid_argument, "check_boundary: face " + std::to_string(f.face) + " of hex " +
-                                                          std::to_string(f.hex) + " is not in the mesh");
+  for (std::size_t i = 0; i < faces.size(); ++i) {
     std::array<std::uint32_t, 4> q;
     std::array<K::Point_3, 4> p;
-    for (int i = 0; i < 4; ++i) {
-      q[i] = mesh.hexes[f.hex][outward_hex_faces[f.face][i]];
-      if (q[i] >= mesh.points.size())
-        throw Sweep_error(Error_code::invalid_mesh, "check_boundary: hex " + std::to_string(f.hex) + " refers to node " +
-                                                        std::to_string(q[i]) + " but the mesh has " +
-                                                        std::to_string(mesh.points.size()) + " points");
-      const auto& m = mesh.points[q[i]];
-      p[i] = K::Point_3(CGAL::to_double(m.x()), CGAL::to_double(m.y()), CGAL::to_double(m.z()));
-    }
+    corners(i, q, p);
     boxes.emplace_back(p[0].bbox() + p[1].bbox() + p[2].bbox() + p[3].bbox(), nodes.size());
     nodes.push_back(q);
     triangles.push_back({K::Triangle_3(p[0], p[1], p[2]), K::Triangle_3(p[0], p[2], p[3])});
@@ -147,8 +129,40 @@ Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<H
   return check;
 }
 
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3Quality
-/// check_boundary() of the faces boundary_faces() finds.
+/// Whether the boundary `faces` of `mesh` intersects itself away from where faces meet: a
+/// swept volume that overlaps itself (a path that comes back on itself, a profile too large for
+/// it) can consist of valid hexes only, so the inversion test alone does not see it. Pairs of
+/// faces that share a node are left out, since a fold between neighbours inverts a hex, which
+/// the quality report counts. Each face is split into two triangles along the diagonal from its
+/// first node; candidate pairs come from a box intersection (O(n log n + pairs) for n faces; on
+/// a smooth boundary a face's box meets only those of faces that share its nodes) and are
+/// decided by exact predicates on the double co-ordinates. sweep() passes the faces of its
+/// boundary groups.
+/// \throws Sweep_error on a face or node that is not in the mesh.
+template <class Point_3>
+Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh, const std::vector<Hex_face>& faces) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  return internal::check_boundary_faces(faces, [&](std::size_t i, std::array<std::uint32_t, 4>& q,
+                                                   std::array<K::Point_3, 4>& p) {
+    const Hex_face& f = faces[i];
+    if (f.hex >= mesh.hexes.size() || f.face >= 6)
+      throw Sweep_error(Error_code::invalid_argument, "check_boundary: face " + std::to_string(f.face) + " of hex " +
+                                                          std::to_string(f.hex) + " is not in the mesh");
+    for (int k = 0; k < 4; ++k) {
+      q[k] = mesh.hexes[f.hex][outward_hex_faces[f.face][k]];
+      if (q[k] >= mesh.points.size())
+        throw Sweep_error(Error_code::invalid_mesh, "check_boundary: hex " + std::to_string(f.hex) + " refers to node " +
+                                                        std::to_string(q[k]) + " but the mesh has " +
+                                                        std::to_string(mesh.points.size()) + " points");
+      const auto& m = mesh.points[q[k]];
+      p[k] = K::Point_3(CGAL::to_double(m.x()), CGAL::to_double(m.y()), CGAL::to_double(m.z()));
+    }
+  });
+}
+
 template <class Point_3>
 Boundary_check check_boundary(const Hex_mesh<Point_3>& mesh) {
   return check_boundary(mesh, boundary_faces(mesh));

@@ -51,24 +51,25 @@ Level_maps<Kernel> fit_level_maps(const Level_loops<Kernel>& loops, int k, Layer
           std::size_t(from_source.used_normal_constrained_fit) + std::size_t(from_target.used_normal_constrained_fit)};
 }
 
-/// Runs `level(k)` for k = 1..r-1 on `threads` threads (0: every core), or on one thread for
-/// exact numbers (lazy exact numbers share reference-counted DAGs) and small meshes of n nodes
-/// a level. The first exception a level throws is rethrown.
+/// Runs `level(k)` for k in [first, last) on `threads` threads (0: every core), or on one
+/// thread for exact numbers (lazy exact numbers share reference-counted DAGs) and fewer than
+/// 20000 nodes in all (n a level). The first exception a level throws is rethrown.
 template <class F>
-void for_each_inner_level(int r, std::size_t n, unsigned threads, bool exact, const F& level) {
+void for_each_level(int first, int last, std::size_t n, unsigned threads, bool exact, const F& level) {
+  const int count = std::max(last - first, 0);
   unsigned workers = exact ? 1u : (threads == 0 ? std::thread::hardware_concurrency() : threads);
-  workers = std::max(1u, std::min<unsigned>(workers, unsigned(std::max(r - 1, 1))));
-  if (workers == 1 || std::size_t(r) * n < 20000) {
-    for (int k = 1; k < r; ++k) level(k);
+  workers = std::max(1u, std::min<unsigned>(workers, unsigned(std::max(count, 1))));
+  if (workers == 1 || std::size_t(count) * n < 20000) {
+    for (int k = first; k < last; ++k) level(k);
     return;
   }
-  std::atomic<int> next{1};
+  std::atomic<int> next{first};
   std::exception_ptr error;
   std::mutex error_mutex;
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < workers; ++t)
     pool.emplace_back([&] {
-      for (int k = next++; k < r; k = next++) {
+      for (int k = next++; k < last; k = next++) {
         try {
           level(k);
         } catch (...) {

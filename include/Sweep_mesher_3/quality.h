@@ -263,6 +263,105 @@ private:
   std::vector<double> radius_;
 };
 
+// The quality report's sums, a hex at a time in index order: quality_report() feeds it a
+// mesh, a streamed sweep its hexes as it makes them. The same hexes in the same order give
+// the same report, bit for bit.
+template <class Kernel>
+class Quality_accumulator {
+public:
+  Quality_accumulator(const Kernel& traits, std::size_t worst_count)
+    : orientation_(traits.orientation_3_object()), worst_count_(worst_count) {
+    worst_.reserve(worst_count + 1);
+  }
+
+  // Hex h of corners p (within r[i] of the exact points *exact[i]), of layer *layer (none:
+  // nullptr) and volume `volume`; returns its scaled Jacobian.
+  double add(std::size_t h, const Vec3* p, const double* r, const typename Kernel::Point_3* const* exact,
+           const std::int32_t* layer, std::int32_t volume) {
+    const Hex_scan s = scan_hex(p, r);
+    // One rule with VTK's sign: a scaled Jacobian (centre included) that is not positive is an
+    // inverted hex too, even when every corner tetrahedron is positive.
+    bool inverted = s.negative != 0 || !(s.scaled_jacobian > 0);
+    for (int i = 0; i < 8 && !inverted; ++i) {
+      if (!(s.uncertain & (1u << i))) continue;
+      const int* k = hex_corners[i];
+      inverted = orientation_(*exact[k[0]], *exact[k[1]], *exact[k[2]], *exact[k[3]]) != CGAL::POSITIVE;
+    }
+    ++hexes_;
+    if (inverted) {
+      if (report_.inverted < Quality_report::max_listed_inverted) report_.inverted_hexes.push_back(h);
+      ++report_.inverted;
+    } else {
+      max_condition_ = std::max(max_condition_, s.condition);
+    }
+    const double sj = s.scaled_jacobian;
+    min_sj_ = std::min(min_sj_, sj);
+    sum_sj_ += sj;
+    if (sj < 0.2) ++below_;
+    if (layer != nullptr) {
+      if (current_layer_ == nullptr || *layer != current_layer_id_) {
+        current_layer_id_ = *layer;
+        current_layer_ = &layers_[current_layer_id_];
+      }
+      ++current_layer_->hexes;
+      current_layer_->min = std::min(current_layer_->min, sj);
+      current_layer_->sum += sj;
+    }
+    if (worst_count_ > 0 && (worst_.size() < worst_count_ || std::make_pair(sj, h) < worst_.front().first)) {
+      Worst_hex w{h, layer != nullptr ? *layer : -1, volume, {0, 0, 0}, sj};
+      for (int i = 0; i < 8; ++i) {
+        w.centroid[0] += p[i].x / 8;
+        w.centroid[1] += p[i].y / 8;
+        w.centroid[2] += p[i].z / 8;
+      }
+      worst_.emplace_back(std::make_pair(sj, h), w);
+      std::push_heap(worst_.begin(), worst_.end(), by_key);
+      if (worst_.size() > worst_count_) {
+        std::pop_heap(worst_.begin(), worst_.end(), by_key);
+        worst_.pop_back();
+      }
+    }
+    return sj;
+  }
+
+  // The report of the hexes added, in a mesh of `nodes` nodes.
+  Quality_report report(std::size_t nodes) {
+    Quality_report report = report_;
+    report.hexes = hexes_;
+    report.nodes = nodes;
+    if (hexes_ > 0) {
+      report.min_scaled_jacobian = min_sj_;
+      report.mean_scaled_jacobian = sum_sj_ / double(hexes_);
+      report.fraction_below_0_2 = double(below_) / double(hexes_);
+    }
+    if (max_condition_ >= 0) report.max_condition = max_condition_;
+    for (const auto& [layer, sum] : layers_)
+      report.layers.push_back({layer, sum.hexes, sum.min, sum.sum / double(sum.hexes)});
+    auto worst = worst_;
+    std::sort_heap(worst.begin(), worst.end(), by_key);
+    for (const auto& entry : worst) report.worst.push_back(entry.second);
+    return report;
+  }
+
+private:
+  struct Layer_sum {
+    std::size_t hexes = 0;
+    double min = std::numeric_limits<double>::infinity(), sum = 0;
+  };
+  using Worst_entry = std::pair<std::pair<double, std::size_t>, Worst_hex>;  // max-heap of the lowest
+  static bool by_key(const Worst_entry& a, const Worst_entry& b) { return a.first < b.first; }
+
+  typename Kernel::Orientation_3 orientation_;
+  std::size_t worst_count_;
+  Quality_report report_;
+  std::size_t hexes_ = 0, below_ = 0;
+  double min_sj_ = std::numeric_limits<double>::infinity(), sum_sj_ = 0, max_condition_ = -1;
+  std::map<std::int32_t, Layer_sum> layers_;
+  Layer_sum* current_layer_ = nullptr;  // hexes come layer by layer: skip most map look-ups
+  std::int32_t current_layer_id_ = 0;
+  std::vector<Worst_entry> worst_;
+};
+
 template <class Point_3>
 void check_hex_nodes(const Hex_mesh<Point_3>& mesh, std::size_t h) {
   for (auto v : mesh.hexes[h])
@@ -451,102 +550,25 @@ Quality_report quality_report(const Hex_mesh<typename Kernel::Point_3>& mesh, co
   if constexpr (!check_sweep_traits_3<Kernel>()) return {};
   else {
   const std::size_t worst_count = internal::get_parameter<internal_np::worst_count_t>(np, std::size_t(10));
-  using internal::Vec3;
   internal::check_hex_arrays(mesh);
   const internal::Point_coordinates<typename Kernel::Point_3> xyz(mesh.points);
-  const auto orientation = internal::get_parameter<internal_np::geom_traits_t>(np, Kernel()).orientation_3_object();
-
-  Quality_report report;
-  report.hexes = mesh.hexes.size();
-  report.nodes = mesh.points.size();
-
-  struct Layer_sum {
-    std::size_t hexes = 0;
-    double min = std::numeric_limits<double>::infinity(), sum = 0;
-  };
-  std::map<std::int32_t, Layer_sum> layers;
-  Layer_sum* current_layer = nullptr;  // hexes come layer by layer: skip most map look-ups
-  std::int32_t current_layer_id = 0;
-
-  std::vector<std::pair<double, std::size_t>> worst;  // max-heap of the lowest
-  worst.reserve(worst_count + 1);
-
-  double min_sj = std::numeric_limits<double>::infinity(), sum_sj = 0, max_condition = -1;
-  std::size_t below = 0;
-  Vec3 p[8];
+  internal::Quality_accumulator<Kernel> sum(internal::get_parameter<internal_np::geom_traits_t>(np, Kernel()),
+                                            worst_count);
+  internal::Vec3 p[8];
   double r[8];
+  const typename Kernel::Point_3* exact[8];
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
     const auto& hex = mesh.hexes[h];
     internal::check_hex_nodes(mesh, h);
     for (int i = 0; i < 8; ++i) {
       p[i] = xyz[hex[i]];
       r[i] = xyz.radius(hex[i]);
+      exact[i] = &mesh.points[hex[i]];
     }
-    const internal::Hex_scan s = internal::scan_hex(p, r);
-
-    // One rule with VTK's sign: a scaled Jacobian (centre included) that is not positive is an
-    // inverted hex too, even when every corner tetrahedron is positive.
-    bool inverted = s.negative != 0 || !(s.scaled_jacobian > 0);
-    for (int i = 0; i < 8 && !inverted; ++i) {
-      if (!(s.uncertain & (1u << i))) continue;
-      const int* k = internal::hex_corners[i];
-      inverted = orientation(mesh.points[hex[k[0]]], mesh.points[hex[k[1]]],
-                             mesh.points[hex[k[2]]], mesh.points[hex[k[3]]]) != CGAL::POSITIVE;
-    }
-    if (inverted) {
-      if (report.inverted < Quality_report::max_listed_inverted) report.inverted_hexes.push_back(h);
-      ++report.inverted;
-    } else {
-      max_condition = std::max(max_condition, s.condition);
-    }
-
-    const double sj = s.scaled_jacobian;
-    min_sj = std::min(min_sj, sj);
-    sum_sj += sj;
-    if (sj < 0.2) ++below;
-
-    if (!mesh.hex_layer.empty()) {
-      if (current_layer == nullptr || mesh.hex_layer[h] != current_layer_id) {
-        current_layer_id = mesh.hex_layer[h];
-        current_layer = &layers[current_layer_id];
-      }
-      ++current_layer->hexes;
-      current_layer->min = std::min(current_layer->min, sj);
-      current_layer->sum += sj;
-    }
-
-    if (worst_count > 0 && (worst.size() < worst_count || std::make_pair(sj, h) < worst.front())) {
-      worst.emplace_back(sj, h);
-      std::push_heap(worst.begin(), worst.end());
-      if (worst.size() > worst_count) {
-        std::pop_heap(worst.begin(), worst.end());
-        worst.pop_back();
-      }
-    }
+    sum.add(h, p, r, exact, mesh.hex_layer.empty() ? nullptr : &mesh.hex_layer[h],
+            mesh.hex_volume.empty() ? 0 : mesh.hex_volume[h]);
   }
-
-  if (report.hexes > 0) {
-    report.min_scaled_jacobian = min_sj;
-    report.mean_scaled_jacobian = sum_sj / double(report.hexes);
-    report.fraction_below_0_2 = double(below) / double(report.hexes);
-  }
-  if (max_condition >= 0) report.max_condition = max_condition;
-  for (const auto& [layer, sum] : layers)
-    report.layers.push_back({layer, sum.hexes, sum.min, sum.sum / double(sum.hexes)});
-
-  std::sort_heap(worst.begin(), worst.end());
-  for (const auto& [sj, h] : worst) {
-    Worst_hex w{h, mesh.hex_layer.empty() ? -1 : mesh.hex_layer[h],
-                mesh.hex_volume.empty() ? 0 : mesh.hex_volume[h], {0, 0, 0}, sj};
-    for (auto v : mesh.hexes[h]) {
-      const Vec3 q = xyz[v];
-      w.centroid[0] += q.x / 8;
-      w.centroid[1] += q.y / 8;
-      w.centroid[2] += q.z / 8;
-    }
-    report.worst.push_back(w);
-  }
-  return report;
+  return sum.report(mesh.points.size());
   }
 }
 

@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -42,6 +44,14 @@ using Cell_data = std::vector<std::pair<std::string, std::vector<double>>>;
 using Point_data = std::vector<std::pair<std::string, std::vector<std::int32_t>>>;
 
 namespace internal {
+
+// The path's extension in lower case, with its dot: what picks a format.
+inline std::string lower_case_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char ch) { return char(std::tolower(ch)); });
+  return extension;
+}
 
 template <class T>
 struct Named_array {
@@ -366,21 +376,29 @@ Mesh_arrays quadratic_hex_mesh_arrays(const Quadratic_hex_mesh<Point>& mesh, con
 // group, named after it, holding its index.
 class Boundary_surface {
 public:
-  explicit Boundary_surface(const Mesh_arrays& volume) {
-    const Face_groups& groups = volume.groups;
-    std::vector<std::int32_t> number(volume.number_of_points, -1);
-    for (const auto& quad : groups.quads)
-      for (std::uint32_t v : quad) number[v] = 0;
-    for (std::uint32_t v : groups.mid_nodes) number[v] = 0;
-    for (std::size_t v = 0; v < number.size(); ++v)
-      if (number[v] == 0) {
-        number[v] = std::int32_t(node_id_.size());
-        node_id_.push_back(std::int32_t(v));
-        arrays_.xyz.insert(arrays_.xyz.end(), &volume.xyz[3 * v], &volume.xyz[3 * v] + 3);
-      }
+  explicit Boundary_surface(const Mesh_arrays& volume)
+    : Boundary_surface(volume.groups, [&](std::uint32_t v) { return &volume.xyz[3 * std::size_t(v)]; }) {}
+
+  // The surface of `groups`, whose nodes' coordinates `xyz(node)` gives: a streamed sweep
+  // knows those of its boundary nodes only.
+  template <class Coordinates>
+  Boundary_surface(const Face_groups& groups, const Coordinates& xyz) {
+    std::vector<std::uint32_t> used;
+    for (const auto& quad : groups.quads) used.insert(used.end(), quad.begin(), quad.end());
+    used.insert(used.end(), groups.mid_nodes.begin(), groups.mid_nodes.end());
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    for (std::uint32_t v : used) {
+      node_id_.push_back(std::int32_t(v));
+      const double* p = xyz(v);
+      arrays_.xyz.insert(arrays_.xyz.end(), p, p + 3);
+    }
+    const auto number = [&](std::uint32_t v) {
+      return std::uint32_t(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+    };
     for (std::size_t g = 0; g < groups.size(); ++g)
       for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
-        for (std::uint32_t v : groups.nodes(f)) cells_.push_back(std::uint32_t(number[v]));
+        for (std::uint32_t v : groups.nodes(f)) cells_.push_back(number(v));
         group_.push_back(std::int32_t(g));
         hex_.push_back(std::int32_t(groups.hex[f]));
       }

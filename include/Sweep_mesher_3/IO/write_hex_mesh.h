@@ -26,13 +26,6 @@
 namespace Sweep_mesher_3 {
 namespace internal {
 
-inline std::string lower_case_extension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char ch) { return char(std::tolower(ch)); });
-  return extension;
-}
-
 [[noreturn]] inline void unknown_extension(const std::string& path, const char* supported) {
   const std::string extension = lower_case_extension(path);
   throw Sweep_error(Error_code::invalid_argument,

@@ -73,6 +73,188 @@ private:
   bool line_start_ = true;
 };
 
+using Msh_box = std::array<double, 6>;  // x, y, z minima then maxima
+
+// The parts of an MSH 4.1 file in their order. write_msh_arrays() and the streamed sweep
+// (stream_sweep.h) both write through them, so a streamed file is the in-memory one, byte for byte.
+struct Msh_parts {
+  Atomic_file& file;
+  Msh_writer out;
+
+  Msh_parts(Atomic_file& f, bool binary) : file(f), out(f, binary) {}
+
+  // $MeshFormat, $PhysicalNames and $Entities: the groups' surfaces (tags first_group_tag + g)
+  // and the regions' entities (tags region + 1) with their boxes. Returns where each region's
+  // box lies in the file, for a streamed writer to fill in once it has seen the nodes.
+  std::vector<std::uint64_t> prelude(int dim, const std::vector<std::int32_t>& regions,
+                                     const std::vector<std::string>& region_names,
+                                     const std::vector<std::string>& group_names, std::size_t first_group_tag,
+                                     const std::vector<Msh_box>& boxes, const std::vector<Msh_box>& group_boxes) {
+    file.write(out.binary() ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+    if (out.binary()) file.write_native(std::int32_t(1));  // lets readers detect the byte order
+    out.end_section("$EndMeshFormat\n");
+
+    const auto physical_name = [&](int d, std::size_t tag, const std::string& name) {
+      file.put_number(d);
+      file.put(' ');
+      file.put_number(tag);
+      file.write(" \"");
+      file.write(name);
+      file.write("\"\n");
+    };
+    file.write("$PhysicalNames\n");
+    file.put_number(regions.size() + group_names.size());
+    file.put('\n');
+    for (std::size_t g = 0; g < group_names.size(); ++g) physical_name(2, first_group_tag + g, group_names[g]);
+    for (std::size_t s = 0; s < regions.size(); ++s) physical_name(dim, std::size_t(regions[s]) + 1, region_names[s]);
+    file.write("$EndPhysicalNames\n");
+
+    std::vector<std::uint64_t> box_at;
+    const auto entity = [&](std::size_t tag, const Msh_box& box) {
+      out.integer(std::int32_t(tag));
+      box_at.push_back(file.position());
+      for (double b : box) out.real(b);
+      out.size(1);
+      out.integer(std::int32_t(tag));
+      out.size(0);
+      out.end_line();
+    };
+    file.write("$Entities\n");
+    out.size(0);
+    out.size(0);
+    out.size(dim == 2 ? regions.size() : group_names.size());
+    out.size(dim == 3 ? regions.size() : 0);
+    out.end_line();
+    for (std::size_t g = 0; g < group_names.size(); ++g) entity(first_group_tag + g, group_boxes[g]);
+    box_at.clear();
+    for (std::size_t s = 0; s < regions.size(); ++s) entity(std::size_t(regions[s]) + 1, boxes[s]);
+    out.end_section("$EndEntities\n");
+    return box_at;
+  }
+
+  // All n nodes in one block, on the entity `entity_tag` of dimension `dim`: tags 1..n in
+  // order, then the coordinates, which node() writes one after another.
+  void begin_nodes(std::size_t n, int dim, std::int32_t entity_tag) {
+    file.write("$Nodes\n");
+    out.size(1);
+    out.size(n);
+    out.size(n == 0 ? 0 : 1);
+    out.size(n);
+    out.end_line();
+    out.integer(dim);
+    out.integer(entity_tag);
+    out.integer(0);
+    out.size(n);
+    out.end_line();
+    for (std::size_t i = 0; i < n; ++i) {
+      out.size(i + 1);
+      out.end_line();
+    }
+  }
+  void node(const double* xyz) {
+    out.real(xyz[0]);
+    out.real(xyz[1]);
+    out.real(xyz[2]);
+    out.end_line();
+  }
+  void end_nodes() { out.end_section("$EndNodes\n"); }
+
+  void begin_elements(std::size_t blocks, std::size_t elements) {
+    file.write("$Elements\n");
+    out.size(blocks);
+    out.size(elements);
+    out.size(elements == 0 ? 0 : 1);
+    out.size(elements);
+    out.end_line();
+  }
+  void element_block(int dim, std::size_t entity_tag, std::int32_t type, std::size_t count) {
+    out.integer(dim);
+    out.integer(std::int32_t(entity_tag));
+    out.integer(type);
+    out.size(count);
+    out.end_line();
+  }
+  // Element `tag` of the 0-based node indices nodes[order[k]] (order: the format's node order).
+  template <class Nodes>
+  void element(std::size_t tag, const Nodes& nodes, std::size_t count, const int* order = nullptr) {
+    out.size(tag);
+    for (std::size_t k = 0; k < count; ++k)
+      out.size(std::uint64_t(nodes[order != nullptr ? std::size_t(order[k]) : k]) + 1);
+    out.end_line();
+  }
+  void end_elements() { out.end_section("$EndElements\n"); }
+
+  // A view: name, time 0, step 0, one component, then (tag, value) pairs for tags 1..count.
+  template <class Value>
+  void view(const char* section, const std::string& name, std::size_t count, const Value& value) {
+    if (count == 0) return;
+    file.write("$");
+    file.write(section);
+    file.write("\n1\n\"");
+    file.write(name);
+    file.write("\"\n1\n0\n3\n0\n1\n");
+    file.put_number(count);
+    file.put('\n');
+    for (std::size_t i = 0; i < count; ++i) {
+      out.integer(std::int32_t(i + 1));
+      out.real(double(value(i)));
+      out.end_line();
+    }
+    out.end_section(section[0] == 'N' ? "$EndNodeData\n" : "$EndElementData\n");
+  }
+};
+
+inline const Msh_box empty_msh_box = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                      -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+
+inline void extend_msh_box(Msh_box& box, const double* p) {
+  for (std::size_t d = 0; d < 3; ++d) {
+    box[d] = std::min(box[d], p[d]);
+    box[d + 3] = std::max(box[d + 3], p[d]);
+  }
+}
+
+// A box that holds no node is written as a finite empty box.
+inline Msh_box finite_msh_box(const Msh_box& box) { return box[0] > box[3] ? Msh_box{0, 0, 0, 0, 0, 0} : box; }
+
+// The tag after the regions' (tags region + 1): boundary group g is first_group_tag + g.
+// gmshToFoam keys physical names by tag alone, whatever their dimension.
+inline std::size_t msh_first_group_tag(std::size_t named_regions, std::int32_t last_region) {
+  return std::max<std::size_t>(named_regions, std::size_t(last_region) + 1) + 1;
+}
+
+// The boxes of the boundary groups' faces, from their nodes' coordinates `xyz(node)`.
+template <class Coordinates>
+std::vector<Msh_box> msh_group_boxes(const Face_groups& groups, const Coordinates& xyz) {
+  std::vector<Msh_box> boxes(groups.size(), empty_msh_box);
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f)
+      for (std::uint32_t node : groups.nodes(f)) extend_msh_box(boxes[g], xyz(node));
+  for (auto& box : boxes) box = finite_msh_box(box);
+  return boxes;
+}
+
+// The groups' quads after the cells (tags cells + 1 ...), one block per non-empty group.
+inline void write_msh_group_faces(Msh_parts& msh, const Face_groups& groups, std::size_t first_group_tag,
+                                  std::size_t cells) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (groups.start[g + 1] == groups.start[g]) continue;
+    msh.element_block(2, first_group_tag + g, gmsh_element_type(2, groups.face_nodes), groups.start[g + 1] - groups.start[g]);
+    for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
+      const auto nodes = groups.nodes(f);
+      msh.element(cells + f + 1, nodes, nodes.size());
+    }
+  }
+}
+
+inline std::size_t non_empty_groups(const Face_groups& groups) {
+  std::size_t blocks = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    if (groups.start[g + 1] > groups.start[g]) ++blocks;
+  return blocks;
+}
+
 inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_encoding encoding) {
   const std::size_t n = m.number_of_points, c = m.number_of_cells;
   const std::size_t corners = std::size_t(m.corners);
@@ -94,17 +276,8 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   std::sort(regions.begin(), regions.end());
   regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
   if (regions.empty()) regions.push_back(0);
-  using Box = std::array<double, 6>;
-  const double inf = std::numeric_limits<double>::infinity();
-  const Box empty_box = {inf, inf, inf, -inf, -inf, -inf};
-  const auto extend = [&](Box& box, std::uint32_t node) {
-    const double* p = &m.xyz[3 * std::size_t(node)];
-    for (std::size_t d = 0; d < 3; ++d) {
-      box[d] = std::min(box[d], p[d]);
-      box[d + 3] = std::max(box[d + 3], p[d]);
-    }
-  };
-  std::vector<Box> boxes(regions.size(), empty_box);
+  const auto xyz = [&](std::uint32_t node) { return &m.xyz[3 * std::size_t(node)]; };
+  std::vector<Msh_box> boxes(regions.size(), empty_msh_box);
   std::vector<std::size_t> block_start(regions.size() + 1, 0);
   std::vector<std::uint32_t> slot_of(c);
   std::size_t slot = 0;
@@ -114,19 +287,13 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
       slot = std::size_t(std::lower_bound(regions.begin(), regions.end(), r) - regions.begin());
     slot_of[i] = std::uint32_t(slot);
     ++block_start[slot + 1];
-    for (std::size_t k = 0; k < corners; ++k) extend(boxes[slot], m.connectivity[i * corners + k]);
+    for (std::size_t k = 0; k < corners; ++k) extend_msh_box(boxes[slot], xyz(m.connectivity[i * corners + k]));
   }
-  // Boundary group g: surface entity and physical group first_group_tag + g, of its name.
-  // gmshToFoam keys physical names by tag alone, whatever their dimension: the groups' tags
-  // follow the volumes'.
-  const std::size_t first_group_tag = std::max<std::size_t>(m.region_names.size(), std::size_t(regions.back()) + 1) + 1;
-  std::vector<Box> group_boxes(groups.size(), empty_box);
-  for (std::size_t g = 0; g < groups.size(); ++g)
-    for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f)
-      for (std::uint32_t node : groups.nodes(f)) extend(group_boxes[g], node);
-  for (auto* all : {&boxes, &group_boxes})
-    for (auto& box : *all)
-      if (box[0] > box[3]) box = {0, 0, 0, 0, 0, 0};  // no cells: a finite empty box
+  for (auto& box : boxes) box = finite_msh_box(box);
+  const std::size_t first_group_tag = msh_first_group_tag(m.region_names.size(), regions.back());
+  const std::vector<Msh_box> group_boxes = msh_group_boxes(groups, xyz);
+  std::vector<std::string> region_names;
+  for (std::int32_t r : regions) region_names.push_back(m.region_name(r));
   for (std::size_t s = 0; s < regions.size(); ++s) block_start[s + 1] += block_start[s];
   std::vector<std::size_t> order(c);  // cells in file order: a stable counting sort by region
   {
@@ -135,137 +302,37 @@ inline void write_msh_arrays(const std::string& path, const Mesh_arrays& m, Msh_
   }
 
   write_file_atomically(path, [&](Atomic_file& file) {
-    Msh_writer out(file, encoding == Msh_encoding::binary);
-    file.write(out.binary() ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
-    if (out.binary()) file.write_native(std::int32_t(1));  // lets readers detect the byte order
-    out.end_section("$EndMeshFormat\n");
-
-    const auto physical_name = [&](int d, std::size_t tag, const std::string& name) {
-      file.put_number(d);
-      file.put(' ');
-      file.put_number(tag);
-      file.write(" \"");
-      file.write(name);
-      file.write("\"\n");
-    };
-    file.write("$PhysicalNames\n");
-    file.put_number(regions.size() + groups.size());
-    file.put('\n');
-    for (std::size_t g = 0; g < groups.size(); ++g) physical_name(2, first_group_tag + g, groups.names[g]);
-    for (std::int32_t r : regions) physical_name(dim, std::size_t(r) + 1, m.region_name(r));
-    file.write("$EndPhysicalNames\n");
-
-    const auto entity = [&](std::size_t tag, const Box& box) {
-      out.integer(std::int32_t(tag));
-      for (double b : box) out.real(b);
-      out.size(1);
-      out.integer(std::int32_t(tag));
-      out.size(0);
-      out.end_line();
-    };
-    file.write("$Entities\n");
-    out.size(0);
-    out.size(0);
-    out.size(dim == 2 ? regions.size() : groups.size());
-    out.size(dim == 3 ? regions.size() : 0);
-    out.end_line();
-    for (std::size_t g = 0; g < groups.size(); ++g) entity(first_group_tag + g, group_boxes[g]);
-    for (std::size_t s = 0; s < regions.size(); ++s) entity(std::size_t(regions[s]) + 1, boxes[s]);
-    out.end_section("$EndEntities\n");
-
+    Msh_parts msh(file, encoding == Msh_encoding::binary);
+    msh.prelude(dim, regions, region_names, groups.names, first_group_tag, boxes, group_boxes);
     // All nodes in one block, on the first entity: tags stay index + 1 and in order.
-    file.write("$Nodes\n");
-    out.size(1);
-    out.size(n);
-    out.size(n == 0 ? 0 : 1);
-    out.size(n);
-    out.end_line();
-    out.integer(dim);
-    out.integer(regions.front() + 1);
-    out.integer(0);
-    out.size(n);
-    out.end_line();
-    for (std::size_t i = 0; i < n; ++i) {
-      out.size(i + 1);
-      out.end_line();
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      out.real(m.xyz[3 * i]);
-      out.real(m.xyz[3 * i + 1]);
-      out.real(m.xyz[3 * i + 2]);
-      out.end_line();
-    }
-    out.end_section("$EndNodes\n");
+    msh.begin_nodes(n, dim, regions.front() + 1);
+    for (std::size_t i = 0; i < n; ++i) msh.node(xyz(std::uint32_t(i)));
+    msh.end_nodes();
 
     // The cells first (tags 1..c), then the groups' quads (tags c + 1 ...), group by group.
-    file.write("$Elements\n");
-    std::size_t blocks = 0;
+    std::size_t blocks = non_empty_groups(groups);
     for (std::size_t s = 0; s < regions.size(); ++s)
       if (block_start[s + 1] > block_start[s]) ++blocks;
-    for (std::size_t g = 0; g < groups.size(); ++g)
-      if (groups.start[g + 1] > groups.start[g]) ++blocks;
-    out.size(blocks);
-    out.size(elements);
-    out.size(elements == 0 ? 0 : 1);
-    out.size(elements);
-    out.end_line();
+    msh.begin_elements(blocks, elements);
     for (std::size_t s = 0; s < regions.size(); ++s) {
       if (block_start[s + 1] == block_start[s]) continue;
-      out.integer(dim);
-      out.integer(regions[s] + 1);
-      out.integer(element_type);
-      out.size(block_start[s + 1] - block_start[s]);
-      out.end_line();
-      for (std::size_t position = block_start[s]; position < block_start[s + 1]; ++position) {
-        const std::size_t i = order[position];
-        out.size(position + 1);
-        for (std::size_t k = 0; k < corners; ++k)
-          out.size(std::uint64_t(m.connectivity[i * corners + std::size_t(dim == 3 ? gmsh_hex_node[k] : int(k))]) + 1);
-        out.end_line();
-      }
+      msh.element_block(dim, std::size_t(regions[s]) + 1, element_type, block_start[s + 1] - block_start[s]);
+      for (std::size_t position = block_start[s]; position < block_start[s + 1]; ++position)
+        msh.element(position + 1, m.connectivity + order[position] * corners, corners, dim == 3 ? gmsh_hex_node : nullptr);
     }
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (groups.start[g + 1] == groups.start[g]) continue;
-      out.integer(2);
-      out.integer(std::int32_t(first_group_tag + g));
-      out.integer(gmsh_element_type(2, groups.face_nodes));
-      out.size(groups.start[g + 1] - groups.start[g]);
-      out.end_line();
-      for (std::size_t f = groups.start[g]; f < groups.start[g + 1]; ++f) {
-        out.size(c + f + 1);
-        for (std::uint32_t node : groups.nodes(f)) out.size(std::uint64_t(node) + 1);
-        out.end_line();
-      }
-    }
-    out.end_section("$EndElements\n");
+    write_msh_group_faces(msh, groups, first_group_tag, c);
+    msh.end_elements();
 
-    // A view: name, time 0, step 0, one component, then (tag, value) pairs. Element views
-    // cover the groups' quads too, with the value of the hex each bounds, so that every
-    // element has a value (meshio splits a view over the element blocks).
-    auto view = [&](const char* section, const std::string& name, std::size_t count, auto&& value) {
-      if (count == 0) return;
-      file.write("$");
-      file.write(section);
-      file.write("\n1\n\"");
-      file.write(name);
-      file.write("\"\n1\n0\n3\n0\n1\n");
-      file.put_number(count);
-      file.put('\n');
-      for (std::size_t i = 0; i < count; ++i) {
-        out.integer(std::int32_t(i + 1));
-        out.real(double(value(i)));
-        out.end_line();
-      }
-      out.end_section(section[0] == 'N' ? "$EndNodeData\n" : "$EndElementData\n");
-    };
+    // Element views cover the groups' quads too, with the value of the hex each bounds, so
+    // that every element has a value (meshio splits a view over the element blocks).
     const auto cell_at = [&](std::size_t position) {
       return position < c ? order[position] : std::size_t(groups.hex[position - c]);
     };
-    for (const auto& a : m.point_ints) view("NodeData", a.name, n, [&](std::size_t i) { return a.values[i]; });
+    for (const auto& a : m.point_ints) msh.view("NodeData", a.name, n, [&](std::size_t i) { return a.values[i]; });
     for (const auto& a : m.cell_ints)
-      view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
+      msh.view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
     for (const auto& a : m.cell_doubles)
-      view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
+      msh.view("ElementData", a.name, elements, [&](std::size_t position) { return a.values[cell_at(position)]; });
   });
 }
 

@@ -11,18 +11,24 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace Sweep_mesher_3 {
 namespace internal {
 
-inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
-  const std::uint64_t n = m.number_of_points, c = m.number_of_cells;
-  const std::uint64_t corners = std::uint64_t(m.corners);
-  // The XML header lists every array with its offset into the appended block; each block
-  // there is a UInt64 byte count followed by the bytes.
-  std::uint64_t offset = 0;
-  auto declare = [&](const char* type, const std::string& name, int components,
-                     std::uint64_t bytes) {
+// The XML header of a .vtu whose appended block holds, in this order, the points, the
+// connectivity, offsets and types, then the named point and cell arrays: fill_vtu() and the
+// streamed sweep (stream_sweep.h) write the blocks after it, a UInt64 byte count each.
+inline void write_vtu_header(Atomic_file& file, std::uint64_t n, std::uint64_t c, std::uint64_t corners,
+                             const std::vector<std::string>& point_ints, const std::vector<std::string>& cell_ints,
+                             const std::vector<std::string>& cell_doubles,
+                             const std::vector<std::pair<std::string, std::int32_t>>& field_ints) {
+  const std::uint64_t block = sizeof(std::uint64_t);
+  const std::uint64_t points_at = 0, connectivity_at = points_at + block + 24 * n;
+  const std::uint64_t offsets_at = connectivity_at + block + 8 * corners * c, types_at = offsets_at + block + 8 * c;
+  std::uint64_t next = types_at + block + c;
+  const auto declare = [&](const char* type, const std::string& name, int components, std::uint64_t offset) {
     file.write("        <DataArray type=\"");
     file.write(type);
     file.write("\" Name=\"");
@@ -34,14 +40,17 @@ inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
     file.write("\" format=\"appended\" offset=\"");
     file.put_number(offset);
     file.write("\"/>\n");
-    offset += sizeof(std::uint64_t) + bytes;
+  };
+  const auto declare_next = [&](const char* type, const std::string& name, std::uint64_t bytes) {
+    declare(type, name, 1, next);
+    next += block + bytes;
   };
   file.write("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"");
   file.write(host_is_little_endian() ? "LittleEndian" : "BigEndian");
   file.write("\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n");
-  if (!m.field_ints.empty()) {
+  if (!field_ints.empty()) {
     file.write("    <FieldData>\n");
-    for (const auto& [name, value] : m.field_ints) {
+    for (const auto& [name, value] : field_ints) {
       file.write("      <DataArray type=\"Int32\" Name=\"");
       file.write(name);
       file.write("\" NumberOfTuples=\"1\" format=\"ascii\">");
@@ -55,19 +64,48 @@ inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
   file.write("\" NumberOfCells=\"");
   file.put_number(c);
   file.write("\">\n      <PointData>\n");
-  for (const auto& a : m.point_ints) declare("Int32", a.name, 1, 4 * n);
+  for (const auto& name : point_ints) declare_next("Int32", name, 4 * n);
   file.write("      </PointData>\n      <CellData>\n");
-  for (const auto& a : m.cell_ints) declare("Int32", a.name, 1, 4 * c);
-  for (const auto& a : m.cell_doubles) declare("Float64", a.name, 1, 8 * c);
+  for (const auto& name : cell_ints) declare_next("Int32", name, 4 * c);
+  for (const auto& name : cell_doubles) declare_next("Float64", name, 8 * c);
   file.write("      </CellData>\n      <Points>\n");
-  declare("Float64", "Points", 3, 24 * n);
+  declare("Float64", "Points", 3, points_at);
   file.write("      </Points>\n      <Cells>\n");
-  declare("Int64", "connectivity", 1, 8 * corners * c);
-  declare("Int64", "offsets", 1, 8 * c);
-  declare("UInt8", "types", 1, c);
+  declare("Int64", "connectivity", 1, connectivity_at);
+  declare("Int64", "offsets", 1, offsets_at);
+  declare("UInt8", "types", 1, types_at);
   file.write("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
              "  <AppendedData encoding=\"raw\">\n   _");
+}
 
+// The offsets and types blocks of c cells of `corners` nodes and VTK type `type`.
+inline void write_vtu_offsets_and_types(Atomic_file& file, std::uint64_t c, std::uint64_t corners, unsigned char type) {
+  file.write_native(std::uint64_t(8 * c));
+  for (std::uint64_t i = 1; i <= c; ++i) file.write_native(std::int64_t(corners * i));
+  file.write_native(std::uint64_t(c));
+  for (std::uint64_t i = 0; i < c; ++i) file.write(&type, 1);
+}
+
+// Readers (meshio) find the end of the raw block at the last newline before the tag.
+inline void write_vtu_end(Atomic_file& file) { file.write("\n  </AppendedData>\n</VTKFile>\n"); }
+
+template <class T>
+std::vector<std::string> array_names(const std::vector<Named_array<T>>& arrays) {
+  std::vector<std::string> names;
+  for (const auto& a : arrays) names.push_back(a.name);
+  return names;
+}
+
+inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
+  const std::uint64_t n = m.number_of_points, c = m.number_of_cells;
+  const std::uint64_t corners = std::uint64_t(m.corners);
+  write_vtu_header(file, n, c, corners, array_names(m.point_ints), array_names(m.cell_ints),
+                   array_names(m.cell_doubles), m.field_ints);
+  file.write_native(std::uint64_t(24 * n));
+  file.write(m.xyz.data(), 24 * n);
+  file.write_native(std::uint64_t(8 * corners * c));
+  for (std::uint64_t i = 0; i < corners * c; ++i) file.write_native(std::int64_t(m.connectivity[i]));
+  write_vtu_offsets_and_types(file, c, corners, vtk_cell_type(m));
   for (const auto& a : m.point_ints) {
     file.write_native(std::uint64_t(4 * n));
     file.write(a.values, 4 * n);
@@ -80,17 +118,7 @@ inline void fill_vtu(Atomic_file& file, const Mesh_arrays& m) {
     file.write_native(std::uint64_t(8 * c));
     file.write(a.values, 8 * c);
   }
-  file.write_native(std::uint64_t(24 * n));
-  file.write(m.xyz.data(), 24 * n);
-  file.write_native(std::uint64_t(8 * corners * c));
-  for (std::uint64_t i = 0; i < corners * c; ++i) file.write_native(std::int64_t(m.connectivity[i]));
-  file.write_native(std::uint64_t(8 * c));
-  for (std::uint64_t i = 1; i <= c; ++i) file.write_native(std::int64_t(corners * i));
-  file.write_native(std::uint64_t(c));
-  const unsigned char type = vtk_cell_type(m);
-  for (std::uint64_t i = 0; i < c; ++i) file.write(&type, 1);
-  // Readers (meshio) find the end of the raw block at the last newline before the tag.
-  file.write("\n  </AppendedData>\n</VTKFile>\n");
+  write_vtu_end(file);
 }
 
 // Writes `m` to `path` and its boundary groups, if any, to boundary_file_path(path).

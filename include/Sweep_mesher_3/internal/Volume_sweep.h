@@ -224,7 +224,6 @@ public:
 
   /// Step 4: the r + 1 levels of the n cap nodes, level-major, by eq. (24)-(26); with the
   /// corrected method, the blend's misfit at each level's loops carried into the interior.
-  /// Each level's two maps are fitted once.
   template <class Points>
   void generate_levels(Points& points) {
     settings_.tell("layers");
@@ -234,21 +233,32 @@ public:
     points.resize(std::size_t(r + 1) * n);
     std::copy(source_nodes_.begin(), source_nodes_.end(), points.begin());
     std::copy(target_nodes_.begin(), target_nodes_.end(), points.begin() + std::size_t(r) * n);
+    make_levels(1, r, points.data() + n);
+    statistics_.seconds_layers = seconds_since(start);
+  }
+
+  /// The inner levels k in [first, last) (0 < first, last <= r), level k's n nodes at
+  /// out + (k - first) n: generate_levels() makes them all at once, a streamed sweep a window
+  /// at a time, with the same numbers. Each level's two maps are fitted once, in parallel; the
+  /// corrections share one factorization, whose solves run one after another.
+  void make_levels(int first, int last, Point_3* out) {
+    const std::size_t n = number_of_nodes();
+    const int r = layers();
     const auto& X = level_loops_.points;
     const bool correct = settings_.corrected();
-    std::vector<double> level_residual(std::size_t(r + 1), 0.0);
-    std::vector<std::vector<std::array<double, 3>>> residual(correct ? std::size_t(r + 1) : 0);
+    const std::size_t count = std::size_t(std::max(last - first, 0));
+    std::vector<double> level_residual(count, 0.0);
+    std::vector<std::vector<std::array<double, 3>>> residual(correct ? count : 0);
     std::atomic<std::size_t> fallbacks{0};
     std::mutex progress_mutex;
-    int levels_done = 0;
-    for_each_inner_level(r, n, settings_.threads, is_exact<GeomTraits>, [&](int k) {
+    for_each_level(first, last, n, settings_.threads, is_exact<GeomTraits>, [&](int k) {
       const Level_maps<GeomTraits> maps = fit_level_maps(level_loops_, k, settings_.layer_fit, settings_.blend_weight);
       fallbacks += maps.normal_constrained_fits;
-      auto* out = points.data() + std::size_t(k) * n;
+      auto* level = out + std::size_t(k - first) * n;
       for (std::size_t v = 0; v < n; ++v)
-        out[v] = loop_slot_[v] != not_on_a_loop ? X[k][loop_slot_[v]] : maps.blend(source_nodes_[v], target_nodes_[v]);
+        level[v] = loop_slot_[v] != not_on_a_loop ? X[k][loop_slot_[v]] : maps.blend(source_nodes_[v], target_nodes_[v]);
       if (correct) {
-        auto& e = residual[std::size_t(k)];
+        auto& e = residual[std::size_t(k - first)];
         e.resize(loop_slots());
         double largest = 0;
         for (std::size_t s = 0; s < e.size(); ++s) {
@@ -257,27 +267,25 @@ public:
                   CGAL::to_double(X[k][s].z() - b.z())};
           largest = std::max(largest, std::sqrt(e[s][0] * e[s][0] + e[s][1] * e[s][1] + e[s][2] * e[s][2]));
         }
-        level_residual[std::size_t(k)] = largest;
+        level_residual[std::size_t(k - first)] = largest;
       }
       if (settings_.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        settings_.progress("layers", double(++levels_done) / double(r - 1));
+        settings_.progress("layers", double(++levels_done_) / double(r - 1));
       }
     });
-    statistics_.normal_constrained_fits = fallbacks;
-    if (correct) {
-      // The extensions share one factorization, whose solves run one after another.
-      for (int k = 1; k < r; ++k) {
-        statistics_.level_residual = std::max(statistics_.level_residual, level_residual[std::size_t(k)]);
-        if (negligible_residual<GeomTraits>(level_residual[std::size_t(k)], X[0])) continue;
-        const auto extension = correction_->template extend<3>(residual[std::size_t(k)]);
-        auto* level = points.data() + std::size_t(k) * n;
-        for (std::size_t v = 0; v < n; ++v)
-          if (loop_slot_[v] == not_on_a_loop)
-            level[v] = level[v] + Vector_3(FT(extension[v][0]), FT(extension[v][1]), FT(extension[v][2]));
-      }
+    statistics_.normal_constrained_fits += fallbacks;
+    if (!correct) return;
+    for (int k = first; k < last; ++k) {
+      const double largest = level_residual[std::size_t(k - first)];
+      statistics_.level_residual = std::max(statistics_.level_residual, largest);
+      if (negligible_residual<GeomTraits>(largest, X[0])) continue;
+      const auto extension = correction_->template extend<3>(residual[std::size_t(k - first)]);
+      auto* level = out + std::size_t(k - first) * n;
+      for (std::size_t v = 0; v < n; ++v)
+        if (loop_slot_[v] == not_on_a_loop)
+          level[v] = level[v] + Vector_3(FT(extension[v][0]), FT(extension[v][1]), FT(extension[v][2]));
     }
-    statistics_.seconds_layers = seconds_since(start);
   }
 
   /// Step 5, first part: the cap quads as node numbers, turned so that the hexes over them are
@@ -493,6 +501,7 @@ private:
   std::vector<Quad> quads_;
   std::vector<Border_side> border_sides_;
   Sweep_statistics statistics_;
+  int levels_done_ = 0;  // for the progress callback
 };
 
 } // namespace internal

@@ -100,6 +100,19 @@ public:
     buffer_[used_++] = c;
   }
 
+  // The bytes written so far: where the next write lands.
+  std::uint64_t position() const { return written_ + used_; }
+
+  // Overwrites `size` bytes written earlier at `offset` (a streamed writer's box or count,
+  // known only at the end), then goes on at the end of the file.
+  void overwrite(std::uint64_t offset, const void* data, std::size_t size) {
+    flush_buffer();
+    errno = 0;
+    if (std::fseek(file_, long(offset), SEEK_SET) != 0 || std::fwrite(data, 1, size, file_) != size ||
+        std::fseek(file_, 0, SEEK_END) != 0)
+      fail(std::strerror(errno != 0 ? errno : EIO));
+  }
+
   // A value's bytes in the host's order, or in big-endian order (legacy VTK).
   template <class T>
   void write_native(T value) { write(&value, sizeof value); }
@@ -152,6 +165,7 @@ private:
   void write_through(const void* data, std::size_t size) {
     errno = 0;
     if (std::fwrite(data, 1, size, file_) != size) fail(std::strerror(errno != 0 ? errno : EIO));
+    written_ += size;
   }
   void discard() noexcept {
     if (file_ != nullptr) {
@@ -169,6 +183,7 @@ private:
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
+  std::uint64_t written_ = 0;  // bytes past the buffer
 };
 
 // Runs `fill(file)` on a fresh Atomic_file for `path` and commits it; any exception leaves

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The streamed sweep: the file it writes level by level is the one sweep() and
+// write_hex_mesh() write, byte for byte, with the same report and boundary test, for
+// windows that shift many times, both formats, inexact and exact kernels; it appears only on
+// commit(), and a mesh the corrected method would smooth is refused with nothing on disk.
+#include <Sweep_mesher_3/IO/write_hex_mesh.h>
+#include <Sweep_mesher_3/Profile_sweep_3.h>
+#include <Sweep_mesher_3/mesh_cap_unstructured.h>
+#include <Sweep_mesher_3/stream_sweep.h>
+#include <Sweep_mesher_3/sweep.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+using namespace Sweep_mesher_3;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using P2 = Path_kernel::Point_2;
+using P3 = Path_kernel::Point_3;
+using V3 = Path_kernel::Vector_3;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bytes_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("sweep_mesher_3_stream_" + name)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string operator/(const std::string& file) const { return (dir / file).string(); }
+  std::size_t files() const { return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
+};
+
+// A 40 x 20 rectangle with a round hole, extruded along z (affine), or bent through a quarter
+// circle of radius 100 and twisted by `twist` radians (non-affine).
+Profile_sweep_3 duct(bool bent, double twist, int layers) {
+  Profile_sweep_3 d;
+  if (bent)
+    d.path = Sweep_path::arc(P3(0, 0, 0), P3(100, 0, 0), V3(0, -1, 0), std::acos(-1.0) / 2);
+  else
+    d.path = Sweep_path::segment(P3(0, 0, 0), P3(0, 0, 60));
+  d.initial_normal = V3(1, 0, 0);
+  const auto outer = Profile_loop::polygon({P2(-20, -10), P2(20, -10), P2(20, 10), P2(-20, 10)}, Node_distribution{});
+  d.source = Profile(outer, {Profile_loop({Profile_piece::circle(P2(0, 0), 5)})});
+  d.twist = linear_law(0, twist);
+  d.element_size = 2.5;
+  d.even_loops = true;
+  d.levels = Level_distribution::uniform(layers);
+  return d;
+}
+
+// Sweeps `d` in memory and streamed, to `extension`, and checks that both give the same file
+// (and boundary file), report and boundary test.
+template <class K, class NP>
+void expect_same_as_in_memory(const Profile_sweep_3& d, const std::string& extension, const NP& np) {
+  const Scratch scratch("same" + extension);
+  const auto volume = make_sweep_volume<K>(d);
+  const auto cap = mesh_cap_unstructured<K>(volume.source.surface, volume.source.loops, d.element_size);
+  const auto swept = sweep<K>(volume, cap, np);
+  const std::string in_memory = scratch / ("in_memory" + extension), streamed = scratch / ("streamed" + extension);
+  write_hex_mesh(in_memory, swept.mesh, {{"scaled_jacobian", scaled_jacobians(swept.mesh)}});
+
+  auto stream = stream_sweep<K>(volume, cap, streamed, np);
+  EXPECT_FALSE(fs::exists(streamed)) << "the file appears only on commit()";
+  stream.commit();
+  ASSERT_TRUE(stream.committed());
+  EXPECT_EQ(stream.number_of_hexes, swept.mesh.number_of_hexes());
+  EXPECT_EQ(stream.number_of_points, swept.mesh.number_of_points());
+  EXPECT_LT(stream.levels_in_memory, std::size_t(d.levels.layers()) + 1) << "the window holds fewer levels than the mesh";
+  const std::string a = bytes_of(in_memory), b = bytes_of(streamed);
+  EXPECT_GT(a.size(), std::size_t(1000));
+  EXPECT_TRUE(a == b) << extension << ": the streamed file differs from the in-memory one (" << b.size() << " against "
+                      << a.size() << " bytes)";
+  if (extension == ".vtu")
+    EXPECT_TRUE(bytes_of(boundary_file_path(in_memory)) == bytes_of(boundary_file_path(streamed)))
+        << "the boundary files differ";
+  Quality_report report = stream.report, expected = swept.report;
+  report.seconds = expected.seconds = 0;
+  EXPECT_EQ(to_json(report), to_json(expected));
+  EXPECT_EQ(stream.boundary.faces, swept.boundary.faces);
+  EXPECT_EQ(stream.boundary.intersecting_pairs, swept.boundary.intersecting_pairs);
+  EXPECT_EQ(stream.scaled_jacobian, scaled_jacobians(swept.mesh));
+  ASSERT_EQ(stream.boundary_groups.size(), swept.mesh.boundary_groups.size());
+  for (std::size_t g = 0; g < stream.boundary_groups.size(); ++g) {
+    EXPECT_EQ(stream.boundary_groups[g].name, swept.mesh.boundary_groups[g].name);
+    EXPECT_TRUE(stream.boundary_groups[g].faces == swept.mesh.boundary_groups[g].faces);
+  }
+}
+
+} // namespace
+
+TEST(Stream, ExtrusionGivesTheInMemoryFileInBothFormats) {
+  // One thread: a window of 3 levels, which shifts 20 times over 60 layers.
+  for (const char* extension : {".msh", ".vtu"})
+    expect_same_as_in_memory<Epick>(duct(false, 0, 60), extension, parameters::threads(1));
+}
+
+TEST(Stream, TwistedBentDuctGivesTheInMemoryFileWithEitherMethodAndThreadCount) {
+  // Non-affine: the corrected method's residual correction runs on every level.
+  const auto d = duct(true, std::acos(-1.0) / 6, 40);
+  for (unsigned threads : {1u, 2u}) {
+    expect_same_as_in_memory<Epick>(d, ".msh", parameters::threads(threads));
+    expect_same_as_in_memory<Epick>(d, ".vtu", parameters::threads(threads).method(Sweep_method::paper));
+  }
+}
+
+TEST(Stream, ExactKernelGivesTheInMemoryFile) {
+  expect_same_as_in_memory<Epeck>(duct(false, 0.3, 6), ".msh", parameters::threads(1));
+}
+
+TEST(Stream, WithoutCommitNothingStays) {
+  const Scratch scratch("uncommitted");
+  const auto d = duct(false, 0, 8);
+  const auto volume = make_sweep_volume<Epick>(d);
+  const auto cap = mesh_cap_unstructured<Epick>(volume.source.surface, volume.source.loops, d.element_size);
+  {
+    auto stream = stream_sweep<Epick>(volume, cap, scratch / "mesh.vtu");
+    EXPECT_FALSE(stream.committed());
+    EXPECT_EQ(stream.path(), scratch / "mesh.vtu");
+  }
+  EXPECT_EQ(scratch.files(), 0u) << "an uncommitted stream leaves neither its file nor a temporary";
+}
+
+TEST(Stream, RefusesOtherFormatsAndMeshesThatNeedSmoothing) {
+  const Scratch scratch("refusals");
+  const auto d = duct(false, 0, 8);
+  const auto volume = make_sweep_volume<Epick>(d);
+  const auto cap = mesh_cap_unstructured<Epick>(volume.source.surface, volume.source.loops, d.element_size);
+  try {
+    stream_sweep<Epick>(volume, cap, scratch / "mesh.inp");
+    ADD_FAILURE() << "a .inp stream was accepted";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::invalid_argument);
+    EXPECT_NE(std::string(e.what()).find("binary .msh or as .vtu"), std::string::npos) << e.what();
+  }
+  // A threshold above every hex's scaled Jacobian: the corrected method would smooth.
+  try {
+    stream_sweep<Epick>(volume, cap, scratch / "mesh.msh", parameters::hex_smoothing_threshold(1.5));
+    ADD_FAILURE() << "a mesh that needs smoothing was streamed";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::inverted_output);
+    EXPECT_NE(std::string(e.what()).find("needs the whole mesh in memory"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(scratch.files(), 0u);
+}
