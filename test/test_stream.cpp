@@ -14,10 +14,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include <sys/wait.h>
 
 using namespace Sweep_mesher_3;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -156,4 +159,43 @@ TEST(Stream, RefusesOtherFormatsAndMeshesThatNeedSmoothing) {
     EXPECT_NE(std::string(e.what()).find("needs the whole mesh in memory"), std::string::npos) << e.what();
   }
   EXPECT_EQ(scratch.files(), 0u);
+}
+
+namespace {
+
+// Runs the tool with `arguments` in `dir`; returns its exit status, with its error stream.
+int run_tool(const Scratch& scratch, const std::string& arguments, std::string& errors) {
+  const std::string err = scratch / "stderr.txt";
+  const int status = std::system(("cd '" + scratch.dir.string() + "' && '" SWEEP_MESHER_3_TOOL "' " + arguments +
+                                  " > /dev/null 2> '" + err + "'").c_str());
+  errors = bytes_of(err);
+  fs::remove(err);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+TEST(Stream, ToolStreamsTheFileItWouldWriteAndGatesItAlike) {
+  const Scratch scratch("tool");
+  std::string errors;
+  for (const char* file : {"mesh.msh", "mesh.vtu"}) {
+    const std::string base = std::string("--case twisted_block --method paper -o ");
+    ASSERT_EQ(run_tool(scratch, base + "in_memory_" + file, errors), 0) << errors;
+    ASSERT_EQ(run_tool(scratch, base + "streamed_" + file + " --stream --report report.json", errors), 0) << errors;
+    EXPECT_TRUE(bytes_of(scratch / (std::string("in_memory_") + file)) == bytes_of(scratch / (std::string("streamed_") + file)))
+        << file;
+    const std::string report = bytes_of(scratch / "report.json");
+    EXPECT_NE(report.find("\"streamed\": true"), std::string::npos) << report;
+    EXPECT_NE(report.find("\"mesh_written\": true"), std::string::npos) << report;
+  }
+  // A gate the mesh fails: exit 1 and no file, as without --stream.
+  const std::size_t before = scratch.files();
+  EXPECT_EQ(run_tool(scratch, "--case twisted_block --stream -o gated.msh --min-scaled-jacobian 0.99", errors), 1);
+  EXPECT_NE(errors.find("fail the quality gate"), std::string::npos) << errors;
+  EXPECT_EQ(scratch.files(), before) << "neither gated.msh nor a temporary is left";
+  // What cannot be streamed is told before meshing.
+  EXPECT_EQ(run_tool(scratch, "--case twisted_block --stream -o mesh.inp", errors), 2);
+  EXPECT_NE(errors.find("--stream writes -o FILE as binary .msh or as .vtu"), std::string::npos) << errors;
+  EXPECT_EQ(run_tool(scratch, "--case power_chain --stream -o chain.msh", errors), 2);
+  EXPECT_NE(errors.find("not to the power_chain assembly"), std::string::npos) << errors;
 }
