@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The streamed sweep: the file it writes level by level is the one sweep() and
-// write_hex_mesh() write, byte for byte, with the same report and boundary test, for
-// windows that shift many times, both formats, inexact and exact kernels; it appears only on
-// commit(), and a mesh the corrected method would smooth is refused with nothing on disk.
+// The streamed sweep and the partitioned output. A streamed file is the one sweep() and
+// write_hex_mesh() write, byte for byte, with the same report and boundary test (windows that
+// shift many times, both formats, inexact and exact kernels); it appears only on commit(), and a
+// mesh the corrected method would smooth is refused with nothing on disk. A .pvtu's pieces join
+// into the whole mesh node for node (VTK reads them), hold whole layers and mark shared nodes.
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
+#include <Sweep_mesher_3/IO/write_pvtu.h>
 #include <Sweep_mesher_3/Profile_sweep_3.h>
 #include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/stream_sweep.h>
@@ -198,4 +200,53 @@ TEST(Stream, ToolStreamsTheFileItWouldWriteAndGatesItAlike) {
   EXPECT_NE(errors.find("--stream writes -o FILE as binary .msh or as .vtu"), std::string::npos) << errors;
   EXPECT_EQ(run_tool(scratch, "--case power_chain --stream -o chain.msh", errors), 2);
   EXPECT_NE(errors.find("not to the power_chain assembly"), std::string::npos) << errors;
+}
+
+TEST(Partitioned, PiecesJoinIntoTheWholeMeshNodeForNode) {
+  const Scratch scratch("pvtu");
+  const auto d = duct(true, std::acos(-1.0) / 6, 12);
+  const auto volume = make_sweep_volume<Epick>(d);
+  const auto cap = mesh_cap_unstructured<Epick>(volume.source.surface, volume.source.loops, d.element_size);
+  const auto swept = sweep<Epick>(volume, cap);
+  const Cell_data data{{"scaled_jacobian", scaled_jacobians(swept.mesh)}};
+  write_vtu(scratch / "whole.vtu", swept.mesh, data);
+  for (std::size_t parts : {1u, 3u, 5u}) {
+    const std::string pvtu = scratch / ("parts" + std::to_string(parts) + ".pvtu");
+    write_pvtu(pvtu, swept.mesh, parts, data);
+    for (std::size_t p = 0; p < parts; ++p) EXPECT_TRUE(fs::exists(piece_file_path(pvtu, p))) << p;
+    EXPECT_FALSE(fs::exists(piece_file_path(pvtu, parts)));
+    EXPECT_TRUE(fs::exists(boundary_file_path(pvtu)));
+    const std::string out = scratch / "join.txt";
+    const std::string command = std::string("'") + SWEEP_MESHER_3_PYTHON3 + "' '" SWEEP_MESHER_3_SOURCE_DIR
+                                "/test/oracles/join_pvtu.py' '" + (scratch / "whole.vtu") + "' '" + pvtu + "' > '" + out + "' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << bytes_of(out);
+    EXPECT_NE(bytes_of(out).find("joined " + std::to_string(parts) + " pieces: " +
+                                 std::to_string(swept.mesh.number_of_points()) + " nodes, " +
+                                 std::to_string(swept.mesh.number_of_hexes()) + " hexes"),
+              std::string::npos)
+        << bytes_of(out);
+  }
+  // The pieces hold whole layers: no more pieces than layers.
+  try {
+    write_pvtu(scratch / "many.pvtu", swept.mesh, 13, data);
+    ADD_FAILURE() << "13 pieces of 12 layers were written";
+  } catch (const Sweep_error& e) {
+    EXPECT_EQ(e.code(), Error_code::invalid_argument);
+    EXPECT_NE(std::string(e.what()).find("it has 12 layers"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(scratch / "many.pvtu"));
+  EXPECT_FALSE(fs::exists(piece_file_path(scratch / "many.pvtu", 0)));
+}
+
+TEST(Partitioned, ToolWritesPiecesAndRefusesWhatCannotBePartitioned) {
+  const Scratch scratch("tool_parts");
+  std::string errors;
+  ASSERT_EQ(run_tool(scratch, "--case twisted_block --parts 4 -o block.pvtu", errors), 0) << errors;
+  for (std::size_t p = 0; p < 4; ++p) EXPECT_TRUE(fs::exists(piece_file_path(scratch / "block.pvtu", p))) << p;
+  EXPECT_EQ(run_tool(scratch, "--case twisted_block --parts 4 -o block.vtu", errors), 2);
+  EXPECT_NE(errors.find("--parts writes -o FILE.pvtu"), std::string::npos) << errors;
+  EXPECT_EQ(run_tool(scratch, "--case twisted_block -o block.pvtu", errors), 2);
+  EXPECT_NE(errors.find("a .pvtu is written with --parts N"), std::string::npos) << errors;
+  EXPECT_EQ(run_tool(scratch, "--case twisted_block --parts 21 -o many.pvtu", errors), 2);
+  EXPECT_NE(errors.find("it has 20 layers"), std::string::npos) << errors;
 }

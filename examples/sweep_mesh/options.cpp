@@ -74,6 +74,8 @@ const char* const usage =
     "  --max-hexes N        refuse, before meshing, a mesh estimated above N hexahedra or above this\n"
     "                       machine's memory (default 50000000)\n"
     "  --keep-invalid       write the mesh even when it fails the quality gate\n"
+    "  --parts N            with -o FILE.pvtu: write the mesh as N .vtu pieces of whole layers, with\n"
+    "                       global node and hex numbers and the nodes pieces share marked\n"
     "  --stream             write the levels to -o as they are made, keeping only a few in memory\n"
     "                       (binary .msh or .vtu, one sweep volume; done by itself when the mesh\n"
     "                       would take more than half of this machine's memory)\n"
@@ -220,7 +222,13 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       o.projection = parse_choice<Cap_projection>(a, value(), {{"least_squares_uv", Cap_projection::least_squares_uv}, {"closest_point", Cap_projection::closest_point}});
     else if (a == "--method")
       o.method = parse_choice<Sweep_method>(a, value(), {{"corrected", Sweep_method::corrected}, {"paper", Sweep_method::paper}});
-    else if (a == "--order") {
+    else if (a == "--parts") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 100000) usage_error("--parts: expected a count from 1, got '" + v + "'");
+      o.parts = std::size_t(n);
+    } else if (a == "--order") {
       const std::string v = value();
       if (v != "1" && v != "2") usage_error("--order: expected 1 (linear) or 2 (quadratic hexahedra), got '" + v + "'");
       o.order = v == "1" ? 1 : 2;
@@ -259,7 +267,13 @@ Request parse_command_line(int argc, char** argv, Options& o) {
                   o.output + "'");
     const bool volume_format = extension == ".inp";
 #endif
-    if (extension != ".vtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
+    if ((extension == ".pvtu") != (o.parts > 0))
+      usage_error(o.parts > 0 ? "--parts writes -o FILE.pvtu, not '" + o.output + "'"
+                              : "'" + o.output + "': a .pvtu is written with --parts N");
+    if (o.parts > 0 && (o.order == 2 || surface || o.level_surfaces || o.stream))
+      usage_error("--parts writes linear hexahedra, all levels, from a mesh in memory (not with --order 2, --layer, "
+                  "--level-surfaces or --stream)");
+    if (extension != ".vtu" && extension != ".pvtu" && extension != ".vtk" && extension != ".msh" && extension != ".mesh" &&
         !(surface && extension == ".off") && !(!surface && volume_format))
       internal::unknown_extension(o.output, surface ? ".vtu, .vtk, .msh, .mesh, .off"
                                                     : ".vtu, .vtk, .msh, .mesh, .inp, .exo, .e");
@@ -271,6 +285,7 @@ Request parse_command_line(int argc, char** argv, Options& o) {
                   "not 27-node ones; drop --quadratic-nodes 27");
   }
   if ((o.layer >= 0 || o.level_surfaces) && o.output.empty()) usage_error("--layer and --level-surfaces need -o FILE");
+  if (o.parts > 0 && o.output.empty()) usage_error("--parts needs -o FILE.pvtu");
   if (o.feature_angle && o.solid_file.empty())
     usage_error("--feature-angle goes with a triangle-mesh solid (.stl, .off, .ply, .obj given alone)");
   if (!o.solid_file.empty() && (o.solid || o.skip_unsweepable))

@@ -32,6 +32,7 @@ struct Options {
   bool msh_ascii = false, quiet = false, verbose = false, edge_nodes_given = false;
   bool level_surfaces = false, keep_invalid = false;
   bool stream = false;  // write the levels as they are made (stream_sweep)
+  std::size_t parts = 0;  // > 0: a .pvtu of this many pieces (write_pvtu)
   int layer = -1;
   double min_scaled_jacobian = 0;
   double max_deviation = 0.5;

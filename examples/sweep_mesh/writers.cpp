@@ -3,6 +3,7 @@
 #include "writers.h"
 
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
+#include <Sweep_mesher_3/IO/write_pvtu.h>
 #include <Sweep_mesher_3/IO/write_quad_surface.h>
 #include <Sweep_mesher_3/level_surface.h>
 
@@ -25,13 +26,15 @@ void write_outputs(const Options& o, Meshed& meshed, const std::vector<double>& 
   if (o.layer >= 0) {
     const auto level = level_surface(mesh, o.layer);
     write_quad_surface(o.output, level.points, level.quads, {{"node_id", level.node_id}}, encoding);
+  } else if (o.parts > 0) {
+    write_pvtu(o.output, mesh, o.parts, {{"scaled_jacobian", scaled_jacobian}});
   } else if (meshed.quadratic) {
     write_hex_mesh(o.output, *meshed.quadratic, {{"scaled_jacobian", scaled_jacobian}}, encoding);
   } else {
     write_hex_mesh(o.output, mesh, {{"scaled_jacobian", scaled_jacobian}}, encoding);
   }
   if (!o.quiet)
-    std::cout << "wrote " << o.output
+    std::cout << "wrote " << o.output << (o.parts > 0 ? " (" + std::to_string(o.parts) + " pieces)" : "")
               << (meshed.quadratic ? " (" + std::to_string(meshed.quadratic->nodes_per_hex) + "-node hexahedra)" : "") << "\n";
   if (o.level_surfaces) {
     const std::filesystem::path path(o.output);
