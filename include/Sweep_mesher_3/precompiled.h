@@ -16,18 +16,24 @@
 #include <Sweep_mesher_3/project_cap_mesh.h>
 #include <Sweep_mesher_3/quality.h>
 #include <Sweep_mesher_3/smoothing.h>
+#include <Sweep_mesher_3/stream_sweep.h>
 #include <Sweep_mesher_3/sweep.h>
 #include <Sweep_mesher_3/surfaces/Function_surface_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 /// X(extern) declares, X() defines (in src/precompiled_*.cpp), the instances for kernel K that
-/// the library Sweep_mesher_3::precompiled holds: sweep()'s pipeline, Assembly_3::mesh(), the
-/// quality report, the boundary test, the unstructured cap mesher and make_sweep_volume().
+/// the library Sweep_mesher_3::precompiled holds: sweep()'s pipeline, stream_sweep()'s,
+/// Assembly_3::mesh(), the quality report, the boundary test, the unstructured cap mesher and
+/// make_sweep_volume().
 #define SWEEP_MESHER_3_PRECOMPILED_INSTANCES(EXTERN, K)                                                        \
   EXTERN template ::Sweep_mesher_3::Sweep_result<K>                                                            \
   Sweep_mesher_3::internal::run_sweep<K, ::Sweep_mesher_3::Default_sparse_solver>(                             \
       const ::Sweep_mesher_3::Sweep_volume_3<K>&, const ::Sweep_mesher_3::Quad_mesh<K>&,                       \
+      const ::Sweep_mesher_3::internal::Sweep_settings&, const K&, const ::Sweep_mesher_3::Default_sparse_solver&); \
+  EXTERN template ::Sweep_mesher_3::Streamed_sweep                                                             \
+  Sweep_mesher_3::internal::run_stream_sweep<K, ::Sweep_mesher_3::Default_sparse_solver>(                      \
+      const ::Sweep_mesher_3::Sweep_volume_3<K>&, const ::Sweep_mesher_3::Quad_mesh<K>&, const std::string&,   \
       const ::Sweep_mesher_3::internal::Sweep_settings&, const K&, const ::Sweep_mesher_3::Default_sparse_solver&); \
   EXTERN template ::Sweep_mesher_3::Assembly_result<K>                                                         \
   Sweep_mesher_3::Assembly_3<K>::mesh_with<::Sweep_mesher_3::Default_sparse_solver>(                           \
