@@ -124,8 +124,10 @@ public:
   using Vector_3 = typename Kernel::Vector_3;  ///< a vector in space
   using Mesh = CGAL::Surface_mesh<Point_3>;  ///< the triangle mesh type
 
-  /// Parameterizes `mesh` (checked by check_triangle_disk_mesh). Loop 0 is the boundary loop
-  /// of greatest 3D length, mapped to the circle of centre (1/2, 1/2) and radius 1/2. A (u,v)
+  /// Parameterizes `mesh` (checked by check_triangle_disk_mesh). Loop 0, the outer loop, is
+  /// the boundary loop whose vector area points most along the mesh's (the sum of its
+  /// triangles'), so the loop that the others lie inside seen along it (the longest loop when
+  /// that sum vanishes), mapped to the circle of centre (1/2, 1/2) and radius 1/2. A (u,v)
   /// farther than `outside_tolerance` times the domain's size from every triangle is outside.
   /// \throws Sweep_error when the mesh is not a triangulated disk with holes, the tolerance is
   /// negative, or the parameterization fails or folds a triangle (`Error_code::invalid_surface`).
@@ -334,12 +336,36 @@ private:
         } while (g != h);
       }
     }
+    // The outer loop: the one whose vector area, walked with the mesh on its left, points most
+    // along the mesh's own (the holes' point against it when the loops nest seen along it);
+    // the longest one when the mesh has no direction (a tube, whose loops' areas cancel).
     std::size_t outer = 0;
-    double longest = -1;
-    for (std::size_t l = 0; l < borders.size(); ++l) {
-      double length = 0;
-      for (Halfedge h : borders[l]) length += std::sqrt(CGAL::squared_distance(copy.point(copy.source(h)), copy.point(copy.target(h))));
-      if (length > longest) { longest = length; outer = l; }
+    {
+      std::array<double, 3> normal = {0, 0, 0};
+      double area = 0;
+      for (auto f : copy.faces()) {
+        const Halfedge h = copy.halfedge(f);
+        const auto n = CGAL::cross_product(copy.point(copy.target(h)) - copy.point(copy.source(h)),
+                                           copy.point(copy.target(copy.next(h))) - copy.point(copy.source(h)));
+        for (int i = 0; i < 3; ++i) normal[i] += n[i] / 2;
+        area += std::sqrt(n.squared_length()) / 2;
+      }
+      const bool directed = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) > 1e-6 * area;
+      double best = -HUGE_VAL;
+      for (std::size_t l = 0; l < borders.size(); ++l) {
+        double score = 0;
+        const auto& o = copy.point(copy.target(borders[l][0]));
+        for (Halfedge h : borders[l]) {
+          if (!directed) {
+            score += std::sqrt(CGAL::squared_distance(copy.point(copy.source(h)), copy.point(copy.target(h))));
+            continue;
+          }
+          // The loop runs against its border halfedges: from target to source.
+          const auto a = CGAL::cross_product(copy.point(copy.target(h)) - o, copy.point(copy.source(h)) - o);
+          score += (a.x() * normal[0] + a.y() * normal[1] + a.z() * normal[2]) / 2;
+        }
+        if (score > best) { best = score; outer = l; }
+      }
     }
     std::swap(d.loops[0], d.loops[outer]);
     std::swap(borders[0], borders[outer]);
