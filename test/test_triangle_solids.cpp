@@ -11,13 +11,17 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -71,6 +75,44 @@ std::vector<std::array<double, 2>> regular_polygon(int n, double r) {
   for (int k = 0; k < n; ++k) p.push_back({r * std::cos(2 * pi * k / n), r * std::sin(2 * pi * k / n)});
   return p;
 }
+
+// A tube about z between the radii inner(theta) and r1, its caps the rings z = dome(x, y) and
+// z = h + dome(x, y): rings of n vertices around the cross-section (the caps nr rows, the
+// sides nz), consecutive rings joined by strips of triangles; normals outward.
+Mesh tube(const std::function<double(double)>& inner, double r1, double h, const std::function<double(double, double)>& dome,
+          int n, int nr, int nz) {
+  Mesh mesh;
+  std::vector<std::vector<Mesh::Vertex_index>> rings;
+  const auto ring = [&](double s, double z0) {  // s from 0 (inner) to 1 (outer)
+    rings.emplace_back();
+    for (int j = 0; j < n; ++j) {
+      const double t = 2 * pi * j / n, r = inner(t) + s * (r1 - inner(t)), x = r * std::cos(t), y = r * std::sin(t);
+      rings.back().push_back(mesh.add_vertex(Point_3(x, y, z0 + dome(x, y))));
+    }
+  };
+  const auto side = [&](double s, double z) {
+    rings.emplace_back();
+    for (int j = 0; j < n; ++j) {
+      const double t = 2 * pi * j / n, r = inner(t) + s * (r1 - inner(t)), x = r * std::cos(t), y = r * std::sin(t);
+      rings.back().push_back(mesh.add_vertex(Point_3(x, y, (1 - z) * dome(x, y) + z * (h + dome(x, y)))));
+    }
+  };
+  for (int i = 0; i < nr; ++i) ring(double(i) / nr, 0);       // bottom, inner to outer
+  for (int k = 0; k < nz; ++k) side(1, double(k) / nz);       // outer side, up
+  for (int i = nr; i > 0; --i) ring(double(i) / nr, h);       // top, outer to inner
+  for (int k = nz; k > 0; --k) side(0, double(k) / nz);       // inner side, down
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const auto &a = rings[k], &b = rings[(k + 1) % rings.size()];
+    for (int j = 0; j < n; ++j) {
+      const int m = (j + 1) % n;
+      mesh.add_face(a[j], a[m], b[m]);
+      mesh.add_face(a[j], b[m], b[j]);
+    }
+  }
+  if (PMP::volume(mesh) < 0) PMP::reverse_face_orientations(mesh);
+  return mesh;
+}
+const auto flat = [](double, double) { return 0.0; };
 
 const std::vector<std::array<double, 2>> rectangle{{0, 0}, {2, 0}, {2, 1}, {0, 1}};
 const std::vector<std::array<double, 2>> ell{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
@@ -273,6 +315,201 @@ TEST(TriangleSolid, CylinderAtTwoResolutions) {
     EXPECT_EQ(s.source_surface, "plane");
     EXPECT_EQ(s.target_surface, "plane");
   }
+}
+
+// Nodes of the ring `loop` of `face`: their distances from the z axis, least and greatest.
+std::pair<double, double> loop_radii(const Brep_view& view, std::size_t face, std::size_t loop) {
+  std::pair<double, double> r{HUGE_VAL, 0};
+  for (const auto& c : view.faces[face].loops.at(loop).coedges)
+    for (const auto& p : view.edges[c.edge].samples) {
+      const double d = std::hypot(p[0], p[1]);
+      r = {std::min(r.first, d), std::max(r.second, d)};
+    }
+  return r;
+}
+
+TEST(TriangleSolid, TubeSweepsBetweenItsRings) {
+  // Planar rings: never cut, the two cylinders are (two seams); the ring is the source.
+  const Mesh mesh = tube([](double) { return 0.5; }, 1, 1.2, flat, 48, 2, 3);
+  const Triangle_brep_model model = make_triangle_brep(mesh);
+  ASSERT_EQ(model.view.faces.size(), 4u);
+  EXPECT_EQ(model.seams, 2u);
+  EXPECT_TRUE(model.annular.empty());
+  Triangle_solid_options o;
+  o.element_size = 0.1;
+  const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+  check_solid(mesh, r, 0.01);
+  const auto& s = r.solids[0];
+  EXPECT_EQ(s.kind, Sweep_kind::translation);
+  EXPECT_EQ(s.source_surface, "plane");
+  EXPECT_EQ(s.target_surface, "plane");
+  EXPECT_EQ(s.layers, 12);
+  ASSERT_EQ(model.view.faces[s.source_face].loops.size(), 2u);
+  // Loop 0 is the outer circle, loop 1 the hole.
+  EXPECT_NEAR(loop_radii(model.view, s.source_face, 0).first, 1, 1e-12);
+  EXPECT_NEAR(loop_radii(model.view, s.source_face, 1).second, 0.5, 1e-12);
+  EXPECT_EQ(r.mesh.boundary_groups.size(), 4u);
+  // The enclosed volume: the ring between the two 48-gons times the height.
+  EXPECT_NEAR(s.solid_volume, 1.2 * 48 / 2 * std::sin(2 * pi / 48) * (1 - 0.25), 1e-12);
+}
+
+TEST(TriangleSolid, DomedTubeSweepsBetweenItsCurvedRings) {
+  // Rings on the paraboloid z = 0.15 (x^2 + y^2): curved faces with nested loops, which only
+  // the sweep tells from linking faces; cut, every face is four-sided.
+  const auto dome = [](double x, double y) { return 0.15 * (x * x + y * y); };
+  const Mesh mesh = tube([](double) { return 0.5; }, 1, 1.2, dome, 48, 3, 3);
+  const Triangle_brep_model cut = make_triangle_brep(mesh);
+  ASSERT_EQ(cut.view.faces.size(), 4u);
+  EXPECT_EQ(cut.seams, 4u);
+  ASSERT_EQ(cut.annular.size(), 2u);
+  Triangle_brep_options whole;
+  whole.uncut_faces = cut.annular;
+  const Triangle_brep_model rings = make_triangle_brep(mesh, whole);
+  EXPECT_EQ(rings.seams, 2u);
+  for (std::size_t f : cut.annular) {
+    EXPECT_FALSE(rings.view.faces[f].planar);
+    ASSERT_EQ(rings.view.faces[f].loops.size(), 2u);
+    EXPECT_NEAR(loop_radii(rings.view, f, 0).first, 1, 1e-12);  // the outer loop first
+    EXPECT_NEAR(loop_radii(rings.view, f, 1).second, 0.5, 1e-12);
+  }
+  // A cylinder cannot be left whole.
+  std::size_t side = 0;
+  while (std::find(cut.annular.begin(), cut.annular.end(), side) != cut.annular.end()) ++side;
+  whole.uncut_faces = {side};
+  const std::string not_ring = [&] {
+    try {
+      make_triangle_brep(mesh, whole);
+    } catch (const Sweep_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(not_ring.find("face " + std::to_string(side) + " is not a curved face with two nested loops"), std::string::npos) << not_ring;
+
+  Triangle_solid_options o;
+  o.element_size = 0.1;
+  const Cad_mesh_result r = mesh_triangle_mesh_solid(mesh, o);
+  check_solid(mesh, r, 0.01);
+  const auto& s = r.solids[0];
+  EXPECT_EQ(s.kind, Sweep_kind::translation);
+  EXPECT_EQ(s.source_surface, "curved");
+  EXPECT_EQ(s.target_surface, "curved");
+  EXPECT_EQ(std::set<std::size_t>({s.source_face, s.target_face}), std::set<std::size_t>(cut.annular.begin(), cut.annular.end()));
+  EXPECT_EQ(s.layers, 12);
+  EXPECT_EQ(r.mesh.boundary_groups.size(), 4u);
+}
+
+TEST(TriangleSolidSegmentation, OuterLoopByAreaNotLength) {
+  // A ring whose hole, a twelve-lobed star, is longer than its outer circle: the outer loop is
+  // the one the other lies inside, for the face (planar and domed) and for its surface.
+  const auto star = [](double t) { return 0.6 + 0.125 * std::cos(12 * t); };  // 7.34 long, turning by 27 degrees at most
+  for (bool domed : {false, true}) {
+    const auto dome = [domed](double x, double y) { return domed ? 0.1 * (x * x + y * y) : 0.0; };
+    const Mesh mesh = tube(star, 1, 1, dome, 480, 4, 2);
+    Triangle_brep_options o;
+    Triangle_brep_model model = make_triangle_brep(mesh, o);
+    if (domed) {
+      o.uncut_faces = model.annular;
+      ASSERT_EQ(o.uncut_faces.size(), 2u);
+      model = make_triangle_brep(mesh, o);
+    }
+    ASSERT_EQ(model.view.faces.size(), 4u) << domed;
+    std::size_t rings = 0;
+    for (std::size_t f = 0; f < 4; ++f) {
+      const auto& face = model.view.faces[f];
+      if (face.loops.size() != 2) continue;
+      ++rings;
+      EXPECT_EQ(face.planar, !domed);
+      double length[2] = {0, 0};
+      for (int l = 0; l < 2; ++l)
+        for (const auto& c : face.loops[std::size_t(l)].coedges) length[l] += model.view.edges[c.edge].length;
+      EXPECT_GT(length[1], length[0]) << "the star is the longer loop";
+      EXPECT_NEAR(loop_radii(model.view, f, 0).first, 1, 1e-12) << domed;
+      EXPECT_NEAR(loop_radii(model.view, f, 1).second, 0.725, 1e-12) << domed;
+      // The surface's loop 0 is the circle too.
+      const Triangle_mesh_surface_3<K> surface(model.faces[f].submesh);
+      ASSERT_EQ(surface.number_of_loops(), 2u);
+      for (std::size_t i : surface.loop_vertices(0)) EXPECT_NEAR(std::hypot(surface.point(i).x(), surface.point(i).y()), 1, 1e-12);
+    }
+    EXPECT_EQ(rings, 2u) << domed;
+  }
+}
+
+TEST(TriangleSolid, SeveralSolidsInOneMesh) {
+  // A box and a hexagonal prism beside it: each component its own solid, volume and faces.
+  // Collected first, so that the joined mesh holds each one's vertices and triangles in order.
+  const auto collected = [](Mesh m) {
+    m.collect_garbage();
+    return m;
+  };
+  Mesh two = collected(extrusion(rectangle, 1.5, 1, 1));
+  Mesh prism = collected(extrusion(regular_polygon(6, 1), 2, 1, 2));
+  for (auto v : prism.vertices()) prism.point(v) = prism.point(v) + K::Vector_3(5, 0, 0);
+  two.join(prism);
+  Triangle_solid_options o;
+  o.element_size = 0.25;
+  const Cad_mesh_result r = mesh_triangle_mesh_solid(two, o);
+  ASSERT_EQ(r.solids.size(), 2u);
+  const Cad_mesh_result box = mesh_triangle_mesh_solid(collected(extrusion(rectangle, 1.5, 1, 1)), o);
+  const Cad_mesh_result hexagon = mesh_triangle_mesh_solid(prism, o);
+  EXPECT_EQ(r.solids[0].hexes, box.solids[0].hexes);
+  EXPECT_EQ(r.solids[1].hexes, hexagon.solids[0].hexes);
+  EXPECT_EQ(r.mesh.hexes.size(), box.mesh.hexes.size() + hexagon.mesh.hexes.size());
+  EXPECT_EQ(r.solids[0].solid, 0u);
+  EXPECT_EQ(r.solids[1].solid, 1u);
+  EXPECT_NEAR(r.solids[0].solid_volume, 3, 1e-12);
+  EXPECT_NEAR(r.solids[1].solid_volume, 2 * 3 * std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_EQ(r.mesh.volume_names, (std::vector<std::string>{"solid_0", "solid_1"}));
+  // Volume k holds solid k's hexes, inside its own bounding box (the prism beyond x = 3.9).
+  std::size_t in[2] = {0, 0};
+  for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h) {
+    const int v = r.mesh.hex_volume[h];
+    ASSERT_TRUE(v == 0 || v == 1);
+    ++in[v];
+    for (auto i : r.mesh.hexes[h]) EXPECT_EQ(r.mesh.points[i].x() > 3.9, v == 1);
+  }
+  EXPECT_EQ(in[0], box.mesh.hexes.size());
+  EXPECT_EQ(in[1], hexagon.mesh.hexes.size());
+  // Faces numbered one solid after the other: the box's 0-5, the prism's 6-13.
+  std::set<std::string> names;
+  for (const auto& g : r.mesh.boundary_groups) {
+    names.insert(g.name);
+    const int v = r.mesh.hex_volume[g.faces.front().hex];
+    const int n = std::stoi(g.name.substr(5));
+    EXPECT_EQ(v, n < 6 ? 0 : 1) << g.name;
+  }
+  EXPECT_EQ(names.size(), 14u);
+  check_solid(two, [&] {
+    Cad_mesh_result one = r;  // check_solid wants one solid: the whole mesh's checks, solid 0's report
+    one.solids.resize(1);
+    one.solids[0].solid_volume = r.solids[0].solid_volume + r.solids[1].solid_volume;
+    one.solids[0].mesh_volume = r.solids[0].mesh_volume + r.solids[1].mesh_volume;
+    one.solids[0].max_boundary_distance = std::max(r.solids[0].max_boundary_distance, r.solids[1].max_boundary_distance);
+    return one;
+  }(), 1e-9);
+  // Chosen faces name one solid's faces; the other is swept as found.
+  o.source_face = 6 + hexagon.solids[0].target_face;
+  const Cad_mesh_result chosen = mesh_triangle_mesh_solid(two, o);
+  EXPECT_EQ(chosen.solids[1].source_face, 6 + hexagon.solids[0].target_face);
+  EXPECT_EQ(chosen.solids[0].hexes, box.solids[0].hexes);
+  o.target_face = 0;
+  EXPECT_NE(refusal(two, o).find("belong to different solids (1 and 0)"), std::string::npos) << refusal(two, o);
+  o.source_face = 14;
+  EXPECT_NE(refusal(two, o).find("there is no face 14; the segmentation found 14"), std::string::npos) << refusal(two, o);
+
+  // One solid inside another: a cavity, refused; an unsweepable component named.
+  Mesh nested = collected(extrusion(rectangle, 1.5, 1, 1));
+  Mesh small = collected(extrusion(rectangle, 1.5, 1, 1));
+  for (auto v : small.vertices())
+    small.point(v) = CGAL::ORIGIN + ((small.point(v) - CGAL::ORIGIN) * 0.25 + K::Vector_3(0.5, 0.25, 0.5));
+  nested.join(small);
+  EXPECT_NE(refusal(nested).find("component 1 of 2 (at (0.5, 0.25, 0.5)) lies inside component 0: a solid with a cavity is not sweepable"),
+            std::string::npos) << refusal(nested);
+  Mesh with_sphere = collected(extrusion(rectangle, 1.5, 1, 1));
+  Mesh ball = sphere();
+  for (auto v : ball.vertices()) ball.point(v) = ball.point(v) + K::Vector_3(5, 0, 0);
+  with_sphere.join(ball);
+  EXPECT_NE(refusal(with_sphere).find("solid 1 of 2 is one smooth face"), std::string::npos) << refusal(with_sphere);
 }
 
 TEST(TriangleSolid, ChosenFacesAndLayers) {

@@ -2,8 +2,9 @@
 // The Brep_view of a closed triangle mesh, the second model of the view beside OpenCASCADE's:
 // faces from CGAL's segmentation by sharp edges, vertices where three faces meet or a feature
 // curve turns sharply, edges as the feature polylines between them, a seam cut along the
-// shortest path across every curved face with two loops (a cylinder's side), and per face its
-// own triangle submesh with the submesh vertex of every sample of every coedge.
+// shortest path across every curved face with two loops (a cylinder's side; a domed ring only
+// when not asked to stay a cap), and per face its own triangle submesh with the submesh vertex
+// of every sample of every coedge.
 #ifndef SWEEP_MESHER_3_TRIANGLE_MESH_BREP_H
 #define SWEEP_MESHER_3_TRIANGLE_MESH_BREP_H
 
@@ -38,6 +39,9 @@ struct Triangle_brep_options {
   // feature curve turning by more than it at a vertex has a corner there. 40: a hexagonal
   // prism's 60-degree edges are sharp, a cylinder of ten or more segments is one smooth face.
   double feature_angle = 40;
+  // Curved faces with two nested loops (Triangle_brep_model::annular) left whole, as caps with
+  // a hole, instead of cut by a seam like a linking face.
+  std::vector<std::size_t> uncut_faces;
 };
 
 // A segmented triangle mesh: the view, and per view face its triangles as a submesh whose
@@ -53,6 +57,10 @@ struct Triangle_brep_model {
   std::vector<Face_part> faces;
   Triangle_solid_mesh mesh;  // the input, outward oriented
   std::size_t seams = 0;     // faces cut by a seam
+  // The curved faces with two loops of which one lies inside the other seen along the face's
+  // normal (a cone's frustum, a domed ring): a linking face or a cap with a hole, which only the
+  // sweep tells; cut by a seam unless in Triangle_brep_options::uncut_faces.
+  std::vector<std::size_t> annular;
 };
 
 namespace internal {
@@ -98,6 +106,12 @@ inline void check_closed_triangle_mesh(const Triangle_solid_mesh& mesh) {
          point_to_string(mesh.point(mesh.source(mesh.halfedge(g)))) + ") cross (" + std::to_string(crossing.size()) +
          " pairs in all)");
   }
+}
+
+// Per triangle, the number of its connected component (by shared edges), numbered in the order
+// of their first triangles; and how many there are.
+inline std::pair<std::vector<std::size_t>, std::size_t> triangle_mesh_components(const Triangle_solid_mesh& mesh) {
+  using Mesh = Triangle_solid_mesh;
   std::vector<std::size_t> component(mesh.number_of_faces(), std::size_t(-1));
   std::size_t components = 0;
   for (auto f : mesh.faces()) {
@@ -114,9 +128,7 @@ inline void check_closed_triangle_mesh(const Triangle_solid_mesh& mesh) {
     }
     ++components;
   }
-  if (components > 1)
-    fail("the surface has " + std::to_string(components) + " connected components; give one closed surface per solid "
-         "(a solid with a cavity is not sweepable)");
+  return {std::move(component), components};
 }
 
 inline double corner_angle(const Triangle_solid_kernel::Point_3& at, const Triangle_solid_kernel::Point_3& a,
@@ -145,6 +157,11 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
   // those of the mesh without them.
   mesh.collect_garbage();
   internal::check_closed_triangle_mesh(mesh);
+  const std::size_t components = internal::triangle_mesh_components(mesh).second;
+  if (components > 1)
+    throw Sweep_error(Error_code::invalid_mesh, "triangle solid: the surface has " + std::to_string(components) +
+                                                    " connected components; make_triangle_brep takes one solid "
+                                                    "(mesh_triangle_mesh_solid meshes each component as its own)");
   if (PMP::volume(mesh) < 0) PMP::reverse_face_orientations(mesh);  // normals out of the solid
 
   auto feature_map = mesh.add_property_map<Mesh::Edge_index, bool>("e:sweep_feature", false).first;
@@ -216,11 +233,11 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
   const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
-  std::vector<bool> planar(patches, true);
+  std::vector<bool> planar(patches, true), directed(patches, true);  // directed: a normal of its own
   for (std::size_t p = 0; p < patches; ++p) {
     for (int i = 0; i < 3; ++i) centroid[p][i] /= area[p];
     const double len = std::sqrt(normal[p][0] * normal[p][0] + normal[p][1] * normal[p][1] + normal[p][2] * normal[p][2]);
-    if (!(len > 1e-6 * area[p])) planar[p] = false;
+    if (!(len > 1e-6 * area[p])) planar[p] = directed[p] = false;
     else
       for (int i = 0; i < 3; ++i) normal[p][i] /= len;
   }
@@ -234,12 +251,27 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
       if (std::abs(d) > 1e-6 * diagonal) planar[p] = false;
     }
 
-  // Seams: a curved patch with two loops wraps around; cut it along the shortest path of its
-  // inner edges from one loop to the other, from and to vertices already chosen if any.
+  // Seams: a curved patch with two loops wraps around (or is a ring left whole on request);
+  // cut it along the shortest path of its inner edges from one loop to the other, from and to
+  // vertices already chosen if any.
   std::vector<std::vector<Halfedge>> seam_of(patches);  // the path's halfedges, loop 0 to loop 1
   std::vector<bool> on_seam_edge(mesh.number_of_edges(), false);
   for (std::size_t p = 0; p < patches; ++p) {
     if (planar[p] || loops[p].size() != 2) continue;
+    if (directed[p]) {
+      std::array<double, 2> along{0, 0};
+      for (int l = 0; l < 2; ++l) {
+        const Point& o = mesh.point(mesh.source(loops[p][std::size_t(l)][0]));
+        for (Halfedge h : loops[p][std::size_t(l)]) {
+          const auto a = CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+          along[std::size_t(l)] += a.x() * normal[p][0] + a.y() * normal[p][1] + a.z() * normal[p][2];
+        }
+      }
+      if ((along[0] > 0) != (along[1] > 0)) {  // the inner loop turns the other way seen along the normal
+        model.annular.push_back(p);
+        if (std::find(options.uncut_faces.begin(), options.uncut_faces.end(), p) != options.uncut_faces.end()) continue;
+      }
+    }
     std::vector<int> loop_of(nv, -1);
     for (int l = 0; l < 2; ++l)
       for (Halfedge h : loops[p][std::size_t(l)]) loop_of[std::size_t(mesh.source(h))] = l;
@@ -284,6 +316,10 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
     is_vertex[std::size_t(mesh.target(seam_of[p].back()))] = true;
     ++model.seams;
   }
+  for (std::size_t f : options.uncut_faces)
+    if (std::find(model.annular.begin(), model.annular.end(), f) == model.annular.end())
+      throw Sweep_error(Error_code::invalid_argument, "face " + std::to_string(f) +
+                                                          " is not a curved face with two nested loops; only those can be left uncut");
 
   Brep_view& view = model.view;
   std::vector<std::size_t> view_vertex(nv, std::size_t(-1));
@@ -432,16 +468,21 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
         part.coedge_vertices.emplace_back();
         as_coedges(cycle, std::size_t(-1), face.loops.back().coedges, part.coedge_vertices.back());
       }
-      // The outer loop: the one whose vector area points most along the face's normal.
+      // The outer loop: the one whose vector area points most along the face's, as
+      // Triangle_mesh_surface_3 chooses it (the holes' point against it when the loops nest
+      // seen along it); the longest when the face has no direction.
       if (face.loops.size() > 1) {
         std::size_t outer = 0;
         double best = -HUGE_VAL;
         for (std::size_t l = 0; l < loops[p].size(); ++l) {
           CGAL::Vector_3<Triangle_solid_kernel> a(0, 0, 0);
+          double length = 0;
           const Point& o = mesh.point(mesh.source(loops[p][l][0]));
-          for (Halfedge h : loops[p][l]) a = a + CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
-          const double along = planar[p] ? a.x() * normal[p][0] + a.y() * normal[p][1] + a.z() * normal[p][2]
-                                         : std::sqrt(a.squared_length());
+          for (Halfedge h : loops[p][l]) {
+            a = a + CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+            length += std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+          }
+          const double along = directed[p] ? a.x() * normal[p][0] + a.y() * normal[p][1] + a.z() * normal[p][2] : length;
           if (along > best) { best = along; outer = l; }
         }
         std::swap(face.loops[0], face.loops[outer]);

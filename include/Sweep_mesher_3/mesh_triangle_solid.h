@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A solid given as a closed triangle mesh, meshed like a CAD solid: segmented into a Brep_view
-// (Triangle_mesh_brep.h), its sweep detected and its intervals assigned by the shared code, its
-// caps and linking faces parameterized on their own triangles (disk with holes; unit square
-// with the four corners fixed), so that every node lies on the triangles; with the CAD report.
+// Solids given as a closed triangle mesh (one per connected component), meshed like CAD solids:
+// segmented into a Brep_view (Triangle_mesh_brep.h), the sweep detected and the intervals
+// assigned by the shared code, caps and linking faces parameterized on their own triangles
+// (disk with holes; unit square with the four corners fixed), so that every node lies on the
+// triangles; with the CAD report.
 #ifndef SWEEP_MESHER_3_MESH_TRIANGLE_SOLID_H
 #define SWEEP_MESHER_3_MESH_TRIANGLE_SOLID_H
 
@@ -20,6 +21,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -316,42 +318,73 @@ inline Brep_sweep_volume<Triangle_solid_kernel> make_triangle_sweep_volume(const
   return result;
 }
 
-// Meshes the solid that the closed triangle mesh `mesh` bounds: segmentation, detection,
-// intervals, caps, sweep(). The report is the CAD one (one solid, its faces numbered by the
-// segmentation): boundary nodes' distance to the face's triangles, the hexes' volume against the
-// mesh's enclosed volume. Throws Sweep_error: invalid_mesh for a mesh that bounds no solid,
-// not_sweepable with the detection's reason.
-inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& mesh, const Triangle_solid_options& options = {}) {
+namespace internal {
+
+// One solid's sweep, found on the view where its curved rings (Triangle_brep_model::annular)
+// are cut by seams, as linking faces, or on one where one or two of them stay whole, as caps.
+// A ring that is a cap in some sweep is one: a whole ring is not four-sided, so only a sweep
+// between it and a face with as many loops uses it, and a linking ring would be cut.
+struct Triangle_solid_sweep {
+  Triangle_brep_model model;
+  Sweep_detection detection;
+};
+
+inline Triangle_solid_sweep find_triangle_solid_sweep(Triangle_brep_model cut, const Triangle_solid_mesh& mesh,
+                                                      const Triangle_brep_options& brep, const Sweep_detection_options& o) {
+  const auto wanted = [&](std::size_t f) { return o.source_face == f || o.target_face == f; };
+  std::vector<std::vector<std::size_t>> whole;  // the faces to leave whole, tried in turn
+  const std::vector<std::size_t>& rings = cut.annular;
+  std::vector<std::size_t> chosen;
+  for (std::size_t f : rings)
+    if (wanted(f)) chosen.push_back(f);
+  if (!chosen.empty()) whole.push_back(chosen);
+  else if (rings.size() <= 6) {
+    for (std::size_t a = 0; a < rings.size(); ++a)
+      for (std::size_t b = a + 1; b < rings.size(); ++b) whole.push_back({rings[a], rings[b]});
+    for (std::size_t f : rings) whole.push_back({f});
+  }
+  for (const auto& faces : whole) {
+    Triangle_brep_options b = brep;
+    b.uncut_faces = faces;
+    Triangle_brep_model m = make_triangle_brep(mesh, b);
+    m.view.solids[0].id = cut.view.solids[0].id;  // the same faces: the segmentation does not depend on the seams
+    for (std::size_t f = 0; f < m.view.faces.size(); ++f) m.view.faces[f].id = cut.view.faces[f].id;
+    Sweep_candidates c = find_sweeps(m.view, 0, o);
+    if (!c.sweeps.empty()) return {std::move(m), std::move(c.sweeps.front())};
+  }
+  Sweep_detection d = detect_sweep(cut.view, 0, o);
+  return {std::move(cut), std::move(d)};
+}
+
+// The hexes, report and face groups of one closed component, whose view `cut` numbers its
+// solid and faces as the whole mesh does (its faces from `first_face` on).
+inline Cad_mesh_result mesh_triangle_component(const Triangle_brep_model& cut, const Triangle_solid_mesh& mesh,
+                                               const Triangle_solid_options& options, double element_size,
+                                               std::size_t first_face) {
   using K = Triangle_solid_kernel;
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   Cad_mesh_result result;
-  result.format = "triangle mesh";
   const auto start = Clock::now();
-  const Triangle_brep_model model = make_triangle_brep(mesh, Triangle_brep_options{options.feature_angle});
-  const Brep_view& view = model.view;
   Cad_solid_report report;
-  report.solid_volume = CGAL::Polygon_mesh_processing::volume(model.mesh);
-  {
-    const auto box = CGAL::Polygon_mesh_processing::bbox(model.mesh);
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
-    result.element_size = options.element_size > 0 ? options.element_size : diagonal / 20;
-    if (!(result.element_size > 0) || !std::isfinite(result.element_size))
-      throw Sweep_error(Error_code::invalid_argument, "the element size must be a positive number");
-  }
-  for (const auto& face : {options.source_face, options.target_face})
-    if (face && *face >= view.faces.size())
-      throw Sweep_error(Error_code::invalid_argument, "there is no face " + std::to_string(*face) + "; the segmentation found " +
-                                                          std::to_string(view.faces.size()));
+  report.solid = cut.view.solids[0].id;
+  report.solid_volume = CGAL::Polygon_mesh_processing::volume(cut.mesh);
+  const std::size_t faces = cut.view.faces.size();
+  const auto local = [&](const std::optional<std::size_t>& f) {
+    return f && *f >= first_face && *f < first_face + faces ? std::optional<std::size_t>(*f - first_face) : std::nullopt;
+  };
   Sweep_detection_options o;
-  o.source_face = options.source_face;
-  o.target_face = options.target_face;
+  o.source_face = local(options.source_face);
+  o.target_face = local(options.target_face);
   o.direction = options.direction;
-  const Sweep_detection d = detect_sweep(view, 0, o);
+  const Triangle_solid_sweep found =
+      find_triangle_solid_sweep(cut, mesh, Triangle_brep_options{options.feature_angle, {}}, o);
+  const Triangle_brep_model& model = found.model;
+  const Brep_view& view = model.view;
+  const Sweep_detection& d = found.detection;
   report.seconds_detection = seconds_since(start);
   const auto interval_start = Clock::now();
-  const std::vector<std::size_t> counts = assign_sweep_intervals(view, {d}, result.element_size, options.layers);
+  const std::vector<std::size_t> counts = assign_sweep_intervals(view, {d}, element_size, options.layers);
   result.seconds_intervals = seconds_since(interval_start);
 
   const auto meshing_start = Clock::now();
@@ -361,10 +394,10 @@ inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& mesh,
     if (v.structured_source)
       source = mesh_cap_structured<K>(v.volume.source.surface, v.volume.source.loops[0], v.source_corner_nodes);
     else
-      source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, result.element_size);
+      source = mesh_cap_unstructured<K>(v.volume.source.surface, v.volume.source.loops, element_size);
   } catch (const Sweep_error& e) {
     std::ostringstream hint;
-    hint << "the source " << view.face_name(d.source) << " cannot be meshed at element size " << result.element_size
+    hint << "the source " << view.face_name(d.source) << " cannot be meshed at element size " << element_size
          << " (a smaller one may help): " << e.what();
     throw Sweep_error(e.code(), hint.str());
   }
@@ -373,8 +406,8 @@ inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& mesh,
 
   const auto check_start = Clock::now();
   report.meshed = true;
-  report.source_face = d.source;
-  report.target_face = d.target;
+  report.source_face = view.faces[d.source].id;
+  report.target_face = view.faces[d.target].id;
   report.source_surface = view.faces[d.source].surface_type;
   report.target_surface = view.faces[d.target].surface_type;
   report.kind = d.kind;
@@ -390,7 +423,7 @@ inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& mesh,
     auto& t = trees[face];
     if (!t) {
       const auto& m = model.faces[face].submesh;
-      t = std::make_unique<Tree>(faces(m).first, faces(m).second, m);
+      t = std::make_unique<Tree>(CGAL::faces(m).first, CGAL::faces(m).second, m);
     }
     return std::sqrt(t->squared_distance(p));
   };
@@ -416,10 +449,127 @@ inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& mesh,
   std::map<std::size_t, std::vector<Hex_face>> by_face;
   for (const auto& [face, f] : on_face) by_face[face].push_back(f);
   for (auto& [face, fs] : by_face)
-    out.boundary_groups.push_back({"face_" + std::to_string(view.faces[face].id), Boundary_group::Kind::brep_face, std::move(fs)});
-  std::fill(out.hex_volume.begin(), out.hex_volume.end(), 0);
-  out.volume_names = {"solid_0"};
+    out.boundary_groups.push_back(
+        {"face_" + std::to_string(view.faces[face].id), Boundary_group::Kind::brep_face, std::move(fs)});
   result.solids.push_back(report);
+  return result;
+}
+
+} // namespace internal
+
+// Meshes the solids that the closed triangle mesh `mesh` bounds, one per connected component
+// (disjoint solids in one file; one inside another, a cavity, is refused): segmentation,
+// detection, intervals, caps, sweep(). The report is the CAD one, one solid per component in
+// the order of their first triangles, their faces numbered by the segmentation one solid after
+// the other (options.source_face and target_face name faces of one solid): boundary nodes'
+// distance to the face's triangles, the hexes' volume against the enclosed volume; volume
+// `solid_<k>` and groups `face_<n>` in the mesh. Throws Sweep_error: invalid_mesh for a mesh
+// that bounds no solid, not_sweepable with the detection's reason.
+inline Cad_mesh_result mesh_triangle_mesh_solid(const Triangle_solid_mesh& input, const Triangle_solid_options& options = {}) {
+  using K = Triangle_solid_kernel;
+  using Mesh = Triangle_solid_mesh;
+  Cad_mesh_result result;
+  result.format = "triangle mesh";
+  Mesh mesh = input;
+  mesh.collect_garbage();
+  internal::check_closed_triangle_mesh(mesh);
+  {
+    const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    result.element_size = options.element_size > 0 ? options.element_size : diagonal / 20;
+    if (!(result.element_size > 0) || !std::isfinite(result.element_size))
+      throw Sweep_error(Error_code::invalid_argument, "the element size must be a positive number");
+  }
+
+  // The components as meshes of their own, in the order of their first triangles, their
+  // vertices and triangles in the input's order (one component is the input itself).
+  const auto [component, count] = internal::triangle_mesh_components(mesh);
+  std::vector<Mesh> parts(count);
+  {
+    std::vector<Mesh::Vertex_index> vertex(mesh.number_of_vertices());
+    for (auto v : mesh.vertices())
+      vertex[std::size_t(v)] = parts[component[std::size_t(mesh.face(mesh.halfedge(v)))]].add_vertex(mesh.point(v));
+    for (auto f : mesh.faces()) {
+      std::array<Mesh::Vertex_index, 3> t;
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[k++] = vertex[std::size_t(v)];
+      parts[component[std::size_t(f)]].add_face(t[0], t[1], t[2]);
+    }
+  }
+  // A component inside another bounds a cavity: the solid between them has two shells.
+  if (count > 1)
+    for (std::size_t a = 0; a < count; ++a) {
+      const CGAL::Side_of_triangle_mesh<Mesh, K> inside(parts[a]);
+      for (std::size_t b = 0; b < count; ++b)
+        if (b != a && inside(parts[b].point(*parts[b].vertices().begin())) == CGAL::ON_BOUNDED_SIDE)
+          throw Sweep_error(Error_code::invalid_mesh,
+                            "triangle solid: component " + std::to_string(b) + " of " + std::to_string(count) + " (at " +
+                                internal::point_to_string(parts[b].point(*parts[b].vertices().begin())) +
+                                ") lies inside component " + std::to_string(a) +
+                                ": a solid with a cavity is not sweepable (disjoint solids are meshed one by one)");
+    }
+  // A message about component c, which names it "solid <c>" or, segmented alone, "solid 0".
+  const auto in_solid = [n = count](std::size_t c, const std::string& what) {
+    const std::string name = "solid " + std::to_string(c) + " of " + std::to_string(n);
+    for (const std::string& own : {"solid " + std::to_string(c), std::string("solid 0")})
+      if (what.compare(0, own.size(), own) == 0) return name + what.substr(own.size());
+    return name + ": " + what;
+  };
+  std::vector<Triangle_brep_model> models;
+  std::vector<std::size_t> first_face{0};
+  for (std::size_t c = 0; c < count; ++c) {
+    try {
+      models.push_back(make_triangle_brep(parts[c], Triangle_brep_options{options.feature_angle, {}}));
+    } catch (const Sweep_error& e) {
+      if (count == 1) throw;
+      throw Sweep_error(e.code(), in_solid(c, e.what()));
+    }
+    Brep_view& view = models.back().view;
+    view.solids[0].id = c;
+    for (std::size_t f = 0; f < view.faces.size(); ++f) view.faces[f].id = first_face.back() + f;
+    first_face.push_back(first_face.back() + view.faces.size());
+  }
+  const std::size_t faces = first_face.back();
+  const auto solid_of = [&](std::size_t f) {
+    return std::size_t(std::upper_bound(first_face.begin(), first_face.end(), f) - first_face.begin()) - 1;
+  };
+  for (const auto& face : {options.source_face, options.target_face})
+    if (face && *face >= faces)
+      throw Sweep_error(Error_code::invalid_argument, "there is no face " + std::to_string(*face) + "; the segmentation found " +
+                                                          std::to_string(faces));
+  if (options.source_face && options.target_face && solid_of(*options.source_face) != solid_of(*options.target_face))
+    throw Sweep_error(Error_code::invalid_argument, "faces " + std::to_string(*options.source_face) + " and " +
+                                                        std::to_string(*options.target_face) + " belong to different solids (" +
+                                                        std::to_string(solid_of(*options.source_face)) + " and " +
+                                                        std::to_string(solid_of(*options.target_face)) + ")");
+
+  auto& out = result.mesh;
+  for (std::size_t c = 0; c < count; ++c) {
+    Cad_mesh_result part;
+    try {
+      part = internal::mesh_triangle_component(models[c], parts[c], options, result.element_size, first_face[c]);
+    } catch (const Sweep_error& e) {
+      if (count == 1) throw;
+      throw Sweep_error(e.code(), in_solid(c, e.what()));
+    }
+    const auto node0 = std::uint32_t(out.points.size()), hex0 = std::uint32_t(out.hexes.size());
+    out.points.insert(out.points.end(), part.mesh.points.begin(), part.mesh.points.end());
+    out.node_level.insert(out.node_level.end(), part.mesh.node_level.begin(), part.mesh.node_level.end());
+    for (auto h : part.mesh.hexes) {
+      for (auto& i : h) i += node0;
+      out.hexes.push_back(h);
+    }
+    out.hex_layer.insert(out.hex_layer.end(), part.mesh.hex_layer.begin(), part.mesh.hex_layer.end());
+    out.hex_volume.insert(out.hex_volume.end(), part.mesh.hexes.size(), std::int32_t(c));
+    for (auto& g : part.mesh.boundary_groups) {
+      for (auto& f : g.faces) f.hex += hex0;
+      out.boundary_groups.push_back(std::move(g));
+    }
+    out.volume_names.push_back("solid_" + std::to_string(c));
+    result.solids.push_back(part.solids[0]);
+    result.seconds_intervals += part.seconds_intervals;
+  }
   result.quality = quality_report<K>(out);
   std::vector<Hex_face> outside;
   for (const auto& g : out.boundary_groups) outside.insert(outside.end(), g.faces.begin(), g.faces.end());
