@@ -567,17 +567,80 @@ TEST(TriangleSolid, Refusals) {
   EXPECT_NE(t.find("solid 0 is not one-to-one sweepable: 4 faces cannot be linking faces"), std::string::npos) << t;
 }
 
-TEST(TriangleSolidFile, ReadsOffAndStlAndRefusesBadSoups) {
+// The points of a mesh, sorted: equal for two meshes of the same nodes in any order.
+std::vector<std::array<double, 3>> sorted_points(const Hex_mesh<Point_3>& mesh) {
+  std::vector<std::array<double, 3>> p;
+  for (const auto& q : mesh.points) p.push_back({q.x(), q.y(), q.z()});
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+TEST(TriangleSolidFile, OffStlPlyAndObjMeshTheSame) {
   const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids";
   fs::create_directories(dir);
-  const Mesh box = extrusion(rectangle, 1.5, 2, 2);
-  for (const char* name : {"box.off", "box.stl"}) {
-    const std::string path = (dir / name).string();
-    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(path, box, CGAL::parameters::stream_precision(17)));
-    const Mesh back = read_triangle_solid(path);
-    EXPECT_EQ(back.number_of_faces(), box.number_of_faces()) << name;
-    EXPECT_EQ(back.number_of_vertices(), box.number_of_vertices()) << name;
+  // The L (unstructured caps) and the cylinder (a seam), written by CGAL::IO in every format.
+  for (const Mesh& part : {extrusion(ell, 1, 2, 2), extrusion(regular_polygon(24, 1), 2, 1, 3)}) {
+    Triangle_solid_options o;
+    o.element_size = 0.25;
+    const Cad_mesh_result direct = mesh_triangle_mesh_solid(part, o);
+    for (const char* name : {"part.off", "part.stl", "part.ply", "part.obj"}) {
+      // Binary STL (CGAL's default) stores floats and triangles, not vertices: the points come
+      // back rounded to float, the vertices numbered as merged, so the seam may start elsewhere.
+      const bool stl = std::string(name) == "part.stl";
+      const std::string path = (dir / name).string();
+      ASSERT_TRUE(CGAL::IO::write_polygon_mesh(path, part, CGAL::parameters::stream_precision(17))) << name;
+      const Mesh back = read_triangle_solid(path);
+      EXPECT_EQ(back.number_of_faces(), part.number_of_faces()) << name;
+      ASSERT_EQ(back.number_of_vertices(), part.number_of_vertices()) << name;
+      // Every point read back exactly (to a float's precision from STL).
+      for (auto v : back.vertices()) {
+        double nearest = HUGE_VAL;
+        for (auto w : part.vertices()) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(back.point(v), part.point(w))));
+        EXPECT_LE(nearest, stl ? 1e-7 : 0.0) << name << ": " << back.point(v);
+      }
+      const Cad_mesh_result r = mesh_triangle_mesh_solid(back, o);
+      check_solid(back, r, 0.02);
+      EXPECT_EQ(r.solids[0].hexes, direct.solids[0].hexes) << name;
+      EXPECT_EQ(r.solids[0].layers, direct.solids[0].layers) << name;
+      EXPECT_EQ(r.mesh.boundary_groups.size(), direct.mesh.boundary_groups.size()) << name;
+      EXPECT_NEAR(r.solids[0].mesh_volume, direct.solids[0].mesh_volume, (stl ? 1e-6 : 1e-12) * direct.solids[0].mesh_volume) << name;
+      if (!stl) EXPECT_EQ(sorted_points(r.mesh), sorted_points(direct.mesh)) << name;  // the same nodes
+    }
   }
+}
+
+TEST(TriangleSolidFile, UnreadableFilesAndUnknownFormats) {
+  const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids";
+  fs::create_directories(dir);
+  const auto refused = [&](const std::string& path, Error_code code) {
+    try {
+      read_triangle_solid(path);
+    } catch (const Sweep_error& e) {
+      EXPECT_EQ(e.code(), code) << e.what();
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string missing = (dir / "missing.ply").string();
+  fs::remove(missing);
+  EXPECT_EQ(refused(missing, Error_code::io_error), "cannot read '" + missing + "': No such file or directory");
+  const std::string unknown = (dir / "part.xyz").string();
+  std::ofstream(unknown) << "0 0 0\n";
+  EXPECT_EQ(refused(unknown, Error_code::invalid_argument),
+            "'" + unknown + "': unknown mesh format 'xyz'; expected .off, .stl, .ply or .obj");
+  for (const char* name : {"bad.ply", "bad.obj", "bad.stl"}) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n0 0\n";
+    EXPECT_EQ(refused(path, Error_code::parse_error), "'" + path + "': not a valid " + std::string(name).substr(4) +
+                                                          " file (CGAL's reader rejected it or found no faces)") << name;
+    std::ofstream(path, std::ios::trunc).flush();
+    EXPECT_EQ(refused(path, Error_code::parse_error), "'" + path + "': the file is empty") << name;
+  }
+}
+
+TEST(TriangleSolidFile, RefusesBadSoups) {
+  const fs::path dir = fs::temp_directory_path() / "sweep_mesher_3_triangle_solids";
+  fs::create_directories(dir);
   const auto refused = [&](const std::string& text) {
     const std::string path = (dir / "bad.off").string();
     std::ofstream(path) << text;
@@ -645,6 +708,29 @@ TEST(TriangleSolidTool, MeshesAnStlFile) {
   std::set<std::string> faces;
   for (int f = 0; f < 8; ++f) faces.insert("\"face_" + std::to_string(f) + "\"");
   EXPECT_EQ(groups, faces);
+
+  // The same part as PLY and OBJ: the same mesh.
+  for (const char* ext : {"ply", "obj"}) {
+    const std::string file = (dir / ("part." + std::string(ext))).string(), mesh_file = (dir / ("part_" + std::string(ext) + ".msh")).string(),
+                      report_file = (dir / ("r_" + std::string(ext) + ".json")).string();
+    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(file, part, CGAL::parameters::stream_precision(17)));
+    std::string said;
+    ASSERT_EQ(run(file + " --element-size 0.25 --feature-angle 30 -o " + mesh_file + " --msh-ascii --report " + report_file, said), 0) << said;
+    const nlohmann::json other = nlohmann::json::parse(std::ifstream(report_file));
+    EXPECT_EQ(other.at("hexes"), report.at("hexes")) << ext;
+    EXPECT_EQ(other.at("solids")[0].at("layers"), 4) << ext;
+    EXPECT_NEAR(other.at("solids")[0].at("mesh_volume").get<double>(), solid.at("mesh_volume").get<double>(), 1e-12) << ext;
+    EXPECT_TRUE(fs::exists(mesh_file)) << ext;
+  }
+  // An unreadable file and an unknown format: status 2, the file named, nothing written.
+  for (const auto& [file, reason] : {std::pair<std::string, std::string>{(dir / "missing.obj").string(), "cannot read '"},
+                                     {(dir / "part.xyz").string(), "part.xyz': unknown input format '.xyz'"}}) {
+    if (file.find("xyz") != std::string::npos) std::ofstream(file) << "0 0 0\n";
+    std::string why;
+    EXPECT_NE(run(file + " -o " + (dir / "none.msh").string(), why), 0) << why;
+    EXPECT_NE(why.find(reason), std::string::npos) << why;
+    EXPECT_FALSE(fs::exists(dir / "none.msh"));
+  }
 
   // Refusals: the reason on stderr, status 2 (bad input), nothing written.
   const auto refused = [&](const std::string& name, const Mesh& mesh, const std::string& reason) {

@@ -7,6 +7,8 @@
 #include <Sweep_mesher_3/IO/write_hex_mesh.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -231,7 +233,12 @@ Request parse_command_line(int argc, char** argv, Options& o) {
       const long n = std::strtol(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || n < 0 || n > 1024) usage_error("--threads: expected a count from 0 to 1024, got '" + v + "'");
       o.threads = unsigned(n);
-    } else usage_error("unknown argument '" + a + "'");
+    } else if (const std::string e = internal::lower_case_extension(a);
+               a[0] != '-' && std::any_of(e.begin(), e.end(), [](unsigned char c) { return std::isalpha(c) != 0; }))
+      usage_error("'" + a + "': unknown input format '" + e +
+                  "'; a solid is a closed triangle mesh (.stl, .off, .ply, .obj) or a CAD file (.step, .stp, .brep, .brp), "
+                  "a case a .json file");
+    else usage_error("unknown argument '" + a + "'");
   }
   if (quadratic_nodes_given && o.order != 2) usage_error("--quadratic-nodes goes with --order 2");
   if (o.order == 2 && (o.layer >= 0 || o.level_surfaces))
@@ -270,7 +277,7 @@ Request parse_command_line(int argc, char** argv, Options& o) {
   if (o.feature_angle && o.solid_file.empty())
     usage_error("--feature-angle goes with a triangle-mesh solid (.stl, .off, .ply, .obj given alone)");
   if (!o.solid_file.empty() && (o.solid || o.skip_unsweepable))
-    usage_error("--solid and --skip-unsweepable go with a CAD file; a triangle-mesh solid is one solid");
+    usage_error("--solid and --skip-unsweepable go with a CAD file; every solid of a triangle-mesh file is meshed");
   if (o.cad_file.empty() && o.solid_file.empty() && (o.solid || o.source_face || o.target_face || o.skip_unsweepable))
     usage_error("--solid, --source-face, --target-face and --skip-unsweepable go with a CAD file (.step, .stp, .brep, .brp)");
   if (!o.solid_file.empty() && (o.layer >= 0 || o.level_surfaces))
