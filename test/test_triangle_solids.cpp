@@ -397,6 +397,13 @@ TEST(TriangleSolid, DomedTubeSweepsBetweenItsCurvedRings) {
   EXPECT_EQ(std::set<std::size_t>({s.source_face, s.target_face}), std::set<std::size_t>(cut.annular.begin(), cut.annular.end()));
   EXPECT_EQ(s.layers, 12);
   EXPECT_EQ(r.mesh.boundary_groups.size(), 4u);
+  // A ring chosen as a cap stays whole, and the refusal says why it is no cap of that sweep.
+  o.source_face = cut.annular[0];
+  EXPECT_EQ(mesh_triangle_mesh_solid(mesh, o).solids[0].source_face, cut.annular[0]);
+  o.target_face = side;
+  const std::string onto_side = refusal(mesh, o);
+  EXPECT_NE(onto_side.find("(curved) has 2 loops and the target face " + std::to_string(side) + " (curved) 1: a many-to-one sweep"),
+            std::string::npos) << onto_side;
 }
 
 TEST(TriangleSolidSegmentation, OuterLoopByAreaNotLength) {

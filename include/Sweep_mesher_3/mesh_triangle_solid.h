@@ -323,7 +323,8 @@ namespace internal {
 // One solid's sweep, found on the view where its curved rings (Triangle_brep_model::annular)
 // are cut by seams, as linking faces, or on one where one or two of them stay whole, as caps.
 // A ring that is a cap in some sweep is one: a whole ring is not four-sided, so only a sweep
-// between it and a face with as many loops uses it, and a linking ring would be cut.
+// between it and a face with as many loops uses it, and a linking ring would be cut. A ring
+// named as source or target stays whole, and its refusal is the whole view's.
 struct Triangle_solid_sweep {
   Triangle_brep_model model;
   Sweep_detection detection;
@@ -331,18 +332,24 @@ struct Triangle_solid_sweep {
 
 inline Triangle_solid_sweep find_triangle_solid_sweep(Triangle_brep_model cut, const Triangle_solid_mesh& mesh,
                                                       const Triangle_brep_options& brep, const Sweep_detection_options& o) {
-  const auto wanted = [&](std::size_t f) { return o.source_face == f || o.target_face == f; };
-  std::vector<std::vector<std::size_t>> whole;  // the faces to leave whole, tried in turn
   const std::vector<std::size_t>& rings = cut.annular;
-  std::vector<std::size_t> chosen;
+  std::vector<std::size_t> chosen;  // rings named as source or target: left whole in every try
   for (std::size_t f : rings)
-    if (wanted(f)) chosen.push_back(f);
-  if (!chosen.empty()) whole.push_back(chosen);
-  else if (rings.size() <= 6) {
+    if (o.source_face == f || o.target_face == f) chosen.push_back(f);
+  std::vector<std::vector<std::size_t>> whole;  // the faces to leave whole, tried in turn
+  const auto consider = [&](std::vector<std::size_t> faces) {
+    for (std::size_t f : chosen)
+      if (std::find(faces.begin(), faces.end(), f) == faces.end()) return;
+    whole.push_back(std::move(faces));
+  };
+  if (rings.size() <= 6) {
     for (std::size_t a = 0; a < rings.size(); ++a)
-      for (std::size_t b = a + 1; b < rings.size(); ++b) whole.push_back({rings[a], rings[b]});
-    for (std::size_t f : rings) whole.push_back({f});
+      for (std::size_t b = a + 1; b < rings.size(); ++b) consider({rings[a], rings[b]});
+    for (std::size_t f : rings) consider({f});
+  } else if (!chosen.empty()) {
+    whole.push_back(chosen);
   }
+  std::string refusal;  // of the first try, when a chosen ring is no cap
   for (const auto& faces : whole) {
     Triangle_brep_options b = brep;
     b.uncut_faces = faces;
@@ -351,7 +358,9 @@ inline Triangle_solid_sweep find_triangle_solid_sweep(Triangle_brep_model cut, c
     for (std::size_t f = 0; f < m.view.faces.size(); ++f) m.view.faces[f].id = cut.view.faces[f].id;
     Sweep_candidates c = find_sweeps(m.view, 0, o);
     if (!c.sweeps.empty()) return {std::move(m), std::move(c.sweeps.front())};
+    if (refusal.empty()) refusal = c.refusal;
   }
+  if (!chosen.empty()) throw Sweep_error(Error_code::not_sweepable, refusal);
   Sweep_detection d = detect_sweep(cut.view, 0, o);
   return {std::move(cut), std::move(d)};
 }
