@@ -7,9 +7,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
+#include "test_support.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,40 +26,13 @@ using Mesh = Hex_mesh<K::Point_3>;
 
 namespace {
 
+using test_support::faces_of;
+using test_support::opposite;
 const std::string source_dir = SWEEP_MESHER_3_SOURCE_DIR;
 
 json read_json(const std::string& path) {
   std::ifstream in(path);
   return json::parse(in);
-}
-
-// Outward faces of a positively oriented VTK hexahedron.
-constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
-struct Face_use {
-  std::size_t hex;
-  std::array<std::uint32_t, 4> nodes;  // outward cycle
-};
-
-std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces_of(const Mesh& mesh) {
-  std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces;
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
-    for (const auto& f : hex_faces) {
-      Face_use use{h, {mesh.hexes[h][f[0]], mesh.hexes[h][f[1]], mesh.hexes[h][f[2]], mesh.hexes[h][f[3]]}};
-      auto key = use.nodes;
-      std::sort(key.begin(), key.end());
-      faces[key].push_back(use);
-    }
-  return faces;
-}
-
-bool opposite(const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
-  for (int s = 0; s < 4; ++s) {
-    bool all = true;
-    for (int i = 0; i < 4 && all; ++i) all = a[i] == b[(s + 4 - i) % 4];
-    if (all) return true;
-  }
-  return false;
 }
 
 // Conformity: no two equal points, every face in one or two hexes (two: opposite cycles), each
@@ -150,29 +121,9 @@ Assembly_result<K> check_power_chain(const json& file) {
   return a;
 }
 
-struct Command_result {
-  int status;
-  std::string out, err;
-};
+using test_support::run_tool;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("assembly_file_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return dir / name;
-}
-
-Command_result run_tool(const std::string& arguments) {
-  const std::string out = scratch("stdout").string(), err = scratch("stderr").string();
-  const int raw = std::system((std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " >" + out + " 2>" + err).c_str());
-  const auto slurp = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(raw), slurp(out), slurp(err)};
-}
+fs::path scratch(const std::string& name) { return test_support::scratch_file("assembly_file_test", name); }
 
 // A square plate with a round hole and the pin that fills it: the test case spoilt below.
 json plate_and_pin() {
@@ -256,12 +207,8 @@ TEST(Assembly_file, tool_meshes_the_power_chain_file_as_the_builtin_case) {
   for (const char* key : {"hexes", "nodes", "min_scaled_jacobian", "mean_scaled_jacobian", "max_condition", "case"})
     EXPECT_EQ(a.at(key), b.at(key)) << key;
   EXPECT_EQ(a.at("paper_hexes").get<int>(), 33940);
-  const auto slurp = [](const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  const std::string vtu = slurp(mesh);
-  EXPECT_EQ(vtu, slurp(builtin_mesh));
+  const std::string vtu = test_support::read_file(mesh.string());
+  EXPECT_EQ(vtu, test_support::read_file(builtin_mesh.string()));
   EXPECT_NE(vtu.find("Name=\"volume\""), std::string::npos);  // the per-volume tag
   // Options of single volumes do not apply.
   const auto bad = run_tool(source_dir + "/cases/power_chain.json --layers 3");

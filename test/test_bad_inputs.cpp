@@ -18,9 +18,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <nlohmann/json.hpp>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +27,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,21 +38,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Runs `f`, which must throw Sweep_error with `code` and a message containing `part`.
-template <class F>
-void expect_error(F&& f, Error_code code, const std::string& part) {
-  try {
-    f();
-  } catch (const Sweep_error& e) {
-    EXPECT_EQ(int(e.code()), int(code)) << e.what();
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "message: " << e.what() << "\nexpected: " << part;
-    return;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a Sweep_error: " << e.what();
-    return;
-  }
-  ADD_FAILURE() << "no error; expected one containing '" << part << "'";
-}
+using test_support::expect_error;
+using test_support::run_tool;
 
 const double not_a_number = std::numeric_limits<double>::quiet_NaN();
 const double infinity = std::numeric_limits<double>::infinity();
@@ -91,11 +76,7 @@ Quad_mesh<K> grid(int n) {
   return mesh;
 }
 
-fs::path scratch_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("sweep_bad_inputs_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch_dir() { return test_support::scratch_directory("sweep_bad_inputs"); }
 
 fs::path write_file(const std::string& name, const std::string& text) {
   const fs::path path = scratch_dir() / name;
@@ -105,25 +86,6 @@ fs::path write_file(const std::string& name, const std::string& text) {
 
 std::string off_file(const std::string& text) {
   return write_file("mesh.off", text).string();
-}
-
-struct Command_result {
-  int status;
-  std::string out, err;
-};
-
-Command_result run_tool(const std::string& arguments) {
-  const fs::path dir = scratch_dir();
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  const auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
 // Every file in `dir` (none may be left behind by a failed write).

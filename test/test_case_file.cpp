@@ -9,6 +9,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <filesystem>
 #include <fstream>
@@ -38,11 +39,7 @@ json base_case() {
   })");
 }
 
-fs::path scratch_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("case_file_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch_file(const std::string& name) { return test_support::scratch_directory("case_file_test") / name; }
 
 // Writes `text` to a file, reads it, and returns the error message after the file name.
 std::string error_of(const std::string& text, Error_code expected) {

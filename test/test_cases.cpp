@@ -9,6 +9,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -37,33 +38,9 @@ Sweep_result<K> mesh_case(const std::string& name) {
   return mesh_case(name, builtin_case<K>(name).edge_nodes);
 }
 
-struct Command_result {
-  int status;
-  std::string out, err;
-};
+using test_support::run_tool;
 
-// Runs the tool with `arguments`, capturing stdout and stderr.
-Command_result run_tool(const std::string& arguments) {
-  const fs::path dir = fs::temp_directory_path() / ("sweep_mesh_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string command = std::string(SWEEP_MESHER_3_TOOL) + " " + arguments + " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  const auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(raw), slurp(out), slurp(err)};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sweep_mesh_files_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return test_support::scratch_file("sweep_mesh_files", name); }
 
 // A row of the README's case table (scripts/case-table writes it from the tool's reports).
 struct Table_row {
@@ -74,10 +51,7 @@ struct Table_row {
 };
 
 std::map<std::string, Table_row> readme_case_table() {
-  std::ifstream in(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/README.md");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string readme = text.str();
+  const std::string readme = test_support::read_file(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/README.md");
   const std::size_t begin = readme.find("<!-- case-table:begin -->"), end = readme.find("<!-- case-table:end -->");
   EXPECT_NE(begin, std::string::npos);
   EXPECT_NE(end, std::string::npos);
@@ -306,8 +280,7 @@ TEST(Tool, WritesOneLevelOrEveryLevelAsQuadSurfaces) {
   auto r = run_tool("--case twisted_block --layer 10 -o " + level.string());
   ASSERT_EQ(r.status, 0) << r.err;
   // Legacy VTK: a surface of the 100 quads of level 10, 121 points at z = 1.
-  std::ifstream in(level, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test_support::read_file(level.string());
   EXPECT_NE(text.find("POINTS 121 double"), std::string::npos);
   EXPECT_NE(text.find("CELLS 100 500"), std::string::npos);
   r = run_tool("--case twisted_block --layer 21 -o " + level.string());
@@ -455,7 +428,7 @@ TEST(Tool, ReadsCaseFiles) {
   const auto piped = scratch("piped.json");
   const int raw = std::system(("cat " + cases + "twisted_block.json | " + SWEEP_MESHER_3_TOOL +
                                " --case-file /dev/stdin --quiet --report " + piped.string()).c_str());
-  ASSERT_EQ(WEXITSTATUS(raw), 0);
+  ASSERT_EQ(test_support::exit_status(raw), 0);
   std::ifstream p(piped);
   EXPECT_EQ(nlohmann::json::parse(p).at("hexes").get<int>(), 2000);
   const auto broken = scratch("broken.json");
@@ -476,8 +449,7 @@ TEST(Tool, MeshesThePowerChainAssembly) {
   EXPECT_EQ(json.at("inverted").get<int>(), 0);
   EXPECT_GE(json.at("hexes").get<double>(), 0.75 * 33940);
   EXPECT_LE(json.at("hexes").get<double>(), 1.25 * 33940);
-  std::ifstream msh(mesh, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
+  const std::string text = test_support::read_file(mesh.string());
   // Each volume a physical group under the case file's name, made fit for solvers; the caps
   // and sides named groups, those two volumes share interfaces.
   for (const char* name : {"\"plate_1\"", "\"plate_2\"", "\"pin_A_segment_1\"", "\"pin_B_segment_5\""})
