@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -87,7 +88,8 @@ struct Read_back {
   std::map<std::string, std::vector<std::vector<long>>> sets;  // "kind name": rows
 };
 
-std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
+using SM::test_support::read_file;
+using SM::test_support::shell_quote;
 
 // Runs `command`, returning its exit status and standard output.
 int run(const std::string& command, std::string& output) {
@@ -104,15 +106,11 @@ int run(const std::string& command, std::string& output) {
 // Reads all `paths` in one launch of the oracle (its imports take a second).
 std::vector<Read_back> read_back(const std::string& reader, const std::vector<std::string>& paths) {
   const std::string errors = paths.front() + "." + reader + ".err";
-  std::string command = shell_quote(SWEEP_MESHER_3_PYTHON3) + " " +
-                        shell_quote(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/test/oracles/read_mesh.py") + " " + reader;
+  std::string command = SM::test_support::python_oracle("read_mesh.py") + " " + reader;
   for (const std::string& path : paths) command += " " + shell_quote(path);
   std::string output;
   const int status = run(command + " 2>" + shell_quote(errors), output);
-  std::ifstream error_stream(errors);
-  std::stringstream error_text;
-  error_text << error_stream.rdbuf();
-  EXPECT_EQ(status, 0) << reader << " failed on " << paths.front() << "...:\n" << error_text.str();
+  EXPECT_EQ(status, 0) << reader << " failed on " << paths.front() << "...:\n" << read_file(errors);
   std::vector<Read_back> results;
   Read_back result;
   std::istringstream in(output);
@@ -248,20 +246,10 @@ std::vector<std::int32_t> plus_one(const Values& values) {
   return result;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 class Writers : public ::testing::Test {
 protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(::testing::TempDir()) / ("sweep_io_" + std::to_string(getpid()) + "_" + info->name())).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = SM::test_support::fresh_test_directory("sweep_io");
   }
   void TearDown() override {
     std::error_code ec;
@@ -646,17 +634,7 @@ TEST_F(Writers, surface_mesh_helper_writes_its_quads) {
 
 // --- boundary groups ---------------------------------------------------------------------
 
-template <class F>
-void expect_sweep_error(F&& f, SM::Error_code code, const std::string& needle) {
-  try {
-    f();
-  } catch (const SM::Sweep_error& e) {
-    EXPECT_EQ(int(e.code()), int(code)) << e.what();
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    return;
-  }
-  ADD_FAILURE() << "no Sweep_error containing '" << needle << "'";
-}
+using SM::test_support::expect_error;
 
 
 // The block with its boundary in six groups, one for each face of a hex (bottom 0, top 1,
@@ -1005,12 +983,12 @@ TEST_F(Writers, abaqus_input_has_nodes_elements_and_the_sets_and_surfaces_of_eac
   }
   Mesh clash = mesh;  // group "right"'s element set against a volume's name
   clash.volume_names[0] = "right_elements";
-  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), clash); }, SM::Error_code::invalid_argument,
-                     "two element sets would be named 'RIGHT_ELEMENTS'");
-  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D20R"); }, SM::Error_code::invalid_argument,
-                     "Abaqus element type 'C3D20R' does not fit 8-node hexahedra");
-  expect_sweep_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D8, X"); }, SM::Error_code::invalid_argument,
-                     "'C3D8, X'");
+  expect_error([&] { SM::write_abaqus(file("bad.inp"), clash); }, SM::Error_code::invalid_argument,
+               "two element sets would be named 'RIGHT_ELEMENTS'");
+  expect_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D20R"); }, SM::Error_code::invalid_argument,
+               "Abaqus element type 'C3D20R' does not fit 8-node hexahedra");
+  expect_error([&] { SM::write_abaqus(file("bad.inp"), mesh, "C3D8, X"); }, SM::Error_code::invalid_argument,
+               "'C3D8, X'");
   EXPECT_FALSE(fs::exists(file("bad.inp")));
 }
 
@@ -1068,10 +1046,10 @@ TEST_F(Writers, exodus_has_a_named_block_per_volume_and_a_named_side_set_and_nod
   // An unwritable place is an io_error naming the file, and leaves nothing behind.
   const std::vector<std::string> before = entries();
   const std::string missing = file("no_such_dir/block.exo");
-  expect_sweep_error([&] { SM::write_exodus(missing, mesh); }, SM::Error_code::io_error,
-                     "cannot write '" + missing + "': No such file or directory");
+  expect_error([&] { SM::write_exodus(missing, mesh); }, SM::Error_code::io_error,
+               "cannot write '" + missing + "': No such file or directory");
   fs::create_directory(file("a_directory.exo"));
-  expect_sweep_error([&] { SM::write_exodus(file("a_directory.exo"), mesh); }, SM::Error_code::io_error, "is a directory");
+  expect_error([&] { SM::write_exodus(file("a_directory.exo"), mesh); }, SM::Error_code::io_error, "is a directory");
   fs::remove(file("a_directory.exo"));
   EXPECT_EQ(entries(), before);
 #endif
@@ -1107,7 +1085,7 @@ TEST_F(Writers, bad_names_and_faces_are_rejected_by_every_writer_before_any_file
 #endif
   for (const auto& [mesh, message] : bad)
     for (const std::string& name : formats)
-      expect_sweep_error([&, m = &mesh] { SM::write_hex_mesh(file(name), *m); }, SM::Error_code::invalid_argument, message);
+      expect_error([&, m = &mesh] { SM::write_hex_mesh(file(name), *m); }, SM::Error_code::invalid_argument, message);
   EXPECT_TRUE(entries().empty());
   // All writers accept the mesh itself, and a group without faces.
   Mesh with_empty_group = good;
@@ -1121,7 +1099,7 @@ TEST_F(Writers, bad_names_and_faces_are_rejected_by_every_writer_before_any_file
 TEST_F(Writers, vtk_mesh_and_its_boundary_file_appear_together_or_not_at_all) {
   const Mesh mesh = grouped_block_mesh();
   fs::create_directory(file("mesh_boundary.vtu"));  // the boundary cannot be written
-  expect_sweep_error([&] { SM::write_vtu(file("mesh.vtu"), mesh); }, SM::Error_code::io_error, "is a directory");
+  expect_error([&] { SM::write_vtu(file("mesh.vtu"), mesh); }, SM::Error_code::io_error, "is a directory");
   EXPECT_EQ(entries(), std::vector<std::string>{"mesh_boundary.vtu"});
   Mesh no_groups = mesh;
   no_groups.boundary_groups.clear();
@@ -1150,16 +1128,16 @@ TEST_F(Writers, missing_directory_or_file_in_the_path_is_an_io_error_naming_the_
   const Mesh mesh = block_mesh();
   for (const std::string ext : {".vtu", ".vtk", ".msh", ".mesh", ".inp"}) {
     const std::string path = file("no_such_dir/mesh" + ext);
-    expect_sweep_error([&] { SM::write_hex_mesh(path, mesh); }, SM::Error_code::io_error,
-                       "cannot write '" + path + "': No such file or directory");
+    expect_error([&] { SM::write_hex_mesh(path, mesh); }, SM::Error_code::io_error,
+                 "cannot write '" + path + "': No such file or directory");
   }
   std::ofstream(file("plain.txt")) << "x";
   const std::string under_file = file("plain.txt/mesh.vtu");
-  expect_sweep_error([&] { SM::write_vtu(under_file, mesh); }, SM::Error_code::io_error,
-                     "cannot write '" + under_file + "': Not a directory");
+  expect_error([&] { SM::write_vtu(under_file, mesh); }, SM::Error_code::io_error,
+               "cannot write '" + under_file + "': Not a directory");
   fs::create_directory(file("a_directory.vtu"));
-  expect_sweep_error([&] { SM::write_vtu(file("a_directory.vtu"), mesh); }, SM::Error_code::io_error,
-                     "is a directory");
+  expect_error([&] { SM::write_vtu(file("a_directory.vtu"), mesh); }, SM::Error_code::io_error,
+               "is a directory");
   EXPECT_EQ(entries(), (std::vector<std::string>{"a_directory.vtu", "plain.txt"}));
 }
 
@@ -1168,8 +1146,8 @@ TEST_F(Writers, read_only_target_is_refused_and_kept) {
   const std::string path = file("locked.msh");
   std::ofstream(path) << "old content";
   fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
-  expect_sweep_error([&] { SM::write_msh(path, mesh); }, SM::Error_code::io_error,
-                     "cannot write '" + path + "': the file is read-only");
+  expect_error([&] { SM::write_msh(path, mesh); }, SM::Error_code::io_error,
+               "cannot write '" + path + "': the file is read-only");
   EXPECT_EQ(read_file(path), "old content");
   EXPECT_EQ(entries(), std::vector<std::string>{"locked.msh"});
 }
@@ -1193,32 +1171,32 @@ TEST_F(Writers, bad_input_is_rejected_before_any_file_is_touched) {
 
   Mesh nan = good;
   nan.points[5] = Point(0, std::nan(""), 0);
-  expect_sweep_error([&] { SM::write_hex_mesh(path, nan); }, SM::Error_code::invalid_argument,
-                     "point 5 has a non-finite coordinate");
+  expect_error([&] { SM::write_hex_mesh(path, nan); }, SM::Error_code::invalid_argument,
+               "point 5 has a non-finite coordinate");
   Mesh out_of_range = good;
   out_of_range.hexes[3][6] = 99;
-  expect_sweep_error([&] { SM::write_hex_mesh(path, out_of_range); }, SM::Error_code::invalid_mesh,
-                     "hexahedron 3 refers to point 99 of 36");
+  expect_error([&] { SM::write_hex_mesh(path, out_of_range); }, SM::Error_code::invalid_mesh,
+               "hexahedron 3 refers to point 99 of 36");
   Mesh short_layer = good;
   short_layer.hex_layer.pop_back();
-  expect_sweep_error([&] { SM::write_hex_mesh(path, short_layer); }, SM::Error_code::invalid_argument,
-                     "'layer' has 11 values for 12 hexahedra");
+  expect_error([&] { SM::write_hex_mesh(path, short_layer); }, SM::Error_code::invalid_argument,
+               "'layer' has 11 values for 12 hexahedra");
   Mesh negative_volume = good;
   negative_volume.hex_volume[2] = -1;
-  expect_sweep_error([&] { SM::write_hex_mesh(path, negative_volume); }, SM::Error_code::invalid_argument,
-                     "hexahedron 2 has volume -1");
-  expect_sweep_error([&] { SM::write_hex_mesh(path, good, {{"bad name", std::vector<double>(12, 1.0)}}); },
-                     SM::Error_code::invalid_argument, "'bad name'");
-  expect_sweep_error([&] { SM::write_hex_mesh(path, good, {{"layer", std::vector<double>(12, 1.0)}}); },
-                     SM::Error_code::invalid_argument, "two data arrays are named 'layer'");
+  expect_error([&] { SM::write_hex_mesh(path, negative_volume); }, SM::Error_code::invalid_argument,
+               "hexahedron 2 has volume -1");
+  expect_error([&] { SM::write_hex_mesh(path, good, {{"bad name", std::vector<double>(12, 1.0)}}); },
+               SM::Error_code::invalid_argument, "'bad name'");
+  expect_error([&] { SM::write_hex_mesh(path, good, {{"layer", std::vector<double>(12, 1.0)}}); },
+               SM::Error_code::invalid_argument, "two data arrays are named 'layer'");
   std::vector<double> jacobian(12, 0.5);
   jacobian[4] = std::nan("");
-  expect_sweep_error([&] { SM::write_hex_mesh(path, good, {{"scaled_jacobian", jacobian}}); },
-                     SM::Error_code::invalid_argument, "non-finite value at cell 4");
-  expect_sweep_error([&] { SM::write_hex_mesh(file("mesh.stl"), good); }, SM::Error_code::invalid_argument,
-                     "unknown extension '.stl'; supported: .vtu, .vtk, .msh, .mesh, .inp");
-  expect_sweep_error([&] { SM::write_quad_surface(file("cap.obj"), good.points, {}); },
-                     SM::Error_code::invalid_argument, "supported: .vtu, .vtk, .msh, .mesh, .off");
+  expect_error([&] { SM::write_hex_mesh(path, good, {{"scaled_jacobian", jacobian}}); },
+               SM::Error_code::invalid_argument, "non-finite value at cell 4");
+  expect_error([&] { SM::write_hex_mesh(file("mesh.stl"), good); }, SM::Error_code::invalid_argument,
+               "unknown extension '.stl'; supported: .vtu, .vtk, .msh, .mesh, .inp");
+  expect_error([&] { SM::write_quad_surface(file("cap.obj"), good.points, {}); },
+               SM::Error_code::invalid_argument, "supported: .vtu, .vtk, .msh, .mesh, .off");
   EXPECT_EQ(read_file(path), "old content");
   EXPECT_EQ(entries(), std::vector<std::string>{"target.vtu"});
 }
@@ -1266,8 +1244,8 @@ TEST_F(Writers, write_error_midway_leaves_no_partial_file_and_the_target_unchang
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
   for (const std::string name : {"target.vtu", "fresh.vtk", "fresh.msh"}) {
     const std::string target = file(name);
-    expect_sweep_error([&] { SM::write_hex_mesh(target, big); }, SM::Error_code::io_error,
-                       "cannot write '" + target + "': File too large");
+    expect_error([&] { SM::write_hex_mesh(target, big); }, SM::Error_code::io_error,
+                 "cannot write '" + target + "': File too large");
   }
   setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, previous_handler);

@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,30 +43,15 @@ using P3 = SM::Path_kernel::Point_3;
 using V3 = SM::Path_kernel::Vector_3;
 using Xyz = std::array<double, 3>;
 
-std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
-bool found(const std::string& path) { return !path.empty() && path.find("NOTFOUND") == std::string::npos; }
-
-// Runs `command` in `directory`, its output to `log`; returns the exit status.
-int run(const std::string& directory, const std::string& command, const std::string& log) {
-  const int status =
-      std::system(("cd " + shell_quote(directory) + " && " + command + " > " + shell_quote(log) + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using SM::test_support::found;
+using SM::test_support::read_file;
+using SM::test_support::run;
+using SM::test_support::shell_quote;
 
 class Quadratic : public ::testing::Test {
 protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(::testing::TempDir()) / ("sweep_quadratic_" + std::to_string(getpid()) + "_" + info->name())).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = SM::test_support::fresh_test_directory("sweep_quadratic");
   }
   void TearDown() override {
     std::error_code ec;
@@ -113,9 +99,8 @@ struct Read_cell {
 
 std::vector<Read_cell> read_cells(const std::string& reader, const std::string& path) {
   const std::string log = path + "." + reader + ".out";
-  const std::string command = shell_quote(SWEEP_MESHER_3_PYTHON3) + " " +
-                              shell_quote(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/test/oracles/quadratic_nodes.py") +
-                              " " + reader + " " + shell_quote(path);
+  const std::string command =
+      SM::test_support::python_oracle("quadratic_nodes.py") + " " + reader + " " + shell_quote(path);
   EXPECT_EQ(run(fs::path(path).parent_path().string(), command, log), 0) << read_file(log);
   std::istringstream in(read_file(log));
   std::vector<Read_cell> cells;

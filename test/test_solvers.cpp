@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -115,31 +116,15 @@ const Beam& twisted_beam() {
   return beam;
 }
 
-std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
-
-// CMake's find_program and find_path leave "...-NOTFOUND" for what they do not find.
-bool found(const std::string& path) { return !path.empty() && path.find("NOTFOUND") == std::string::npos; }
-
-// Runs `command` in `directory`, returning its exit status; its output goes to `log`.
-int run(const std::string& directory, const std::string& command, const std::string& log) {
-  const int status = std::system(("cd " + shell_quote(directory) + " && " + command + " > " + shell_quote(log) + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using SM::test_support::found;
+using SM::test_support::read_file;
+using SM::test_support::run;
+using SM::test_support::shell_quote;
 
 class Solvers : public ::testing::Test {
 protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(::testing::TempDir()) / ("sweep_solvers_" + std::to_string(getpid()) + "_" + info->name())).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = SM::test_support::fresh_test_directory("sweep_solvers");
   }
   void TearDown() override {
     std::error_code ec;
@@ -389,9 +374,7 @@ TEST_F(Solvers, calculix_applies_a_pressure_on_every_face_of_every_surface_as_wr
 // The "set" blocks the oracle prints for an Exodus file: "kind name" -> rows.
 std::map<std::string, std::vector<std::vector<long>>> exodus_sets(const std::string& path) {
   const std::string out = path + ".oracle";
-  const std::string command = shell_quote(SWEEP_MESHER_3_PYTHON3) + " " +
-                              shell_quote(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/test/oracles/read_mesh.py") +
-                              " exodus " + shell_quote(path);
+  const std::string command = SM::test_support::python_oracle("read_mesh.py") + " exodus " + shell_quote(path);
   EXPECT_EQ(run(fs::path(path).parent_path().string(), command, out), 0) << read_file(out);
   std::istringstream in(read_file(out));
   std::map<std::string, std::vector<std::vector<long>>> sets;
