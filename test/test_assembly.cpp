@@ -12,6 +12,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <chrono>
 #include <cstdio>
@@ -28,36 +29,9 @@ using json = nlohmann::json;
 
 namespace {
 
-// Outward faces of a positively oriented VTK hexahedron.
-constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
-struct Face_use {
-  std::size_t hex;
-  std::array<std::uint32_t, 4> nodes;  // outward cycle
-};
-
-// Faces keyed by their sorted nodes.
-std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces_of(const Mesh& mesh) {
-  std::map<std::array<std::uint32_t, 4>, std::vector<Face_use>> faces;
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
-    for (const auto& f : hex_faces) {
-      Face_use use{h, {mesh.hexes[h][f[0]], mesh.hexes[h][f[1]], mesh.hexes[h][f[2]], mesh.hexes[h][f[3]]}};
-      auto key = use.nodes;
-      std::sort(key.begin(), key.end());
-      faces[key].push_back(use);
-    }
-  return faces;
-}
-
-// Whether cycle b runs through a's nodes backwards.
-bool opposite(const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
-  for (int s = 0; s < 4; ++s) {
-    bool all = true;
-    for (int i = 0; i < 4 && all; ++i) all = a[i] == b[(s + 4 - i) % 4];
-    if (all) return true;
-  }
-  return false;
-}
+using test_support::Face_use;
+using test_support::faces_of;
+using test_support::opposite;
 
 double tet_volume(const K::Point_3& a, const K::Point_3& b, const K::Point_3& c, const K::Point_3& d) {
   return CGAL::to_double(CGAL::volume(a, b, c, d));

@@ -7,6 +7,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <algorithm>
 #include <cmath>
 
@@ -26,17 +27,7 @@ double dist(const P3& a, const P3& b) { return std::sqrt(CGAL::squared_distance(
 template <class P>
 double dist3(const P& a, const P& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 
-// Throws Sweep_error with `code` and a message containing `part`.
-template <class F>
-void expect_error(F f, Error_code code, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no Sweep_error, expected one mentioning \"" << part << "\"";
-  } catch (const Sweep_error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
+using test_support::expect_error;
 
 // |c'(t)| by central differences equals the length everywhere; tangent() is its direction.
 void expect_arc_length_parameterized(const Sweep_path& c, double tolerance) {

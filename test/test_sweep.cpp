@@ -9,6 +9,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <functional>
 #include <map>
@@ -75,16 +76,13 @@ typename K::Point_3 affine_levels(const typename K::FT& u, const typename K::FT&
                              FT(2) * t + FT(1) / FT(10) * u);
 }
 
-// The VTK faces of a hexahedron, each listed counter-clockwise seen from outside.
-constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
 // Every face shared by at most two hexes, shared faces listed in opposite directions; returns
 // the number of boundary faces.
 template <class P>
 std::size_t check_conformity(const Hex_mesh<P>& mesh) {
   std::map<std::array<std::uint32_t, 4>, std::vector<std::array<std::uint32_t, 4>>> faces;
   for (const auto& h : mesh.hexes)
-    for (const auto& f : hex_faces) {
+    for (const auto& f : test_support::hex_faces) {
       std::array<std::uint32_t, 4> face{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
       auto key = face;
       std::sort(key.begin(), key.end());
