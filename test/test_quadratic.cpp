@@ -43,6 +43,7 @@ using P3 = SM::Path_kernel::Point_3;
 using V3 = SM::Path_kernel::Vector_3;
 using Xyz = std::array<double, 3>;
 
+using SM::test_support::ccx_table;
 using SM::test_support::found;
 using SM::test_support::read_file;
 using SM::test_support::run;
@@ -251,28 +252,7 @@ void run_ccx(const std::string& dir, const std::string& job, const std::string& 
                                            << young << ", " << poisson << "\n*SOLID SECTION, ELSET=" << elset
                                            << ", MATERIAL=STEEL\n*STEP\n*STATIC\n"
                                            << step << "*END STEP\n";
-  const std::string log = dir + "/" + job + ".log";
-  ASSERT_EQ(run(dir, "OMP_NUM_THREADS=1 " + shell_quote(SWEEP_MESHER_3_CCX) + " -i " + job, log), 0) << read_file(log);
-  const std::string output = read_file(log);
-  EXPECT_EQ(output.find("ERROR"), std::string::npos) << output;
-  EXPECT_EQ(output.find("nonpositive jacobian"), std::string::npos) << output;
-  EXPECT_NE(output.find("Job finished"), std::string::npos) << output;
-}
-
-// The rows of the block of dir/<job>.dat that follows the line holding `title`.
-std::vector<std::vector<double>> ccx_table(const std::string& dir, const std::string& job, const std::string& title) {
-  std::istringstream in(read_file(dir + "/" + job + ".dat"));
-  std::string line;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line) && line.find(title) == std::string::npos) {
-  }
-  std::getline(in, line);  // blank
-  while (std::getline(in, line) && line.find_first_not_of(' ') != std::string::npos) {
-    std::istringstream row(line);
-    rows.emplace_back();
-    for (double v; row >> v;) rows.back().push_back(v);
-  }
-  return rows;
+  SM::test_support::run_ccx_job(dir, job);
 }
 
 // CalculiX integrates the C3D20 element's volume with its own shape functions and node order:

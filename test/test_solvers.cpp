@@ -116,6 +116,7 @@ const Beam& twisted_beam() {
   return beam;
 }
 
+using SM::test_support::ccx_table;
 using SM::test_support::found;
 using SM::test_support::read_file;
 using SM::test_support::run;
@@ -253,28 +254,7 @@ void run_ccx(const std::string& dir, const std::string& job, const std::string& 
                                            << young << ", " << poisson
                                            << "\n*SOLID SECTION, ELSET=beam, MATERIAL=STEEL\n*STEP\n*STATIC\n"
                                            << deck << "*END STEP\n";
-  const std::string log = dir + "/" + job + ".log";
-  ASSERT_EQ(run(dir, "OMP_NUM_THREADS=1 " + shell_quote(SWEEP_MESHER_3_CCX) + " -i " + job, log), 0) << read_file(log);
-  const std::string output = read_file(log);
-  EXPECT_EQ(output.find("ERROR"), std::string::npos) << output;
-  EXPECT_EQ(output.find("nonpositive jacobian"), std::string::npos) << output;
-  EXPECT_NE(output.find("Job finished"), std::string::npos) << output;
-}
-
-// The rows of the block of dir/<job>.dat that follows the line starting with `title`.
-std::vector<std::vector<double>> ccx_table(const std::string& dir, const std::string& job, const std::string& title) {
-  std::istringstream in(read_file(dir + "/" + job + ".dat"));
-  std::string line;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line) && line.find(title) == std::string::npos) {
-  }
-  std::getline(in, line);  // blank
-  while (std::getline(in, line) && line.find_first_not_of(' ') != std::string::npos) {
-    std::istringstream row(line);
-    rows.emplace_back();
-    for (double v; row >> v;) rows.back().push_back(v);
-  }
-  return rows;
+  SM::test_support::run_ccx_job(dir, job);
 }
 
 // The cantilever clamped on its source cap and loaded by P along y on its target cap:

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What several tests need and had each written for themselves: running the sweep_mesh tool or
 // a command and capturing its output, scratch files and directories, whole files, the Debian
-// python3 oracles, the expected Sweep_error, and the faces of hex meshes for conformity checks.
+// python3 oracles and CalculiX, the expected Sweep_error, and the faces of hex meshes.
 #ifndef SWEEP_MESHER_3_TEST_SUPPORT_H
 #define SWEEP_MESHER_3_TEST_SUPPORT_H
 
@@ -99,6 +99,36 @@ inline std::string python_oracle(const std::string& script) {
          shell_quote(std::string(SWEEP_MESHER_3_SOURCE_DIR) + "/test/oracles/" + script);
 }
 #endif
+
+#ifdef SWEEP_MESHER_3_CCX
+/// Runs CalculiX on dir/`job`.inp; fails unless it ends with "Job finished" and reports no
+/// error or nonpositive Jacobian.
+inline void run_ccx_job(const std::string& dir, const std::string& job) {
+  const std::string log = dir + "/" + job + ".log";
+  ASSERT_EQ(run(dir, "OMP_NUM_THREADS=1 " + shell_quote(SWEEP_MESHER_3_CCX) + " -i " + job, log), 0) << read_file(log);
+  const std::string output = read_file(log);
+  EXPECT_EQ(output.find("ERROR"), std::string::npos) << output;
+  EXPECT_EQ(output.find("nonpositive jacobian"), std::string::npos) << output;
+  EXPECT_NE(output.find("Job finished"), std::string::npos) << output;
+}
+#endif
+
+/// The rows of numbers of the block of dir/`job`.dat that follows the line holding `title`.
+inline std::vector<std::vector<double>> ccx_table(const std::string& dir, const std::string& job,
+                                                  const std::string& title) {
+  std::istringstream in(read_file(dir + "/" + job + ".dat"));
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line) && line.find(title) == std::string::npos) {
+  }
+  std::getline(in, line);  // blank
+  while (std::getline(in, line) && line.find_first_not_of(' ') != std::string::npos) {
+    std::istringstream row(line);
+    rows.emplace_back();
+    for (double v; row >> v;) rows.back().push_back(v);
+  }
+  return rows;
+}
 
 /// Runs `f`, which must throw Sweep_error with `code` and a message containing `part`.
 template <class F>
