@@ -15,16 +15,16 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
-#include <sys/wait.h>
-
 using namespace Sweep_mesher_3;
+using namespace Sweep_mesher_3::test_support;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 using P2 = Path_kernel::Point_2;
@@ -34,19 +34,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string bytes_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
+// A directory of the running test's own, empty, and the count of what is in it.
 struct Scratch {
-  fs::path dir;
-  explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("sweep_mesher_3_stream_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string operator/(const std::string& file) const { return (dir / file).string(); }
+  std::string dir;
+  explicit Scratch(const std::string& name) : dir(fresh_test_directory("sweep_mesher_3_stream_" + name)) {}
+  std::string operator/(const std::string& file) const { return dir + "/" + file; }
   std::size_t files() const { return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
 };
 
@@ -86,12 +78,12 @@ void expect_same_as_in_memory(const Profile_sweep_3& d, const std::string& exten
   EXPECT_EQ(stream.number_of_hexes, swept.mesh.number_of_hexes());
   EXPECT_EQ(stream.number_of_points, swept.mesh.number_of_points());
   EXPECT_LT(stream.levels_in_memory, std::size_t(d.levels.layers()) + 1) << "the window holds fewer levels than the mesh";
-  const std::string a = bytes_of(in_memory), b = bytes_of(streamed);
+  const std::string a = read_file(in_memory), b = read_file(streamed);
   EXPECT_GT(a.size(), std::size_t(1000));
   EXPECT_TRUE(a == b) << extension << ": the streamed file differs from the in-memory one (" << b.size() << " against "
                       << a.size() << " bytes)";
   if (extension == ".vtu")
-    EXPECT_TRUE(bytes_of(boundary_file_path(in_memory)) == bytes_of(boundary_file_path(streamed)))
+    EXPECT_TRUE(read_file(boundary_file_path(in_memory)) == read_file(boundary_file_path(streamed)))
         << "the boundary files differ";
   Quality_report report = stream.report, expected = swept.report;
   report.seconds = expected.seconds = 0;
@@ -165,14 +157,14 @@ TEST(Stream, RefusesOtherFormatsAndMeshesThatNeedSmoothing) {
 
 namespace {
 
-// Runs the tool with `arguments` in `dir`; returns its exit status, with its error stream.
-int run_tool(const Scratch& scratch, const std::string& arguments, std::string& errors) {
-  const std::string err = scratch / "stderr.txt";
-  const int status = std::system(("cd '" + scratch.dir.string() + "' && '" SWEEP_MESHER_3_TOOL "' " + arguments +
-                                  " > /dev/null 2> '" + err + "'").c_str());
-  errors = bytes_of(err);
-  fs::remove(err);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs the tool with `arguments` in the scratch directory; returns its exit status, with its
+// output and errors in `log`.
+int run_tool_in(const Scratch& scratch, const std::string& arguments, std::string& log) {
+  const std::string file = scratch / "log.txt";
+  const int status = run(scratch.dir, shell_quote(SWEEP_MESHER_3_TOOL) + " " + arguments, file);
+  log = read_file(file);
+  fs::remove(file);
+  return status;
 }
 
 } // namespace
@@ -182,23 +174,23 @@ TEST(Stream, ToolStreamsTheFileItWouldWriteAndGatesItAlike) {
   std::string errors;
   for (const char* file : {"mesh.msh", "mesh.vtu"}) {
     const std::string base = std::string("--case twisted_block --method paper -o ");
-    ASSERT_EQ(run_tool(scratch, base + "in_memory_" + file, errors), 0) << errors;
-    ASSERT_EQ(run_tool(scratch, base + "streamed_" + file + " --stream --report report.json", errors), 0) << errors;
-    EXPECT_TRUE(bytes_of(scratch / (std::string("in_memory_") + file)) == bytes_of(scratch / (std::string("streamed_") + file)))
+    ASSERT_EQ(run_tool_in(scratch, base + "in_memory_" + file, errors), 0) << errors;
+    ASSERT_EQ(run_tool_in(scratch, base + "streamed_" + file + " --stream --report report.json", errors), 0) << errors;
+    EXPECT_TRUE(read_file(scratch / (std::string("in_memory_") + file)) == read_file(scratch / (std::string("streamed_") + file)))
         << file;
-    const std::string report = bytes_of(scratch / "report.json");
+    const std::string report = read_file(scratch / "report.json");
     EXPECT_NE(report.find("\"streamed\": true"), std::string::npos) << report;
     EXPECT_NE(report.find("\"mesh_written\": true"), std::string::npos) << report;
   }
   // A gate the mesh fails: exit 1 and no file, as without --stream.
   const std::size_t before = scratch.files();
-  EXPECT_EQ(run_tool(scratch, "--case twisted_block --stream -o gated.msh --min-scaled-jacobian 0.99", errors), 1);
+  EXPECT_EQ(run_tool_in(scratch, "--case twisted_block --stream -o gated.msh --min-scaled-jacobian 0.99", errors), 1);
   EXPECT_NE(errors.find("fail the quality gate"), std::string::npos) << errors;
   EXPECT_EQ(scratch.files(), before) << "neither gated.msh nor a temporary is left";
   // What cannot be streamed is told before meshing.
-  EXPECT_EQ(run_tool(scratch, "--case twisted_block --stream -o mesh.inp", errors), 2);
+  EXPECT_EQ(run_tool_in(scratch, "--case twisted_block --stream -o mesh.inp", errors), 2);
   EXPECT_NE(errors.find("--stream writes -o FILE as binary .msh or as .vtu"), std::string::npos) << errors;
-  EXPECT_EQ(run_tool(scratch, "--case power_chain --stream -o chain.msh", errors), 2);
+  EXPECT_EQ(run_tool_in(scratch, "--case power_chain --stream -o chain.msh", errors), 2);
   EXPECT_NE(errors.find("not to the power_chain assembly"), std::string::npos) << errors;
 }
 
@@ -217,14 +209,12 @@ TEST(Partitioned, PiecesJoinIntoTheWholeMeshNodeForNode) {
     EXPECT_FALSE(fs::exists(piece_file_path(pvtu, parts)));
     EXPECT_TRUE(fs::exists(boundary_file_path(pvtu)));
     const std::string out = scratch / "join.txt";
-    const std::string command = std::string("'") + SWEEP_MESHER_3_PYTHON3 + "' '" SWEEP_MESHER_3_SOURCE_DIR
-                                "/test/oracles/join_pvtu.py' '" + (scratch / "whole.vtu") + "' '" + pvtu + "' > '" + out + "' 2>&1";
-    EXPECT_EQ(std::system(command.c_str()), 0) << bytes_of(out);
-    EXPECT_NE(bytes_of(out).find("joined " + std::to_string(parts) + " pieces: " +
+    EXPECT_EQ(run(scratch.dir, python_oracle("join_pvtu.py") + " whole.vtu " + shell_quote(pvtu), out), 0) << read_file(out);
+    EXPECT_NE(read_file(out).find("joined " + std::to_string(parts) + " pieces: " +
                                  std::to_string(swept.mesh.number_of_points()) + " nodes, " +
                                  std::to_string(swept.mesh.number_of_hexes()) + " hexes"),
               std::string::npos)
-        << bytes_of(out);
+        << read_file(out);
   }
   // The pieces hold whole layers: no more pieces than layers.
   try {
@@ -241,12 +231,12 @@ TEST(Partitioned, PiecesJoinIntoTheWholeMeshNodeForNode) {
 TEST(Partitioned, ToolWritesPiecesAndRefusesWhatCannotBePartitioned) {
   const Scratch scratch("tool_parts");
   std::string errors;
-  ASSERT_EQ(run_tool(scratch, "--case twisted_block --parts 4 -o block.pvtu", errors), 0) << errors;
+  ASSERT_EQ(run_tool_in(scratch, "--case twisted_block --parts 4 -o block.pvtu", errors), 0) << errors;
   for (std::size_t p = 0; p < 4; ++p) EXPECT_TRUE(fs::exists(piece_file_path(scratch / "block.pvtu", p))) << p;
-  EXPECT_EQ(run_tool(scratch, "--case twisted_block --parts 4 -o block.vtu", errors), 2);
+  EXPECT_EQ(run_tool_in(scratch, "--case twisted_block --parts 4 -o block.vtu", errors), 2);
   EXPECT_NE(errors.find("--parts writes -o FILE.pvtu"), std::string::npos) << errors;
-  EXPECT_EQ(run_tool(scratch, "--case twisted_block -o block.pvtu", errors), 2);
+  EXPECT_EQ(run_tool_in(scratch, "--case twisted_block -o block.pvtu", errors), 2);
   EXPECT_NE(errors.find("a .pvtu is written with --parts N"), std::string::npos) << errors;
-  EXPECT_EQ(run_tool(scratch, "--case twisted_block --parts 21 -o many.pvtu", errors), 2);
+  EXPECT_EQ(run_tool_in(scratch, "--case twisted_block --parts 21 -o many.pvtu", errors), 2);
   EXPECT_NE(errors.find("it has 20 layers"), std::string::npos) << errors;
 }
