@@ -100,8 +100,10 @@ void check_size(const Options& o, double cap_quads, int layers, const std::strin
   if (memory > 0 && bytes > memory)
     throw Sweep_error(Error_code::invalid_argument, "the mesh would have " + numbers + ", more than this machine's " +
                                                         gigabytes(memory) + " GB of memory" +
-                                                        (streams(o, hexes) ? "" : " (--stream to a binary .msh or a .vtu "
-                                                                                  "needs far less)"));
+                                                        (!streams(o, hexes) && hexes * streamed_bytes_per_hex <= memory
+                                                             ? " (--stream to a binary .msh or a .vtu needs about " +
+                                                                   gigabytes(hexes * streamed_bytes_per_hex) + " GB)"
+                                                             : ""));
 }
 
 // The quads a cap mesher makes of `c`'s source cap, estimated from its loops: the structured
