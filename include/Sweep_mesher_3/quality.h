@@ -210,9 +210,22 @@ inline Hex_scan scan_hex(const Vec3* p, const double* radius) {
   return {from_signed_square(s), std::sqrt(nine_c2) / 3, negative, uncertain};
 }
 
+// The double point nearest `p` that quality and orientation filters use, the midpoint of
+// to_interval, and how far per coordinate it may lie from the exact point: the interval's width.
+template <class Point_3>
+Vec3 double_point(const Point_3& p, double& radius) {
+  const std::pair<double, double> I[3] = {CGAL::to_interval(p.x()), CGAL::to_interval(p.y()), CGAL::to_interval(p.z())};
+  double c[3];
+  radius = 0;
+  for (int j = 0; j < 3; ++j) {
+    c[j] = 0.5 * I[j].first + 0.5 * I[j].second;
+    radius = std::max(radius, (I[j].second - I[j].first) * (1 + 1e-7));
+  }
+  return {c[0], c[1], c[2]};
+}
+
 // Double coordinates of the points, checked finite, and how far each may lie from the exact
-// point. Double points are read in place; others are converted once, to the midpoint of
-// to_interval, whose width bounds the distance.
+// point. Double points are read in place; others are converted once (double_point).
 template <class Point_3>
 class Point_coordinates {
 public:
@@ -223,18 +236,7 @@ public:
     if constexpr (!in_place) {
       xyz_.resize(points.size());
       radius_.resize(points.size());
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::pair<double, double> I[3] = {CGAL::to_interval(points[i].x()),
-                                                CGAL::to_interval(points[i].y()),
-                                                CGAL::to_interval(points[i].z())};
-        double c[3], r = 0;
-        for (int j = 0; j < 3; ++j) {
-          c[j] = 0.5 * I[j].first + 0.5 * I[j].second;
-          r = std::max(r, (I[j].second - I[j].first) * (1 + 1e-7));
-        }
-        xyz_[i] = {c[0], c[1], c[2]};
-        radius_[i] = r;
-      }
+      for (std::size_t i = 0; i < points.size(); ++i) xyz_[i] = double_point(points[i], radius_[i]);
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Vec3 v = (*this)[i];

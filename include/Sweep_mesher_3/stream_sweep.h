@@ -310,15 +310,11 @@ Streamed_sweep run_stream_sweep(const Sweep_volume_3<Kernel>& volume, const Quad
     }
     const Point_3* level = window.data() + std::size_t(slot) * n;
     for (std::size_t c = 0; c < n; ++c) {
-      const std::pair<double, double> I[3] = {CGAL::to_interval(level[c].x()), CGAL::to_interval(level[c].y()),
-                                              CGAL::to_interval(level[c].z())};
-      double extent = 0;
-      for (int d = 0; d < 3; ++d) {
-        xyz[3 * c + std::size_t(d)] = 0.5 * I[d].first + 0.5 * I[d].second;
-        extent = std::max(extent, (I[d].second - I[d].first) * (1 + 1e-7));
-      }
-      radius[c] = extent;
-      if (!std::isfinite(xyz[3 * c]) || !std::isfinite(xyz[3 * c + 1]) || !std::isfinite(xyz[3 * c + 2]))
+      const Vec3 v = double_point(level[c], radius[c]);
+      xyz[3 * c] = v.x;
+      xyz[3 * c + 1] = v.y;
+      xyz[3 * c + 2] = v.z;
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         throw Sweep_error(Error_code::invalid_argument,
                           "stream_sweep: point " + std::to_string(std::size_t(k) * n + c) + " has a non-finite coordinate");
     }

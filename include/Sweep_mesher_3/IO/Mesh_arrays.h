@@ -25,14 +25,24 @@
 
 namespace Sweep_mesher_3 {
 
+namespace internal {
+
+// Where the extension of the file name in `path` starts (its dot), or path.size() without one.
+inline std::size_t extension_start(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  return has_extension ? dot : path.size();
+}
+
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3IO
 /// Where the VTK writers put the boundary groups of a mesh written to `path`: beside it, named
 /// after it, mesh.vtu -> mesh_boundary.vtu (VTK files hold one kind of cell).
 inline std::string boundary_file_path(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
-  return has_extension ? path.substr(0, dot) + "_boundary" + path.substr(dot) : path + "_boundary";
+  const std::size_t dot = internal::extension_start(path);
+  return path.substr(0, dot) + "_boundary" + path.substr(dot);
 }
 
 /// \ingroup PkgSweepMesher3IO

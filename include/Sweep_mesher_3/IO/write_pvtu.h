@@ -11,6 +11,7 @@
 #include <Sweep_mesher_3/internal/atomic_file.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <numeric>
@@ -22,9 +23,7 @@ namespace Sweep_mesher_3 {
 /// \ingroup PkgSweepMesher3IO
 /// The path of piece `part` of a partitioned mesh written to `path`: mesh.pvtu -> mesh_p<part>.vtu.
 inline std::string piece_file_path(const std::string& path, std::size_t part) {
-  const std::size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
-  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
-  return (has_extension ? path.substr(0, dot) : path) + "_p" + std::to_string(part) + ".vtu";
+  return path.substr(0, internal::extension_start(path)) + "_p" + std::to_string(part) + ".vtu";
 }
 
 namespace internal {
@@ -91,6 +90,7 @@ void write_pvtu(const std::string& path, const Hex_mesh<Point>& mesh, std::size_
       }
 
   std::vector<std::unique_ptr<Atomic_file>> files;
+  std::array<std::vector<std::string>, 3> declared;  // the pieces' point, cell Int32 and cell Float64 arrays
   for (std::size_t p = 0; p < parts; ++p) {
     const std::vector<std::uint32_t>& hexes = pieces[p];
     std::vector<std::uint32_t> nodes;
@@ -133,6 +133,7 @@ void write_pvtu(const std::string& path, const Hex_mesh<Point>& mesh, std::size_
     for (std::size_t a = 0; a < doubles.size(); ++a) piece.cell_doubles.push_back({whole.cell_doubles[a].name, doubles[a].data()});
     files.push_back(std::make_unique<Atomic_file>(piece_file_path(path, p)));
     fill_vtu(*files.back(), piece);
+    if (p == 0) declared = {array_names(piece.point_ints), array_names(piece.cell_ints), array_names(piece.cell_doubles)};
   }
   if (whole.groups.size() > 0) {
     const Boundary_surface surface(whole);
@@ -152,13 +153,10 @@ void write_pvtu(const std::string& path, const Hex_mesh<Point>& mesh, std::size_
     out.write(name);
     out.write("\"/>\n");
   };
-  if (!mesh.node_level.empty()) array("Int32", "level");
-  for (const char* name : {"global_node_id", "owner_part", "shared"}) array("Int32", name);
+  for (const auto& name : declared[0]) array("Int32", name);
   out.write("    </PPointData>\n    <PCellData>\n");
-  if (!mesh.hex_layer.empty()) array("Int32", "layer");
-  if (!mesh.hex_volume.empty()) array("Int32", "volume");
-  array("Int32", "global_hex_id");
-  for (const auto& a : whole.cell_doubles) array("Float64", a.name);
+  for (const auto& name : declared[1]) array("Int32", name);
+  for (const auto& name : declared[2]) array("Float64", name);
   out.write("    </PCellData>\n    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n"
             "    </PPoints>\n");
   for (std::size_t p = 0; p < parts; ++p) {
