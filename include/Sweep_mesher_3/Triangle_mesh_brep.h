@@ -10,7 +10,6 @@
 
 #include <Sweep_mesher_3/Brep_view.h>
 #include <Sweep_mesher_3/Sweep_error.h>
-#include <Sweep_mesher_3/internal/loop_area.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
@@ -215,12 +214,6 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
       loops[patch(h)].push_back(std::move(cycle));
     }
   }
-  // Loop l of patch p as the polygon of its halfedges' sources.
-  const auto loop_points = [&](std::size_t p, std::size_t l) {
-    std::vector<Point> polygon;
-    for (Halfedge h : loops[p][l]) polygon.push_back(mesh.point(mesh.source(h)));
-    return polygon;
-  };
 
   // Planarity, area, centroid and area-weighted normal per patch.
   std::vector<double> area(patches, 0);
@@ -266,8 +259,14 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
   for (std::size_t p = 0; p < patches; ++p) {
     if (planar[p] || loops[p].size() != 2) continue;
     if (directed[p]) {
-      const double along[2] = {internal::vector_area_along(loop_points(p, 0), normal[p]),
-                               internal::vector_area_along(loop_points(p, 1), normal[p])};
+      std::array<double, 2> along{0, 0};
+      for (int l = 0; l < 2; ++l) {
+        const Point& o = mesh.point(mesh.source(loops[p][std::size_t(l)][0]));
+        for (Halfedge h : loops[p][std::size_t(l)]) {
+          const auto a = CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+          along[std::size_t(l)] += a.x() * normal[p][0] + a.y() * normal[p][1] + a.z() * normal[p][2];
+        }
+      }
       if ((along[0] > 0) != (along[1] > 0)) {  // the inner loop turns the other way seen along the normal
         model.annular.push_back(p);
         if (std::find(options.uncut_faces.begin(), options.uncut_faces.end(), p) != options.uncut_faces.end()) continue;
@@ -473,9 +472,19 @@ inline Triangle_brep_model make_triangle_brep(const Triangle_solid_mesh& input, 
       // Triangle_mesh_surface_3 chooses it (the holes' point against it when the loops nest
       // seen along it); the longest when the face has no direction.
       if (face.loops.size() > 1) {
-        std::vector<std::vector<Point>> polygons;
-        for (std::size_t l = 0; l < loops[p].size(); ++l) polygons.push_back(loop_points(p, l));
-        const std::size_t outer = internal::outer_loop(polygons, directed[p] ? &normal[p] : nullptr);
+        std::size_t outer = 0;
+        double best = -HUGE_VAL;
+        for (std::size_t l = 0; l < loops[p].size(); ++l) {
+          CGAL::Vector_3<Triangle_solid_kernel> a(0, 0, 0);
+          double length = 0;
+          const Point& o = mesh.point(mesh.source(loops[p][l][0]));
+          for (Halfedge h : loops[p][l]) {
+            a = a + CGAL::cross_product(mesh.point(mesh.source(h)) - o, mesh.point(mesh.target(h)) - o);
+            length += std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+          }
+          const double along = directed[p] ? a.x() * normal[p][0] + a.y() * normal[p][1] + a.z() * normal[p][2] : length;
+          if (along > best) { best = along; outer = l; }
+        }
         std::swap(face.loops[0], face.loops[outer]);
         std::swap(part.coedge_vertices[0], part.coedge_vertices[outer]);
       }

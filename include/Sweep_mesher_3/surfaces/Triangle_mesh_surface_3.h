@@ -7,7 +7,6 @@
 
 #include <Sweep_mesher_3/surfaces/Parameter_domain.h>
 #include <Sweep_mesher_3/Sweep_error.h>
-#include <Sweep_mesher_3/internal/loop_area.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -337,8 +336,9 @@ private:
         } while (g != h);
       }
     }
-    // The outer loop (loop_area.h), its polygon walked with the mesh on its left: against the
-    // border halfedges.
+    // The outer loop: the one whose vector area, walked with the mesh on its left, points most
+    // along the mesh's own (the holes' point against it when the loops nest seen along it);
+    // the longest one when the mesh has no direction (a tube, whose loops' areas cancel).
     std::size_t outer = 0;
     {
       std::array<double, 3> normal = {0, 0, 0};
@@ -347,17 +347,25 @@ private:
         const Halfedge h = copy.halfedge(f);
         const auto n = CGAL::cross_product(copy.point(copy.target(h)) - copy.point(copy.source(h)),
                                            copy.point(copy.target(copy.next(h))) - copy.point(copy.source(h)));
-        for (int i = 0; i < 3; ++i) normal[i] += CGAL::to_double(n[i]) / 2;
-        area += std::sqrt(CGAL::to_double(n.squared_length())) / 2;
+        for (int i = 0; i < 3; ++i) normal[i] += n[i] / 2;
+        area += std::sqrt(n.squared_length()) / 2;
       }
       const bool directed = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) > 1e-6 * area;
-      std::vector<std::vector<DPoint_3>> polygons;
-      for (const auto& border : borders) {
-        polygons.emplace_back();
-        for (Halfedge h : border) polygons.back().push_back(copy.point(copy.target(h)));
-        std::reverse(polygons.back().begin(), polygons.back().end());
+      double best = -HUGE_VAL;
+      for (std::size_t l = 0; l < borders.size(); ++l) {
+        double score = 0;
+        const auto& o = copy.point(copy.target(borders[l][0]));
+        for (Halfedge h : borders[l]) {
+          if (!directed) {
+            score += std::sqrt(CGAL::squared_distance(copy.point(copy.source(h)), copy.point(copy.target(h))));
+            continue;
+          }
+          // The loop runs against its border halfedges: from target to source.
+          const auto a = CGAL::cross_product(copy.point(copy.target(h)) - o, copy.point(copy.source(h)) - o);
+          score += (a.x() * normal[0] + a.y() * normal[1] + a.z() * normal[2]) / 2;
+        }
+        if (score > best) { best = score; outer = l; }
       }
-      outer = internal::outer_loop(polygons, directed ? &normal : nullptr);
     }
     std::swap(d.loops[0], d.loops[outer]);
     std::swap(borders[0], borders[outer]);
