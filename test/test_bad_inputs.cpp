@@ -18,6 +18,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include <array>
+#include <sstream>
 #include "test_support.h"
 #include <nlohmann/json.hpp>
 
@@ -842,6 +844,18 @@ TEST(BadSize, HugeStructuredCapIsRefusedBeforeItIsMeshed) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("hexahedra (2 layers of 1000000000000 cap quads, estimated from the loops)"), std::string::npos)
       << r.err;
+  // 10^7 segments a side, structured or not: refused from the counts, before a node is placed
+  // (this took 130 s and 3.5 GB while the loops' 4 10^7 nodes were built first).
+  j["profile"]["outer"]["polygon"]["segments"] = 10000000;
+  const auto structured = run_tool(write_file("huge_cap.json", j.dump()).string() + " --quiet");
+  EXPECT_EQ(structured.status, 2) << structured.err;
+  EXPECT_NE(structured.err.find("(2 layers of 100000000000000 cap quads, estimated from the loops)"), std::string::npos)
+      << structured.err;
+  j["mesher"] = nlohmann::json::parse(R"({"unstructured": {"element_size": 1e-7}})");
+  const auto unstructured = run_tool(write_file("huge_cap.json", j.dump()).string() + " --quiet");
+  EXPECT_EQ(unstructured.status, 2) << unstructured.err;
+  EXPECT_NE(unstructured.err.find("(2 layers of 100000000000000 cap quads, estimated from the loops)"), std::string::npos)
+      << unstructured.err;
 }
 
 TEST(BadSize, CommandLineBoundAppliesToBuiltInCases) {
@@ -901,18 +915,83 @@ TEST(BadTool, CrossingLoopsInACaseFileNameTheFileTheLoopsAndWhere) {
   EXPECT_NE(r.err.find("the outer loop and hole loop 1 cross at (u,v) = ("), std::string::npos) << r.err;
 }
 
-TEST(BadTool, FullRevolveIsRefusedRatherThanMeshedWithTwoUnjoinedCaps) {
-  // Closed sweeps are not supported (issue 15, item 2): a revolve by 360 degrees gave a mesh
-  // whose coinciding caps were not merged.
+TEST(BadTool, FullRevolveIsOneRingWithNoDuplicatedNode) {
+  // A revolve by 360 degrees gave a mesh whose coinciding caps were not merged; it is one ring.
   nlohmann::json j = arc_case(0.3);
   j["path"]["arc"]["angle_degrees"] = 360;
   j["layers"] = 12;
   const fs::path dir = fresh_dir("revolve360");
-  const auto r = run_tool(write_file("revolve360/case.json", j.dump()).string() + " --quiet -o " + (dir / "ring.vtu").string());
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("the target cap lies on the source cap (a closed sweep"), std::string::npos) << r.err;
-  EXPECT_EQ(files_in(dir), std::vector<std::string>{"case.json"});
-  // Short of a full turn, it meshes.
-  j["path"]["arc"]["angle_degrees"] = 350;
-  EXPECT_EQ(run_tool(write_file("revolve350.json", j.dump()).string() + " --quiet").status, 0);
+  const std::string mesh = (dir / "ring.vtu").string(), report = (dir / "ring.json").string();
+  const auto r = run_tool(write_file("revolve360/case.json", j.dump()).string() + " -o " + mesh + " --report " + report);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("closed sweep: one ring"), std::string::npos) << r.out;
+  const auto json = nlohmann::json::parse(test_support::read_file(report));
+  EXPECT_TRUE(json["closed"].get<bool>());
+  EXPECT_TRUE(json["passes_quality_gate"].get<bool>());
+  for (const auto& group : json["boundary_groups"]) EXPECT_NE(group["name"], "source");
+  // The description's volume (Pappus: 2 pi R pi r^2) against the hexes': straight edges over
+  // 30 degrees enclose 12 sin(30 degrees) R times the 16-gon's area.
+  const double pi = std::acos(-1.0), polygon = 8 * 0.09 * std::sin(pi / 8);
+  EXPECT_NEAR(json["exact_volume"].get<double>(), 2 * pi * pi * 0.09, 1e-6);
+  EXPECT_NEAR(json["mesh_volume"].get<double>(), 12 * 0.5 * polygon, 1e-4);
+  EXPECT_NEAR(json["volume_error"].get<double>(), 12 * 0.5 * polygon / (2 * pi * pi * 0.09) - 1, 1e-4);
+  // VTK's reader: every point used, no two at one place (the caps were merged, not duplicated).
+  const std::string listing = (dir / "listing.txt").string();
+  ASSERT_EQ(test_support::exit_status(std::system((test_support::python_oracle("read_mesh.py") + " vtk " + mesh + " >" + listing).c_str())), 0);
+  std::istringstream in(test_support::read_file(listing));
+  std::string word;
+  std::size_t count = 0;
+  in >> word >> count;
+  ASSERT_EQ(word, "points");
+  std::vector<std::array<double, 3>> points(count);
+  for (auto& p : points) in >> p[0] >> p[1] >> p[2];
+  std::size_t cells = 0;
+  in >> word >> cells;
+  ASSERT_EQ(word, "cells");
+  std::vector<bool> used(count, false);
+  std::string line;
+  std::getline(in, line);
+  for (std::size_t c = 0; c < cells && std::getline(in, line); ++c) {
+    std::istringstream row(line);
+    std::string kind;
+    row >> kind;
+    for (std::size_t v; row >> v;) used.at(v) = true;
+  }
+  EXPECT_EQ(cells, json["hexes"].get<std::size_t>());
+  EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
+  for (std::size_t a = 0; a < count; ++a)
+    for (std::size_t b = a + 1; b < count; ++b)
+      ASSERT_GT(std::hypot(points[a][0] - points[b][0], points[a][1] - points[b][1], points[a][2] - points[b][2]), 1e-6)
+          << "points " << a << " and " << b << " coincide";
+
+  // Streaming and assemblies do not mesh rings: they say so, and write nothing.
+  const auto streamed = run_tool((dir / "case.json").string() + " --quiet --stream -o " + (dir / "streamed.vtu").string());
+  EXPECT_EQ(streamed.status, 2);
+  EXPECT_NE(streamed.err.find("stream_sweep: the target cap lies on the source cap (a closed sweep"), std::string::npos) << streamed.err;
+  EXPECT_FALSE(fs::exists(dir / "streamed.vtu"));
+  nlohmann::json volume = j;
+  volume["source_cap"] = "start";
+  volume["target_cap"] = "end";
+  const nlohmann::json assembly = {{"volumes", {volume}}};
+  const auto assembled = run_tool(write_file("revolve360/assembly.json", assembly.dump()).string() + " --quiet");
+  EXPECT_EQ(assembled.status, 2);
+  EXPECT_NE(assembled.err.find("Assembly_3, volume 'volume 0': the target cap lies on the source cap"), std::string::npos)
+      << assembled.err;
+}
+
+TEST(BadTool, CapFacesFarFromTheTrueCapFailTheGate) {
+  // A cap that waves by 0.25 between nodes 0.25 apart: 4 x 4 flat faces through its zeros,
+  // whose centres lie a face's size from it.
+  nlohmann::json j = base_case();
+  j["profile"]["outer"]["polygon"]["segments"] = 4;
+  j["caps"] = {{"target_height", "0.25*sin(4*pi*p)"}};
+  const fs::path dir = fresh_dir("dome");
+  const auto r = run_tool(write_file("dome/case.json", j.dump()).string() + " --quiet -o " + (dir / "dome.vtu").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("sweep_mesh: cap faces lie "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("times their size from the true cap surface (--max-deviation 0.5)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "dome.vtu"));
+  // Thirty-two faces a side follow it.
+  j["profile"]["outer"]["polygon"]["segments"] = 32;
+  EXPECT_EQ(run_tool(write_file("dome/case.json", j.dump()).string() + " --quiet").status, 0);
 }

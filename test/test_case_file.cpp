@@ -349,3 +349,24 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
     EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open the case file");
   }
 }
+
+// cases/examples/ holds case files that show the vocabulary (not built-in cases): each meshes
+// through the tool, passes the quality gate, and has no inverted hex nor crossing boundary.
+TEST(Case_file_examples, EveryExampleMeshesAndPassesTheGate) {
+  const fs::path dir = fs::path(SWEEP_MESHER_3_SOURCE_DIR) / "cases" / "examples";
+  std::size_t examples = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++examples;
+    const fs::path report = test_support::scratch_file("case_examples", entry.path().stem().string() + ".json");
+    const auto r = test_support::run_tool(test_support::shell_quote(entry.path().string()) + " --quiet --report " +
+                                          report.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json j = json::parse(test_support::read_file(report.string()));
+    EXPECT_TRUE(j.at("passes_quality_gate").get<bool>());
+    EXPECT_EQ(j.at("inverted").get<std::size_t>(), 0u);
+    EXPECT_EQ(j.at("boundary_intersections").get<std::size_t>(), 0u);
+  }
+  EXPECT_GE(examples, 2u);
+}

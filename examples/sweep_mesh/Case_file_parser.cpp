@@ -336,12 +336,13 @@ Sweep_path Case_file_parser::path(const json& j, const std::string& pointer, con
     return build(at, [&] { return Sweep_path::helix(axis_point, axis, start, pitch, angle); });
   }
   if (key == "spline") {
-    only_keys(b, at, {"points"});
+    only_keys(b, at, {"points", "closed"});
+    const bool closed = find(b, "closed") ? boolean(*find(b, "closed"), child(at, "closed")) : false;
     const std::string pp = child(at, "points");
-    const json& list = array(need(b, at, "points"), pp, 2, "points");
+    const json& list = array(need(b, at, "points"), pp, closed ? 3 : 2, "points");
     std::vector<P3> points;
     for (std::size_t i = 0; i < list.size(); ++i) points.push_back(point3(list[i], child(pp, i)));
-    return build(at, [&] { return Sweep_path::spline(points); });
+    return build(at, [&] { return closed ? Sweep_path::closed_spline(points) : Sweep_path::spline(points); });
   }
   const json& list = array(b, at, 1, "paths");
   std::vector<Sweep_path> pieces;

@@ -244,7 +244,8 @@ private:
 // Their errors are reported at `at`, the volume's JSON pointer ("": the whole file).
 // Instantiated for Epick and Epeck in read_case_file.cpp.
 template <class Kernel>
-Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at);
+Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at,
+                                       const Case_size_guard& size_guard = {});
 
 // The JSON document in the file `path`. A file that cannot be read: Sweep_error(io_error);
 // one that is not JSON: parse_error with nlohmann's line and column.

@@ -10,6 +10,8 @@
 #include <Sweep_mesher_3/Sweep_volume_3.h>
 
 #include <array>
+#include <functional>
+#include <limits>
 #include <string>
 
 namespace Sweep_mesher_3 {
@@ -23,7 +25,14 @@ struct Sweep_case {
   double element_size = 0;           // for the unstructured cap mesher otherwise
   Edge_nodes edge_nodes = Edge_nodes::follow;
   std::size_t paper_hexes = 0;       // the paper's element count (cases.md); 0: not a paper case
+  // The volume the description encloses (profile_sweep_volume), NaN when not known.
+  double exact_volume = std::numeric_limits<double>::quiet_NaN();
 };
+
+// A size guard: told the cap quads a cap mesher would make (estimated from the segment counts
+// and the profile's area, before any node is placed) and the layers; it throws to refuse. Its
+// Sweep_error reaches the caller as it is.
+using Case_size_guard = std::function<void(double cap_quads, int layers)>;
 
 // Defined for CGAL::Epick and CGAL::Epeck (Sweep_case.cpp).
 template <class Kernel>

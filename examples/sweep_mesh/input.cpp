@@ -7,6 +7,7 @@
 #include "read_assembly_file.h"
 #include "read_case_file.h"
 
+#include <Sweep_mesher_3/Brep_sweep_result.h>
 #include <Sweep_mesher_3/Cap_to_cap_volume_3.h>
 #include <Sweep_mesher_3/IO/read_source_mesh.h>
 #include <Sweep_mesher_3/IO/read_triangle_mesh.h>
@@ -167,7 +168,11 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
     check_size(o, double(mesh.number_of_faces()), o.layers, "cap quads");
     return {std::move(c), std::move(mesh)};
   }
-  auto c = file ? parse_case<Kernel>(*file, o.case_file) : builtin_case<Kernel>(o.case_name);
+  // A case file is sized before its nodes are placed: a huge request is refused at once.
+  const auto size_guard = [&o](double cap_quads, int layers) {
+    if (o.source_mesh.empty()) check_size(o, cap_quads, layers, "cap quads, estimated from the loops");
+  };
+  auto c = file ? parse_case<Kernel>(*file, o.case_file, size_guard) : builtin_case<Kernel>(o.case_name);
   const int layers = c.volume.levels.layers();
   if (o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
   const auto mesh_cap = [&] {
@@ -288,6 +293,13 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
     return result;
   }
   auto swept = sweep<Kernel>(c.volume, source, parameters);
+  result.exact_volume = c.exact_volume;
+  result.mesh_volume = 0;
+  for (const auto& h : swept.mesh.hexes) {
+    std::array<Kernel::Point_3, 8> p;
+    for (int i = 0; i < 8; ++i) p[std::size_t(i)] = swept.mesh.points[h[std::size_t(i)]];
+    result.mesh_volume += internal::trilinear_hex_volume(p);
+  }
   result.mesh = std::move(swept.mesh);
   result.report = std::move(swept.report);
   result.boundary = std::move(swept.boundary);

@@ -16,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,9 @@ struct Meshed {
   Sweep_statistics statistics;  // an assembly's: its volumes' counts and times summed
   double seconds_cap = 0;       // a single volume's source cap
   std::string details;          // JSON the report adds as "solids": a CAD file's per solid
+  // A single volume's: the hexes' volume (trilinear) and the description's (NaN: not known).
+  double mesh_volume = std::numeric_limits<double>::quiet_NaN();
+  double exact_volume = std::numeric_limits<double>::quiet_NaN();
   // Streamed (--stream, or a mesh too large for memory): the file written but not committed,
   // and its hexes' scaled Jacobians; `mesh` stays empty.
   std::optional<Streamed_sweep> streamed;

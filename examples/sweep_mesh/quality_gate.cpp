@@ -29,8 +29,9 @@ Gate_result quality_gate(const Meshed& meshed, double min_scaled_jacobian, doubl
   // A volume that overlaps itself may consist of valid hexes only: its boundary shows it.
   // A mesh of valid hexes may still miss the volume: faces far from the true sides.
   gate.strays = meshed.statistics.max_side_deviation > max_deviation;
+  gate.cap_strays = meshed.statistics.max_cap_deviation > max_deviation;
   gate.passes = gate.failing.empty() && meshed.report.inverted == 0 && meshed.boundary.intersecting_pairs == 0 &&
-                !gate.strays;
+                !gate.strays && !gate.cap_strays;
   return gate;
 }
 
@@ -71,6 +72,10 @@ void print_gate_failure(std::ostream& out, const Meshed& meshed, const Gate_resu
     }
     out << "\n";
   }
+  if (gate.cap_strays)
+    out << "sweep_mesh: cap faces lie " << meshed.statistics.max_cap_deviation
+        << " times their size from the true cap surface (--max-deviation " << max_deviation
+        << "): the mesh misses the volume; a finer element size on the cap would follow it.\n";
 }
 
 } // namespace tool

@@ -17,6 +17,7 @@ struct Gate_result {
   std::vector<double> scaled_jacobian;  // per hex, also written with the mesh; a streamed mesh has its own
   std::vector<std::size_t> failing;     // the hexes that fail, in order
   bool strays = false;                  // a linking-side face beyond the deviation bound
+  bool cap_strays = false;              // a cap face beyond the deviation bound
   bool passes = false;
 };
 

@@ -14,12 +14,42 @@
 namespace Sweep_mesher_3 {
 namespace internal {
 
+// The cap quads of `f`'s source cap, from the segment counts alone: the structured grid's
+// count, or the profile's area over the square of the element size (else of the mean segment).
+double estimated_cap_quads(const Profile_sweep_map& map, const Case_file_data& f) {
+  if (f.structured_cap) {
+    if (f.corners_given)
+      return double(f.cap_corners[1] - f.cap_corners[0]) * double(f.cap_corners[2] - f.cap_corners[1]);
+    return map.number_of_pieces(0) == 4 ? double(map.segments(0, 0)) * double(map.segments(0, 1)) : 0.0;
+  }
+  double area = 0, length = 0, segments = 0;
+  for (std::size_t l = 0; l < map.number_of_loops(); ++l) {
+    const Profile_loop& loop = map.loop(l, Sweep_end::source);
+    area += loop.signed_area();
+    for (std::size_t c = 0; c < loop.size(); ++c) {
+      length += loop.pieces()[c].length();
+      segments += double(map.segments(l, c));
+    }
+  }
+  const double scale = map.scale(0), h = f.element_size > 0 ? f.element_size : scale * length / segments;
+  return h > 0 ? std::abs(area) * scale * scale / (h * h) : 0.0;
+}
+
 template <class Kernel>
-Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at) {
+Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at,
+                                       const Case_size_guard& size_guard) {
   std::shared_ptr<const Profile_sweep_map> map;
+  bool refused_by_guard = false;
+  const auto guard = [&](const Profile_sweep_map& m) {
+    if (!size_guard) return;
+    refused_by_guard = true;
+    size_guard(estimated_cap_quads(m, f), f.sweep.levels.layers());
+    refused_by_guard = false;
+  };
   try {
-    map = std::make_shared<const Profile_sweep_map>(f.sweep);
+    map = std::make_shared<const Profile_sweep_map>(f.sweep, guard);
   } catch (const Sweep_error& e) {
+    if (refused_by_guard) throw;
     parser.fail_in(at, e.what());
   }
   if (f.structured_cap) {
@@ -51,6 +81,7 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
     c.element_size = f.element_size;
     c.edge_nodes = f.header.edge_nodes;
     c.paper_hexes = f.header.paper_hexes;
+    c.exact_volume = profile_sweep_volume(*map);
     return c;
   } catch (const Sweep_error& e) {
     parser.fail_in(at, e.what());
@@ -60,10 +91,11 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
 } // namespace internal
 
 template <class Kernel>
-Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string& source_name) {
+Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string& source_name,
+                              const Case_size_guard& size_guard) {
   const internal::Case_file_parser parser(source_name);
   internal::Case_file_data f = parser.parse(case_json);
-  return internal::make_case_from_file<Kernel>(parser, f, "");
+  return internal::make_case_from_file<Kernel>(parser, f, "", size_guard);
 }
 
 template <class Kernel>
@@ -73,8 +105,9 @@ Sweep_case<Kernel> read_case_file(const std::string& path) {
 
 #define SWEEP_MESH_INSTANTIATE(K)                                                                                    \
   template Sweep_case<K> internal::make_case_from_file<K>(const internal::Case_file_parser&,                         \
-                                                          internal::Case_file_data&, const std::string&);            \
-  template Sweep_case<K> parse_case<K>(const nlohmann::json&, const std::string&);                                    \
+                                                          internal::Case_file_data&, const std::string&,             \
+                                                          const Case_size_guard&);                                   \
+  template Sweep_case<K> parse_case<K>(const nlohmann::json&, const std::string&, const Case_size_guard&);            \
   template Sweep_case<K> read_case_file<K>(const std::string&);
 SWEEP_MESH_INSTANTIATE(CGAL::Epick)
 SWEEP_MESH_INSTANTIATE(CGAL::Epeck)

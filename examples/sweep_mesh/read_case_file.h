@@ -13,10 +13,11 @@
 namespace Sweep_mesher_3 {
 
 // The case described by the JSON value `case_json`; `source_name` (a file name) starts every
-// error message. Errors: Sweep_error(parse_error) "<source>: <JSON path>: <what is wrong>".
+// error message; `size_guard` (Sweep_case.h) may refuse it before its nodes are placed. Errors: Sweep_error(parse_error) "<source>: <JSON path>: <what is wrong>".
 // Both functions are defined for CGAL::Epick and CGAL::Epeck (read_case_file.cpp).
 template <class Kernel>
-Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string& source_name);
+Sweep_case<Kernel> parse_case(const nlohmann::json& case_json, const std::string& source_name,
+                              const Case_size_guard& size_guard = {});
 
 // The case in the JSON file `path`. A file that cannot be read: Sweep_error(io_error); one
 // that is not JSON: parse_error with nlohmann's line and column; a bad case: as parse_case.

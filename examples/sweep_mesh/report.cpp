@@ -29,8 +29,15 @@ void write_json_report(const std::string& path, const Meshed& meshed, Sweep_meth
   json["min_side_quad_scaled_jacobian"] = s.min_side_quad_scaled_jacobian;
   json["normal_constrained_fits"] = s.normal_constrained_fits;
   json["max_side_deviation"] = s.max_side_deviation;
+  json["max_cap_deviation"] = s.max_cap_deviation;
   json["side_deviation_per_layer"] = s.side_deviation;
   json["layer_turn_degrees"] = s.layer_turn_degrees;
+  json["closed"] = s.closed;
+  if (std::isfinite(meshed.mesh_volume)) json["mesh_volume"] = meshed.mesh_volume;
+  if (std::isfinite(meshed.exact_volume)) {
+    json["exact_volume"] = meshed.exact_volume;
+    if (std::isfinite(meshed.mesh_volume)) json["volume_error"] = (meshed.mesh_volume - meshed.exact_volume) / meshed.exact_volume;
+  }
   json["passes_quality_gate"] = passes_quality_gate;
   json["mesh_written"] = not_written.empty();
   if (!not_written.empty()) json["mesh_not_written_because"] = not_written;
@@ -66,8 +73,13 @@ void print_report(std::ostream& out, const Meshed& meshed, bool verbose) {
   if (std::isfinite(s.min_side_quad_scaled_jacobian))
     out << ", worst quad scaled Jacobian in space " << s.min_side_quad_scaled_jacobian;
   out << "\n";
+  if (s.closed) out << "closed sweep: one ring, its last layer ends on the first level (no cap groups)\n";
+  if (std::isfinite(meshed.mesh_volume) && std::isfinite(meshed.exact_volume))
+    out << "volume: " << meshed.mesh_volume << " against the description's " << meshed.exact_volume << " ("
+        << 100 * (meshed.mesh_volume - meshed.exact_volume) / meshed.exact_volume << "%)\n";
   if (std::isfinite(s.max_side_deviation)) {
     out << "fidelity: linking-side faces within " << s.max_side_deviation << " of their size of the true sides";
+    if (std::isfinite(s.max_cap_deviation)) out << ", cap faces within " << s.max_cap_deviation << " of the caps";
     if (!s.layer_turn_degrees.empty()) out << ", a layer turns by up to " << s.max_layer_turn_degrees() << " degrees";
     out << "\n";
   }

@@ -594,6 +594,8 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh_with(const internal::Sweep_sett
     Assembly_volume_statistics stats;
     stats.name = vol.name;
     stats.cap_quads = source.number_of_faces();
+    if (pipeline.closed() || internal::caps_coincide(pipeline.source_nodes(), pipeline.target_nodes()))
+      internal::refuse_closed_sweep("Assembly_3, " + name);
     pipeline.mesh_linking_sides();
     auto& level_loops = pipeline.level_loops();
     const int r = volume.levels.layers();

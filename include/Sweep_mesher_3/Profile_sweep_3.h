@@ -9,7 +9,9 @@
 #include <Sweep_mesher_3/paths/Rotation_minimizing_frame.h>
 #include <Sweep_mesher_3/paths/Sweep_path.h>
 #include <Sweep_mesher_3/paths/Sweep_profile.h>
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -77,12 +79,19 @@ public:
   /// the ends, more than 10^7 segments, a loop of fewer than 3 segments, a NaN node or cap
   /// height, or a profile that reaches the path's centre of curvature (the sweep would fold,
   /// `Error_code::invalid_surface`).
-  explicit Profile_sweep_map(const Profile_sweep_3& sweep)
+  /// `before_nodes`, when given, is called once the segment counts are known (segments()) and
+  /// before any node is placed: a size guard that throws refuses a huge request at no cost.
+  explicit Profile_sweep_map(const Profile_sweep_3& sweep,
+                             const std::function<void(const Profile_sweep_map&)>& before_nodes = {})
     : d_(sweep), rmf_(checked_path(sweep.path), sweep.initial_normal, sweep.frame_samples)
   {
     check_laws();
     orient_and_check_profiles();
-    discretize();
+    close_frame();
+    count_segments();
+    if (before_nodes) before_nodes(*this);
+    place_nodes();
+    check_closure();
     check_curvature();
   }
 
@@ -91,14 +100,22 @@ public:
   const Rotation_minimizing_frame& rotation_minimizing_frame() const { return rmf_; }  ///< the frame before the twist
 
   double twist(double t) const { return d_.twist ? d_.twist(t) : 0.0; }  ///< theta(t), radians
+  /// Whether the path is closed (Sweep_path::closed()): the sweep is then a ring.
+  bool closed() const { return closed_; }
+  /// On a closed path, the angle (radians) by which the rotation-minimising frame comes back
+  /// turned about T (its holonomy, 0 for a planar path); frame() turns back by -t times it, so
+  /// that the frame closes. 0 on an open path.
+  double frame_holonomy() const { return holonomy_; }
   double scale(double t) const { return d_.scale ? d_.scale(t) : 1.0; }  ///< the scale factor at t
   double blend(double t) const { return d_.blend ? d_.blend(t) : t; }  ///< w(t)
 
-  /// The rotation-minimising frame turned by the twist: (T, N', B').
+  /// The rotation-minimising frame turned by the twist (and, on a closed path, back by its
+  /// holonomy): (T, N', B').
   Frame frame(double t) const {
     const Frame f = rmf_(t);
-    if (!d_.twist) return f;
-    const double c = std::cos(twist(t)), s = std::sin(twist(t));
+    if (!d_.twist && holonomy_ == 0) return f;
+    const double angle = twist(t) - holonomy_ * t;
+    const double c = std::cos(angle), s = std::sin(angle);
     return Frame{f.T, c * f.N + s * f.B, c * f.B - s * f.N};
   }
 
@@ -151,6 +168,8 @@ public:
     return point(1.0, u, v, d_.target_height ? d_.target_height(u, v) : 0.0);
   }
 
+  /// The number of segments of piece c of loop l (the same at both ends).
+  std::size_t segments(std::size_t l, std::size_t c) const { return counts_.at(l).at(c); }
   /// The s of the nodes of piece c of loop l at `end`, from 0 to 1 (the next piece's first node).
   const std::vector<double>& node_parameters(std::size_t l, std::size_t c, Sweep_end end) const {
     return (end == Sweep_end::source ? source_s_ : target_s_).at(l).at(c);
@@ -237,11 +256,9 @@ private:
     }
   }
 
-  // Node counts per piece (given, or from the element size; the same at both ends), then the
-  // node parameters at each end.
-  void discretize() {
-    source_s_.resize(source_.size());
-    target_s_.resize(source_.size());
+  // Node counts per piece: given, or from the element size; the same at both ends.
+  void count_segments() {
+    counts_.resize(source_.size());
     for (std::size_t l = 0; l < source_.size(); ++l) {
       const std::size_t pieces = source_[l].size();
       std::vector<std::size_t> count(pieces);
@@ -282,7 +299,17 @@ private:
         total += 1;
       }
       if (total < 3) fail(loop_name(l) + " has " + std::to_string(total) + " segments; at least 3 are needed");
-      for (std::size_t c = 0; c < pieces; ++c) {
+      counts_[l] = std::move(count);
+    }
+  }
+
+  // The node parameters at each end.
+  void place_nodes() {
+    source_s_.resize(source_.size());
+    target_s_.resize(source_.size());
+    for (std::size_t l = 0; l < source_.size(); ++l) {
+      const auto& count = counts_[l];
+      for (std::size_t c = 0; c < count.size(); ++c) {
         const Profile_piece& a = source_[l].pieces()[c];
         source_s_[l].push_back(a.node_parameters(count[c]));
         if (target_.empty()) target_s_[l].push_back(source_s_[l].back());
@@ -303,6 +330,50 @@ private:
         }
       }
     }
+  }
+
+  // A closed path: the frame's holonomy, measured once, and a kink at the closure refused.
+  void close_frame() {
+    const Sweep_path& path = d_.path;
+    const bool ends_meet = internal::norm(path.point(1) - path.point(0)) <= 1e-9 * path.length();
+    if (!ends_meet) return;
+    closed_ = path.closed();
+    if (!closed_) {
+      const double kink = std::acos(std::clamp(path.tangent(0) * path.tangent(1), -1.0, 1.0)) * 180 / std::acos(-1.0);
+      fail("the path ends where it starts but its tangent turns there by " + number_text(kink) +
+           " degrees: the sweep's ends would cross; close the path smoothly (a closed spline, an arc of 360 degrees)");
+    }
+    const Frame f0 = rmf_(0), f1 = rmf_(1);
+    holonomy_ = std::atan2(f1.N * f0.B, f1.N * f0.N);
+  }
+
+  // On a closed path the section at t = 1 must be the one at t = 0, node for node, for the ends
+  // to join into a ring: the same scale, profile, cap heights at the loops, and whole turns of
+  // twist.
+  void check_closure() const {
+    if (!closed_) return;
+    const double pi = std::acos(-1.0), turns = (twist(1) - twist(0)) / (2 * pi);
+    if (std::abs(turns - std::round(turns)) > 1e-9)
+      fail("the path is closed, so the twist must be a whole number of turns for the ends to meet; it turns by " +
+           number_text(turns * 360) + " degrees");
+    double extent = 0, gap = 0;
+    std::string where;
+    const Point_3 origin = side_point(0, 0, 0.0, 0.0);
+    for (std::size_t l = 0; l < source_.size(); ++l)
+      for (std::size_t c = 0; c < source_[l].size(); ++c) {
+        const auto& s0 = node_parameters(l, c, Sweep_end::source);
+        const auto& s1 = node_parameters(l, c, Sweep_end::target);
+        for (std::size_t k = 0; k < s0.size(); ++k) {
+          const Point_3 a = side_point(l, c, s0[k], 0.0), b = side_point(l, c, s1[k], 1.0);
+          extent = std::max(extent, internal::norm(a - origin));
+          const double d = internal::norm(b - a);
+          if (d > gap) gap = d, where = loop_name(l) + ", piece " + std::to_string(c);
+        }
+      }
+    if (gap > 1e-9 * extent)
+      fail("the path is closed, but the section at t = 1 lies up to " + number_text(gap) + " from the one at t = 0 (" +
+           where + "): the ends would overlap; a closed sweep needs the same scale, profile, nodes and cap heights at "
+           "both ends");
   }
 
   // X = c + o with o = p N' + q B' has dX/ds = T (1 - kappa . o) + (normal terms): the sweep
@@ -338,7 +409,10 @@ private:
   Rotation_minimizing_frame rmf_;
   std::vector<Profile_loop> source_, target_;  // oriented; target_ empty without a blend
   std::vector<bool> reversed_;
+  std::vector<std::vector<std::size_t>> counts_;
   std::vector<std::vector<std::vector<double>>> source_s_, target_s_;
+  bool closed_ = false;
+  double holonomy_ = 0;
 };
 
 namespace internal {
@@ -433,6 +507,58 @@ Sweep_volume_3<Kernel> make_sweep_volume(std::shared_ptr<const Profile_sweep_map
 template <class Kernel>
 Sweep_volume_3<Kernel> make_sweep_volume(const Profile_sweep_3& sweep) {
   return make_sweep_volume<Kernel>(std::make_shared<const Profile_sweep_map>(sweep));
+}
+
+/// \ingroup PkgSweepMesher3Volumes
+/// The volume the profile sweep `map` encloses, computed from its description, not from a mesh:
+/// with X = c + p N' + q B', det(X_t, X_p, X_q) = L (1 - k . (p N' + q B')) (L the path's
+/// length, k its curvature vector), so V = L int_0^1 (A(t) - k . (M_p N' + M_q B')) dt, A(t) and
+/// (M_p, M_q) the area and first moments of the section at t (the scaled, blended profile, by
+/// Green's theorem on 512 points a piece), by 5-point Gauss-Legendre on 32 intervals of t split
+/// at the path's joints. The relative error is below 1e-5 for curved pieces, rounding for
+/// polygons. NaN when the volume is not known this way: lifted caps, or a joint where the
+/// path's tangent jumps.
+inline double profile_sweep_volume(const Profile_sweep_map& map) {
+  const auto& d = map.description();
+  if (d.source_height || d.target_height) return std::numeric_limits<double>::quiet_NaN();
+  const Sweep_path& path = map.path();
+  std::vector<double> ends{0.0};
+  for (double j : path.joints()) {
+    if (internal::norm(path.tangent(j + 1e-9) - path.tangent(j - 1e-9)) > 1e-6) return std::numeric_limits<double>::quiet_NaN();
+    ends.push_back(j);
+  }
+  ends.push_back(1.0);
+  static const double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640, 0.9061798459386640};
+  static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891, 0.2369268850561891};
+  const int samples = 512, intervals = 32;
+  const double length = path.length();
+  double volume = 0;
+  for (std::size_t e = 0; e + 1 < ends.size(); ++e)
+    for (int i = 0; i < intervals; ++i) {
+      const double a = ends[e] + (ends[e + 1] - ends[e]) * i / intervals;
+      const double b = ends[e] + (ends[e + 1] - ends[e]) * (i + 1) / intervals;
+      for (int g = 0; g < 5; ++g) {
+        const double t = 0.5 * (a + b) + 0.5 * (b - a) * x[g];
+        // The section's area and first moments: Green's theorem on the closed polygon of samples.
+        double area = 0, mp = 0, mq = 0;
+        for (std::size_t l = 0; l < map.number_of_loops(); ++l)
+          for (std::size_t c = 0; c < map.number_of_pieces(l); ++c)
+            for (int k = 0; k < samples; ++k) {
+              const auto p0 = map.profile_point(l, c, double(k) / samples, t);
+              const auto p1 = map.profile_point(l, c, double(k + 1) / samples, t);
+              const double cross = p0.x() * p1.y() - p1.x() * p0.y();
+              area += cross / 2;
+              mp += (p0.x() + p1.x()) * cross / 6;
+              mq += (p0.y() + p1.y()) * cross / 6;
+            }
+        const double h = 1e-5;
+        const auto kappa = (path.tangent(std::min(t + h, b)) - path.tangent(std::max(t - h, a))) /
+                           ((std::min(t + h, b) - std::max(t - h, a)) * length);
+        const auto f = map.frame(t);
+        volume += 0.5 * (b - a) * w[g] * length * (area - kappa * (mp * f.N + mq * f.B));
+      }
+    }
+  return volume;
 }
 
 } // namespace Sweep_mesher_3

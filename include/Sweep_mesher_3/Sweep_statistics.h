@@ -39,10 +39,18 @@ struct Sweep_statistics {
   std::vector<double> side_deviation;
   /// The largest of `side_deviation` (NaN when not computed).
   double max_side_deviation = std::numeric_limits<double>::quiet_NaN();
+  /// The caps' faces against the true cap surfaces: the largest distance from a face's centre
+  /// (the mean of its corners) to the surface at the mean of its corners' (u,v), an upper bound
+  /// of its distance to the surface, relative to the mean length of the face's edges, over both
+  /// caps (NaN when not computed).
+  double max_cap_deviation = std::numeric_limits<double>::quiet_NaN();
   /// Level maps that fell back from the chosen fit to the normal-constrained one (planar loops).
   std::size_t normal_constrained_fits = 0;
   /// The source faces ran against the sweep and were reversed for positive hexes.
   bool reversed_source_faces = false;
+  /// A closed sweep (a revolve by 360 degrees, a closed path): the target cap lies on the source
+  /// cap, so the mesh is one ring whose last layer ends on level 0; it has r levels, no caps.
+  bool closed = false;
   /** @{ */
   /// Sweep_method::corrected: the largest misfit of the affine maps at the loop nodes, in (u,v)
   /// for the target cap (eq. (14)) and in space for the levels (eq. (26)), in the user's units.

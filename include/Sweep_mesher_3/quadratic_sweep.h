@@ -210,7 +210,9 @@ Quadratic_hex_mesh<typename Kernel::Point_3> regroup_quadratic(const Refined_swe
         // The sweep turned every face around when the source faces point against the sweep:
         // then the hex's first axis runs along the face's last side.
         const std::size_t u = std::size_t(reversed ? a[1] + 1 : a[0] + 1), v = std::size_t(reversed ? a[0] + 1 : a[1] + 1);
-        full.push_back(std::uint32_t(std::size_t(2 * k + 1 + a[2]) * n + input.grid[f][u][v]));
+        // A closed sweep's refined level 2r is its level 0.
+        const std::size_t level = std::size_t(2 * k + 1 + a[2]) % std::size_t(fine.statistics.closed ? 2 * r : 2 * r + 1);
+        full.push_back(std::uint32_t(level * n + input.grid[f][u][v]));
       }
   // Keep the nodes the hexes use (20-node hexes leave out face and cell centres), in order.
   std::vector<std::uint32_t> renumber(refined.points.size(), ~0u);

@@ -250,6 +250,7 @@ Streamed_sweep run_stream_sweep(const Sweep_volume_3<Kernel>& volume, const Quad
   if (std::size_t(pipeline.layers() + 1) * pipeline.number_of_nodes() > std::size_t(std::numeric_limits<std::int32_t>::max()))
     throw Sweep_error(Error_code::invalid_argument, "stream_sweep: '" + path + "': too many points for the mesh formats (2^31 at most)");
   pipeline.project_target_cap();
+  if (pipeline.closed()) refuse_closed_sweep("stream_sweep");
   pipeline.mesh_linking_sides();
   settings.tell("layers");
   const auto start = std::chrono::steady_clock::now();

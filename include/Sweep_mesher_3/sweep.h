@@ -219,6 +219,7 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
   if (settings.compute_quality) {
     const auto quality_start = std::chrono::steady_clock::now();
     pipeline.measure_linking_sides();
+    pipeline.measure_cap_deviation();
     stats.seconds_quality += seconds_since(quality_start);
     result.report.seconds = stats.seconds_meshing();
   }

@@ -133,6 +133,11 @@ public:
 
   std::size_t number_of_nodes() const { return vertex_of_.size(); }
   int layers() const { return volume_.levels.layers(); }
+  /// Whether the sweep is closed (known after step 3): its levels are 0..r-1, layer r - 1
+  /// ending on level 0.
+  bool closed() const { return closed_; }
+  /// The levels that have nodes of their own: r + 1, or r when closed.
+  int stored_levels() const { return closed_ ? layers() : layers() + 1; }
   std::size_t node(Vertex v) const { return node_of_[std::size_t(v)]; }
   Vertex vertex(std::size_t node) const { return vertex_of_[node]; }
   const std::vector<std::vector<Vertex>>& matched_loops() const { return matched_; }
@@ -157,6 +162,12 @@ public:
     target_ = project_cap_mesh<GeomTraits>(source_, matched_, psi0_, volume_.target.loops, volume_.target.surface,
                                            settings_.cap_projection, settings_.newton_tolerance,
                                            settings_.newton_max_iterations);
+    take_target_nodes();
+    if (caps_coincide(source_nodes_, target_nodes_)) {
+      close_ring();
+      statistics_.seconds_target = seconds_since(start);
+      return;
+    }
     if (settings_.corrected()) statistics_.cap_residual = correct_cap_uv();
     statistics_.folded_target_quads_before = count_folded_quads_uv<GeomTraits>(*target_, source_orientation_, traits_);
     double worst = 1;
@@ -204,8 +215,13 @@ public:
         source_loop[loop_slot_[c]] = source_nodes_[c];
         target_loop[loop_slot_[c]] = target_nodes_[c];
       }
-    check_caps_apart(source_loop, target_loop);
+    if (!closed_ && caps_coincide(source_loop, target_loop))
+      throw Sweep_error(Error_code::invalid_argument,
+                        "the target cap's loops lie on the source cap's (a closed sweep) but its interior does not: "
+                        "a closed sweep needs the same cap surface at both ends");
     level_loops_ = mesh_linking_sides_impl<GeomTraits>(volume_, source_loop, target_loop, settings_.edge_nodes, traits_);
+    // The ring's last level is its first, exactly.
+    if (closed_) level_loops_.points.back() = level_loops_.points.front();
     statistics_.folded_side_quads = level_loops_.folded_side_quads;
     // A layer that turns by 180 degrees or more would be meshed as another twist: refused.
     statistics_.layer_turn_degrees = layer_turns(volume_, level_loops_);
@@ -222,17 +238,18 @@ public:
   Level_loops<GeomTraits>& level_loops() { return level_loops_; }
   const Level_loops<GeomTraits>& level_loops() const { return level_loops_; }
 
-  /// Step 4: the r + 1 levels of the n cap nodes, level-major, by eq. (24)-(26); with the
-  /// corrected method, the blend's misfit at each level's loops carried into the interior.
+  /// Step 4: the r + 1 levels of the n cap nodes (r when closed), level-major, by eq.
+  /// (24)-(26); with the corrected method, the blend's misfit at each level's loops carried
+  /// into the interior.
   template <class Points>
   void generate_levels(Points& points) {
     settings_.tell("layers");
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = number_of_nodes();
     const int r = layers();
-    points.resize(std::size_t(r + 1) * n);
+    points.resize(std::size_t(stored_levels()) * n);
     std::copy(source_nodes_.begin(), source_nodes_.end(), points.begin());
-    std::copy(target_nodes_.begin(), target_nodes_.end(), points.begin() + std::size_t(r) * n);
+    if (!closed_) std::copy(target_nodes_.begin(), target_nodes_.end(), points.begin() + std::size_t(r) * n);
     make_levels(1, r, points.data() + n);
     statistics_.seconds_layers = seconds_since(start);
   }
@@ -334,20 +351,22 @@ public:
   const std::vector<Border_side>& border_sides() const { return border_sides_; }
 
   /// Step 5: the hexes between consecutive levels in a mesh numbered locally (node c of level k
-  /// is k n + c, hex f of layer k is k F + f), with per-node levels and per-hex layers.
+  /// is k n + c, hex f of layer k is k F + f; a closed sweep's last layer ends on level 0),
+  /// with per-node levels and per-hex layers.
   template <class Mesh_3>
   void make_hexes(Mesh_3& mesh) const {
     settings_.tell("hexahedra");
     const int r = layers();
     const std::size_t n = number_of_nodes(), F = quads_.size();
     mesh.node_level.resize(mesh.points.size());
-    for (int k = 0; k <= r; ++k)
+    for (int k = 0; k < stored_levels(); ++k)
       std::fill(mesh.node_level.begin() + std::size_t(k) * n, mesh.node_level.begin() + std::size_t(k + 1) * n, k);
     mesh.hexes.resize(std::size_t(r) * F);
     mesh.hex_layer.resize(mesh.hexes.size());
     mesh.hex_volume.assign(mesh.hexes.size(), 0);
     for (int k = 0; k < r; ++k) {
-      const std::uint32_t below = std::uint32_t(std::size_t(k) * n), above = std::uint32_t(std::size_t(k + 1) * n);
+      const std::uint32_t below = std::uint32_t(std::size_t(k) * n);
+      const std::uint32_t above = std::uint32_t(std::size_t(k + 1 < stored_levels() ? k + 1 : 0) * n);
       auto* out = mesh.hexes.data() + std::size_t(k) * F;
       for (const auto& q : quads_)
         *out++ = {below + q[0], below + q[1], below + q[2], below + q[3],
@@ -357,21 +376,22 @@ public:
   }
 
   /// The boundary of the local hex mesh as named groups: the source cap under layer 0, the
-  /// target cap over layer r - 1, then each linking side (loop l, chain c), layer by layer.
-  /// Names from the volume's names, or "source", "target", "side_<l>_<c>".
+  /// target cap over layer r - 1 (neither when closed), then each linking side (loop l,
+  /// chain c), layer by layer. Names from the volume's names, or "source", "target",
+  /// "side_<l>_<c>".
   std::vector<Boundary_group> boundary_groups() const {
     const int r = layers();
     const std::size_t F = quads_.size();
-    std::vector<Boundary_group> groups(2);
-    groups[0] = {volume_.source_name.empty() ? "source" : solver_name(volume_.source_name),
-                 Boundary_group::Kind::source_cap, {}};
-    groups[1] = {volume_.target_name.empty() ? "target" : solver_name(volume_.target_name),
-                 Boundary_group::Kind::target_cap, {}};
-    groups[0].faces.reserve(F);
-    groups[1].faces.reserve(F);
-    for (std::size_t f = 0; f < F; ++f) {
-      groups[0].faces.push_back({std::uint32_t(f), 0});
-      groups[1].faces.push_back({std::uint32_t(std::size_t(r - 1) * F + f), 1});
+    std::vector<Boundary_group> groups;
+    if (!closed_) {
+      groups.push_back({volume_.source_name.empty() ? "source" : solver_name(volume_.source_name),
+                        Boundary_group::Kind::source_cap, {}});
+      groups.push_back({volume_.target_name.empty() ? "target" : solver_name(volume_.target_name),
+                        Boundary_group::Kind::target_cap, {}});
+      for (std::size_t f = 0; f < F; ++f) {
+        groups[0].faces.push_back({std::uint32_t(f), 0});
+        groups[1].faces.push_back({std::uint32_t(std::size_t(r - 1) * F + f), 1});
+      }
     }
     std::vector<std::vector<std::size_t>> side_group(volume_.chain_starts.size());
     for (std::size_t l = 0; l < volume_.chain_starts.size(); ++l)
@@ -401,6 +421,14 @@ public:
     return boundary;
   }
 
+  /// The caps' faces' deviation from the true cap surfaces, into the statistics (a ring has no
+  /// caps).
+  void measure_cap_deviation() {
+    if (closed_) return;
+    statistics_.max_cap_deviation =
+        std::max(cap_deviation(source_, volume_.source.surface), cap_deviation(*target_, volume_.target.surface));
+  }
+
   /// The worst linking-side quad's scaled Jacobian, into the statistics.
   void measure_linking_sides() {
     double side_min = std::numeric_limits<double>::infinity();
@@ -413,10 +441,45 @@ public:
   }
 
 private:
+  // A closed sweep: the projected target cap lies on the source cap, node for node, and becomes
+  // it exactly; the ring needs three layers to enclose anything.
+  void close_ring() {
+    if (layers() < 3)
+      throw Sweep_error(Error_code::invalid_argument,
+                        "a closed sweep (the target cap lies on the source cap) needs at least 3 layers, it has " +
+                            std::to_string(layers()));
+    closed_ = true;
+    statistics_.closed = true;
+    target_nodes_ = source_nodes_;
+    for (std::size_t c = 0; c < number_of_nodes(); ++c) target_->point(vertex_of_[c]) = source_nodes_[c];
+  }
+
   std::size_t loop_slots() const {
     std::size_t total = 0;
     for (const auto& loop : matched_) total += loop.size();
     return total;
+  }
+
+  template <class Surface>
+  static double cap_deviation(const Mesh& mesh, const Surface& surface) {
+    const auto uv = uv_map<GeomTraits>(mesh);
+    double worst = 0;
+    for (auto f : mesh.faces()) {
+      double x = 0, y = 0, z = 0, u = 0, v = 0, size = 0;
+      auto h = mesh.halfedge(f);
+      for (int i = 0; i < 4; ++i, h = mesh.next(h)) {
+        const Point_3& p = mesh.point(mesh.target(h));
+        x += CGAL::to_double(p.x()) / 4, y += CGAL::to_double(p.y()) / 4, z += CGAL::to_double(p.z()) / 4;
+        u += CGAL::to_double(uv[mesh.target(h)].x()) / 4, v += CGAL::to_double(uv[mesh.target(h)].y()) / 4;
+        size += std::sqrt(CGAL::to_double(CGAL::squared_distance(p, mesh.point(mesh.source(h))))) / 4;
+      }
+      const Point_3 s = surface(FT(u), FT(v));
+      const double d = std::sqrt((x - CGAL::to_double(s.x())) * (x - CGAL::to_double(s.x())) +
+                                 (y - CGAL::to_double(s.y())) * (y - CGAL::to_double(s.y())) +
+                                 (z - CGAL::to_double(s.z())) * (z - CGAL::to_double(s.z())));
+      if (size > 0) worst = std::max(worst, d / size);
+    }
+    return worst;
   }
 
   static std::array<Point_3, 4> face_points(const Mesh& mesh, typename Mesh::Face_index f) {
@@ -501,6 +564,7 @@ private:
   std::vector<Quad> quads_;
   std::vector<Border_side> border_sides_;
   Sweep_statistics statistics_;
+  bool closed_ = false;
   int levels_done_ = 0;  // for the progress callback
 };
 

@@ -171,24 +171,28 @@ std::vector<double> layer_turns(const Sweep_volume_3<Kernel>& volume, const Leve
   return turns;
 }
 
-// Sweep_error when the target loops lie on the source loops node for node (to 1e-9 of their
-// extent): a closed sweep (a revolve by 360 degrees, a closed path), whose two caps the hex mesh
-// would duplicate instead of joining.
+// Whether the target nodes lie on the source nodes, node for node, to 1e-9 of the source's
+// extent: a closed sweep (a revolve by 360 degrees, a closed path), meshed as one ring.
 template <class Point_3>
-void check_caps_apart(const std::vector<Point_3>& source, const std::vector<Point_3>& target) {
+bool caps_coincide(const std::vector<Point_3>& source, const std::vector<Point_3>& target) {
+  if (source.empty() || source.size() != target.size()) return false;
+  const auto at = [](const Point_3& p) {
+    return Side_vector{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
   double extent = 0, gap = 0;
+  const Side_vector o = at(source[0]);
   for (std::size_t i = 0; i < source.size(); ++i) {
-    const Side_vector a{CGAL::to_double(source[i].x()), CGAL::to_double(source[i].y()), CGAL::to_double(source[i].z())};
-    const Side_vector b{CGAL::to_double(target[i].x()), CGAL::to_double(target[i].y()), CGAL::to_double(target[i].z())};
-    const Side_vector o{CGAL::to_double(source[0].x()), CGAL::to_double(source[0].y()), CGAL::to_double(source[0].z())};
-    extent = std::max(extent, norm3(sub3(a, o)));
-    gap = std::max(gap, norm3(sub3(a, b)));
+    extent = std::max(extent, norm3(sub3(at(source[i]), o)));
+    gap = std::max(gap, norm3(sub3(at(source[i]), at(target[i]))));
   }
-  if (!source.empty() && gap <= 1e-9 * extent)
-    throw Sweep_error(Error_code::invalid_argument,
-                      "the target cap lies on the source cap (a closed sweep: a revolve by 360 degrees or a closed "
-                      "path); the mesh would have two unjoined copies of it, and closed sweeps are not supported: "
-                      "sweep by less than a full turn");
+  return gap <= 1e-9 * extent;
+}
+
+// Sweep_error for a front-end that meshes no closed sweep (`front_end` says which).
+[[noreturn]] inline void refuse_closed_sweep(const std::string& front_end) {
+  throw Sweep_error(Error_code::invalid_argument,
+                    front_end + ": the target cap lies on the source cap (a closed sweep: a revolve by 360 degrees or a "
+                                "closed path), which " + front_end + " does not mesh; sweep() meshes it as one ring");
 }
 
 // A number of degrees as the messages print it.

@@ -78,23 +78,27 @@ struct Helix_path : Path_impl {
   double length() const override { return std::hypot(radius * angle, rise); }
 };
 
-// Natural cubic spline through the points at chord-length knots, then re-parameterized by
-// arc length: a table of cumulative lengths (Gauss-Legendre on sub-intervals) and Newton.
+// Natural (or, closed, periodic) cubic spline through the points at chord-length knots, then
+// re-parameterized by arc length: a table of cumulative lengths (Gauss-Legendre on
+// sub-intervals) and Newton.
 class Spline_path : public Path_impl {
 public:
-  explicit Spline_path(const std::vector<Path_point>& points) : p_(points) {
+  Spline_path(const std::vector<Path_point>& points, bool closed) : p_(points) {
+    if (closed) p_.push_back(p_.front());
     const std::size_t n = p_.size() - 1;
     knots_.assign(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       const double h = norm(p_[i + 1] - p_[i]);
       if (!(h > 0))
-        path_error("spline path: points " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                   " coincide");
+        path_error(std::string(closed ? "closed " : "") + "spline path: points " + std::to_string(i) + " and " +
+                   std::to_string(closed && i + 1 == n ? 0 : i + 1) + " coincide");
       knots_[i + 1] = knots_[i] + h;
     }
-    // Second derivatives M_i, M_0 = M_n = 0: the tridiagonal system by the Thomas algorithm.
+    // Second derivatives M_i, M_0 = M_n = 0: the tridiagonal system by the Thomas algorithm;
+    // closed, M_0 = M_n and the system is cyclic.
     m_.assign(n + 1, CGAL::NULL_VECTOR);
-    if (n >= 2) {
+    if (closed) solve_periodic();
+    else if (n >= 2) {
       std::vector<double> diag(n + 1), upper(n + 1);
       std::vector<Path_vector> rhs(n + 1, CGAL::NULL_VECTOR);
       for (std::size_t i = 1; i < n; ++i) {
@@ -175,6 +179,43 @@ private:
     return {i, u};
   }
 
+  // The cyclic system h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = rhs_i, indices
+  // mod n, by Sherman-Morrison: the tridiagonal matrix with corner terms removed (diagonal
+  // ends adjusted by gamma), solved for the right-hand side and for the correction vector.
+  void solve_periodic() {
+    const std::size_t n = p_.size() - 1;
+    const auto h = [&](std::size_t i) { return knots_[(i + n) % n + 1] - knots_[(i + n) % n]; };
+    std::vector<double> sub(n), diag(n), super(n);
+    std::vector<Path_vector> rhs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double h0 = h(i + n - 1), h1 = h(i);
+      sub[i] = h0, diag[i] = 2 * (h0 + h1), super[i] = h1;
+      rhs[i] = 6.0 * ((p_[i + 1] - p_[i]) / h1 - (p_[i] - p_[(i + n - 1) % n]) / h0);
+    }
+    const double alpha = super[n - 1], beta = sub[0], gamma = -diag[0];
+    diag[0] -= gamma;
+    diag[n - 1] -= alpha * beta / gamma;
+    std::vector<double> u(n, 0.0);
+    u[0] = gamma, u[n - 1] = alpha;
+    // Forward elimination of both right-hand sides, then back substitution.
+    for (std::size_t i = 1; i < n; ++i) {
+      const double f = sub[i] / diag[i - 1];
+      diag[i] -= f * super[i - 1];
+      rhs[i] = rhs[i] - f * rhs[i - 1];
+      u[i] -= f * u[i - 1];
+    }
+    std::vector<Path_vector> y(n);
+    std::vector<double> z(n);
+    y[n - 1] = rhs[n - 1] / diag[n - 1], z[n - 1] = u[n - 1] / diag[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) {
+      y[i] = (rhs[i] - super[i] * y[i + 1]) / diag[i];
+      z[i] = (u[i] - super[i] * z[i + 1]) / diag[i];
+    }
+    const Path_vector factor = (y[0] + (beta / gamma) * y[n - 1]) / (1 + z[0] + beta * z[n - 1] / gamma);
+    for (std::size_t i = 0; i < n; ++i) m_[i] = y[i] - z[i] * factor;
+    m_[n] = m_[0];
+  }
+
   std::vector<Path_point> p_;
   std::vector<double> knots_, cumulative_;
   std::vector<Path_vector> m_;
@@ -222,9 +263,13 @@ public:
   /// The arc from `start` turning by `angle` (radians, counter-clockwise about `axis` by the
   /// right-hand rule) around `centre`; start - centre must be orthogonal to the axis.
   /// \throws Sweep_error (`Error_code::invalid_argument`) on a NaN input, a zero axis or angle,
-  /// a start on the axis, or a start - centre that is not orthogonal to the axis.
+  /// a start on the axis, a start - centre that is not orthogonal to the axis, or an angle of
+  /// more than a full turn (2 pi).
   static Sweep_path arc(const Point_3& centre, const Point_3& start, const Vector_3& axis, double angle) {
     auto h = helix_impl("arc path", centre, axis, start, angle);
+    if (std::abs(angle) > 2 * std::acos(-1.0) * (1 + 1e-12))
+      internal::path_error("arc path: it turns by " + std::to_string(std::abs(angle) * 180 / std::acos(-1.0)) +
+                           " degrees, more than a full turn: the sweep would overlap itself");
     const Vector_3 d = start - centre;
     if (std::abs(d * h->k) > 1e-9 * internal::norm(d))
       internal::path_error("arc path: start - centre is not orthogonal to the axis");
@@ -254,7 +299,31 @@ public:
       internal::path_error("spline path: needs at least 2 points, got " + std::to_string(points.size()));
     for (std::size_t i = 0; i < points.size(); ++i)
       if (!internal::finite(points[i])) internal::path_error("spline path: point " + std::to_string(i) + " is NaN or infinite");
-    return Sweep_path(std::make_shared<internal::Spline_path>(points));
+    return Sweep_path(std::make_shared<internal::Spline_path>(points, false));
+  }
+
+  /// The closed (periodic) cubic spline through `points` (at least 3, consecutive ones
+  /// distinct, the last one joined back to the first; a last point equal to the first is
+  /// dropped) at chord-length knots, re-parameterized by arc length: it ends where it starts,
+  /// with the same tangent and curvature.
+  /// \throws Sweep_error (`Error_code::invalid_argument`) on fewer than 3 points, a NaN point,
+  /// or two consecutive points (the last and the first among them) that coincide.
+  static Sweep_path closed_spline(const std::vector<Point_3>& points) {
+    if (points.size() < 3)
+      internal::path_error("closed spline path: needs at least 3 points, got " + std::to_string(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!internal::finite(points[i]))
+        internal::path_error("closed spline path: point " + std::to_string(i) + " is NaN or infinite");
+    // A last point repeating the first is the closure the user wrote out.
+    std::vector<Point_3> ring = points;
+    if (ring.size() > 3 && ring.back() == ring.front()) ring.pop_back();
+    return Sweep_path(std::make_shared<internal::Spline_path>(ring, true));
+  }
+
+  /// Whether the path ends where it starts (within 1e-9 of its length) with the same tangent
+  /// (within 1e-6): a closed path, along which a profile sweep is a ring.
+  bool closed() const {
+    return internal::norm(point(1) - point(0)) <= 1e-9 * length() && internal::norm(tangent(1) - tangent(0)) <= 1e-6;
   }
 
   /// The pieces joined end to end: each must start where the one before ends, within
