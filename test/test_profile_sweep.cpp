@@ -2,6 +2,7 @@
 // Profile sweeps: arc-length paths, the rotation-minimising frame, twist, profile laws and node
 // distributions, the consistency of the Sweep_volume_3 they build, and the built-in cases.
 #include <Sweep_mesher_3/Profile_sweep_3.h>
+#include <Sweep_mesher_3/paths/Profile_cap.h>
 
 #include <sweep_mesh/Builtin_cases.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -570,4 +571,122 @@ TEST(Errors, bad_paths_profiles_and_names_are_reported) {
     Profile_sweep_map m(s);
   }, Error_code::invalid_argument, "cap height");
   expect_error([] { Node_distribution::graded(4, -2); }, Error_code::invalid_argument, "ratio");
+}
+
+namespace {
+
+using Cap_mesh = CGAL::Surface_mesh<Epick::Point_3>;
+
+// A mesh of triangles (i, j, k) over `points`.
+Cap_mesh cap_mesh(const std::vector<Epick::Point_3>& points, const std::vector<std::array<int, 3>>& faces) {
+  Cap_mesh m;
+  for (const auto& p : points) m.add_vertex(p);
+  for (const auto& f : faces)
+    m.add_face(Cap_mesh::Vertex_index(f[0]), Cap_mesh::Vertex_index(f[1]), Cap_mesh::Vertex_index(f[2]));
+  return m;
+}
+
+// B_i^n(u).
+double bernstein(int n, int i, double u) {
+  double c = 1;
+  for (int k = 1; k <= i; ++k) c = c * (n - i + k) / k;
+  return c * std::pow(u, i) * std::pow(1 - u, n - i);
+}
+
+} // namespace
+
+// A Bezier net whose (p, q) are a uniform grid reproduces (p, q): its lift at (p, q) is the
+// Bernstein sum at the (u, v) of the grid, to rounding; the sweep's cap and sides carry it.
+TEST(Profile_cap, a_uniform_bezier_net_lifts_each_point_by_its_bernstein_sum) {
+  const double h[3][4] = {{0, 0.1, 0.2, 0}, {0.1, 0.5, 0.3, 0.1}, {0, 0.2, 0.1, 0}};
+  std::vector<std::vector<P3>> net(3);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) net[i].push_back(P3(-1 + i, -2 + 4.0 * j / 3, h[i][j]));
+  const Profile_cap cap = bezier_cap(net);
+  const auto expected = [&](double p, double q) {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) sum += bernstein(2, i, (p + 1) / 2) * bernstein(3, j, (q + 2) / 4) * h[i][j];
+    return sum;
+  };
+  for (double p : {-1.0, -0.3, 0.0, 0.71, 1.0})
+    for (double q : {-2.0, -0.5, 0.25, 1.9}) {
+      EXPECT_NEAR(cap.height(p, q), expected(p, q), 1e-15) << p << " " << q;
+      EXPECT_TRUE(cap.extent(p, q));
+    }
+  EXPECT_FALSE(cap.extent(1.01, 0));
+  EXPECT_FALSE(cap.extent(0, -2.01));
+
+  Profile_sweep_3 s;
+  s.path = Sweep_path::segment(P3(0, 0, 0), P3(0, 0, 3));
+  s.initial_normal = V3(1, 0, 0);
+  s.source = Profile(Profile_loop::polygon({P2(-1, -2), P2(1, -2), P2(1, 2), P2(-1, 2)}, Node_distribution::uniform(4)));
+  lift_cap(s, Sweep_end::target, cap);
+  const Profile_sweep_map map(s);
+  EXPECT_NEAR(dist(map.cap_point(Sweep_end::target, 0.4, -0.6), P3(0.4, -0.6, 3 + expected(0.4, -0.6))), 0, 1e-15);
+  EXPECT_NEAR(dist(map.side_point(0, 1, 0.25, 0.5), P3(1, -1, 1.5 + 0.5 * expected(1, -1))), 0, 1e-15);
+
+  // The profile must lie under the net.
+  s.scale = linear_law(1, 1.1);
+  expect_error([&] { Profile_sweep_map m(s); }, Error_code::invalid_surface,
+               "profile sweep: the target cap does not reach over the outer loop, piece 0, at (p, q) = (-1.1, -2.2); a "
+               "cap given by a surface or a mesh must lie over the whole profile");
+}
+
+// The library's own checks of a net, by bezier_cap and nurbs_cap.
+TEST(Profile_cap, nets_that_are_not_graphs_over_the_profile_plane_are_refused) {
+  expect_error([] { bezier_cap({{P3(0, 0, 0), P3(0, 1, 0)}}, "cap"); }, Error_code::invalid_surface,
+               "cap: Bezier_patch_3: the control net needs at least 2 x 2 points");
+  // Swapped rows: the Jacobian is negative everywhere, which is fine (a graph seen the other way).
+  EXPECT_NO_THROW(bezier_cap({{P3(1, 0, 0), P3(1, 1, 0)}, {P3(0, 0, 0), P3(0, 1, 0)}}));
+  // A net standing up: (p, q) of one row equal to the next's.
+  expect_error([] { bezier_cap({{P3(0, 0, 0), P3(0, 1, 0)}, {P3(0, 0, 1), P3(0, 1, 1)}}, "cap"); },
+               Error_code::invalid_surface, "cap: the surface is vertical or singular over (p, q) at (u, v) = (0.000000, 0.000000)");
+  expect_error([] { nurbs_cap(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, {{P3(0, 0, 0), P3(0, 1, 0)}, {P3(1, 0, 0), P3(1, 1, 0)}},
+                              {{1, 1}, {1, -1}}, "cap"); },
+               Error_code::invalid_surface, "cap: Nurbs_patch_3: weights must be positive");
+}
+
+// A triangulated roof: its boundary the profile (collinear edges joined unless the heights kink
+// there), its heights interpolated linearly, continued outside by the nearest boundary point.
+TEST(Profile_cap, a_triangulated_cap_is_its_boundary_and_its_linear_heights) {
+  // The square [0,2] x [0,1], ridge along p = 1 at h = 0.5; vertices along q = 0 and q = 1.
+  const std::vector<Epick::Point_3> points = {{0, 0, 0}, {1, 0, 0.5}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0.5}, {2, 1, 0},
+                                              {0.5, 0, 0.25}};
+  const Triangulated_cap cap(cap_mesh(points, {{0, 6, 3}, {6, 1, 4}, {6, 4, 3}, {1, 2, 5}, {1, 5, 4}}), "roof");
+  EXPECT_EQ(cap.number_of_faces(), 5u);
+  const Profile profile = cap.profile();
+  ASSERT_EQ(profile.loops.size(), 1u);
+  EXPECT_EQ(profile.loops[0].size(), 6u);  // 7 boundary edges; (0.5, 0) lies on a straight line in (p, q, h)
+  for (double p : {0.0, 0.3, 1.0, 1.6, 2.0})
+    for (double q : {0.0, 0.4, 1.0}) {
+      EXPECT_NEAR(cap.height(p, q), 0.5 * (1 - std::abs(p - 1)), 1e-15);
+      EXPECT_TRUE(cap.covers(p, q));
+    }
+  EXPECT_FALSE(cap.covers(2.001, 0.5));
+  EXPECT_NEAR(cap.height(2.5, 0.5), 0.0, 1e-15);
+  EXPECT_NEAR(cap.height(1, -3), 0.5, 1e-15);
+}
+
+TEST(Profile_cap, triangulated_caps_that_are_not_graphs_are_refused) {
+  // Vertical: a face standing on the line q = 0.
+  expect_error([] { Triangulated_cap(cap_mesh({{0, 0, 0}, {1, 0, 0}, {0.5, 0, 1}, {0.5, -1, 0}}, {{0, 1, 2}, {1, 0, 3}}), "cap"); },
+               Error_code::invalid_mesh, "cap: face 0 is vertical: its (p, q) projection has no area");
+  // A ramp wound 400 degrees round the axis: every face counter-clockwise, the boundary crosses itself.
+  std::vector<Epick::Point_3> ramp;
+  std::vector<std::array<int, 3>> faces;
+  const int n = 40;
+  for (int k = 0; k <= n; ++k) {
+    const double a = k * (400.0 / n) * pi / 180;
+    ramp.push_back({std::cos(a), std::sin(a), 0.1 * k});
+    ramp.push_back({2 * std::cos(a), 2 * std::sin(a), 0.1 * k});
+  }
+  for (int k = 0; k < n; ++k) {
+    faces.push_back({2 * k, 2 * k + 1, 2 * k + 3});
+    faces.push_back({2 * k, 2 * k + 3, 2 * k + 2});
+  }
+  expect_error([&] { Triangulated_cap(cap_mesh(ramp, faces), "ramp"); }, Error_code::invalid_mesh,
+               "ramp: boundary edges (");
+  expect_error([&] { Triangulated_cap(cap_mesh(ramp, faces), "ramp"); }, Error_code::invalid_mesh,
+               " meet in (p, q); a cap mesh must be a graph h(p, q)");
 }

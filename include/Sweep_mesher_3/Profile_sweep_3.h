@@ -25,6 +25,7 @@ struct Profile_sweep_3 {
   using Vector_3 = Path_kernel::Vector_3;  ///< a vector of the path's space
   using Law = std::function<double(double)>;  ///< a function of t in [0,1]
   using Height = std::function<double(double, double)>;  ///< a function of (p, q)
+  using Extent = std::function<bool(double, double)>;  ///< whether (p, q) is in a region
 
   Sweep_path path;  ///< the path c(t), t in [0,1] proportional to arc length
   Profile source;  ///< the profile at t = 0, in (p, q): outer loop then holes, in either direction
@@ -40,6 +41,11 @@ struct Profile_sweep_3 {
   /// Caps lifted along T off their planes: h(p, q), with (p, q) the profile co-ordinates at
   /// t = 0 and at t = 1; empty: planar. The linking sides carry (1 - t) h_S + t h_T.
   Height source_height, target_height;
+  /** @} */
+  /** @{ */
+  /// Where the heights are given (a control net's or a triangulated cap's extent,
+  /// paths/Profile_cap.h): the profile at that end must lie inside; empty: everywhere.
+  Extent source_extent, target_extent;
   /** @} */
   double element_size = 0;  ///< for pieces whose node count is 0, by arc length (the user's units)
   bool even_loops = false;  ///< make every loop's segment count even (unstructured cap meshing)
@@ -75,14 +81,15 @@ public:
   /// loop that encloses no area, a blend target of another structure or direction, a piece
   /// without a node count when the sweep has no element size, node counts that differ between
   /// the ends, more than 10^7 segments, a loop of fewer than 3 segments, a NaN node or cap
-  /// height, or a profile that reaches the path's centre of curvature (the sweep would fold,
-  /// `Error_code::invalid_surface`).
+  /// height, a profile that leaves a cap's extent (`Error_code::invalid_surface`), or a profile
+  /// that reaches the path's centre of curvature (the sweep would fold, `Error_code::invalid_surface`).
   explicit Profile_sweep_map(const Profile_sweep_3& sweep)
     : d_(sweep), rmf_(checked_path(sweep.path), sweep.initial_normal, sweep.frame_samples)
   {
     check_laws();
     orient_and_check_profiles();
     discretize();
+    check_cap_extents();
     check_curvature();
   }
 
@@ -302,6 +309,28 @@ private:
           }
         }
       }
+    }
+  }
+
+  // The profile at each end, its nodes and 128 points a piece, under the cap of that end.
+  void check_cap_extents() const {
+    for (const auto end : {Sweep_end::source, Sweep_end::target}) {
+      const Profile_sweep_3::Extent& extent = end == Sweep_end::source ? d_.source_extent : d_.target_extent;
+      if (!extent) continue;
+      const double t = end == Sweep_end::source ? 0.0 : 1.0;
+      for (std::size_t l = 0; l < source_.size(); ++l)
+        for (std::size_t c = 0; c < source_[l].size(); ++c) {
+          std::vector<double> s = node_parameters(l, c, end);
+          for (int k = 0; k < 128; ++k) s.push_back(k / 128.0);
+          for (double x : s) {
+            const Point_2 p = profile_point(l, c, x, t);
+            if (!extent(p.x(), p.y()))
+              fail(std::string(end == Sweep_end::source ? "the source" : "the target") + " cap does not reach over " +
+                       loop_name(l) + ", piece " + std::to_string(c) + ", at (p, q) = (" + number_text(p.x()) + ", " +
+                       number_text(p.y()) + "); a cap given by a surface or a mesh must lie over the whole profile",
+                   Error_code::invalid_surface);
+          }
+        }
     }
   }
 
