@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string source_dir = SWEEP_MESHER_3_SOURCE_DIR;
+const std::string case_data = source_dir + "/test/data/case_files/";
 
 double distance(const K::Point_3& a, const K::Point_3& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 double distance(const K::Point_2& a, const K::Point_2& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
@@ -216,7 +217,7 @@ TEST(Case_file, every_example_in_the_documentation_parses) {
       "mesher": { "unstructured": { "element_size": 0.1 } }
     })");
     const std::string first = j.begin().key();
-    if (j.contains("profile")) {
+    if (j.contains("profile") || (j.contains("caps") && j["caps"].contains("source_mesh"))) {
       ++cases;
       c = j;
     } else if (j.size() == 1 && paths.count(first)) {
@@ -229,7 +230,9 @@ TEST(Case_file, every_example_in_the_documentation_parses) {
       if (j.contains("levels")) c.erase("layers");
       c.update(j);
     }
-    EXPECT_NO_THROW(parse_case<K>(c, "doc.json"));
+    // A mesh cap's file is found next to the case file: the example's is in test/data/case_files.
+    const bool names_a_mesh = body.find("_mesh\"") != std::string::npos;
+    EXPECT_NO_THROW(parse_case<K>(c, names_a_mesh ? case_data + "doc.json" : "doc.json"));
   }
   EXPECT_GE(blocks, 25);
   EXPECT_GE(cases, 4);
@@ -348,4 +351,276 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
     EXPECT_EQ(e.code(), Error_code::io_error);
     EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open the case file");
   }
+}
+
+namespace {
+
+// A point of the sweeps below in their frame's co-ordinates (p, q, h): the path runs up z from
+// `z0`, N = x at t = 0, the frame turned by `theta` about z.
+std::array<double, 3> frame_coordinates(const K::Point_3& x, double theta, double z0) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {x.x() * c + x.y() * s, -x.x() * s + x.y() * c, x.z() - z0};
+}
+
+// The hex's volume from the six tetrahedra around its 0-6 diagonal.
+double mesh_volume(const Hex_mesh<K::Point_3>& mesh) {
+  double v = 0;
+  for (const auto& x : mesh.hexes) {
+    const auto p = [&](int i) { return mesh.points[x[i]]; };
+    for (int k = 1; k <= 6; ++k) {
+      static const int ring[7] = {1, 2, 3, 7, 4, 5, 1};
+      v += CGAL::to_double(CGAL::volume(p(0), p(ring[k - 1]), p(ring[k]), p(6)));
+    }
+  }
+  return v;
+}
+
+Sweep_result<K> mesh_of(const Sweep_case<K>& c) { return sweep<K>(c.volume, mesh_source_cap(c)); }
+
+json internal_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// x = sum w_i B_i(u) x_i / sum w_i B_i(u), the rational quadratic Bezier of three values.
+double rational_quadratic(const std::array<double, 3>& x, const std::array<double, 3>& w, double u) {
+  const double b[3] = {(1 - u) * (1 - u), 2 * u * (1 - u), u * u};
+  double top = 0, bottom = 0;
+  for (int i = 0; i < 3; ++i) top += w[i] * b[i] * x[i], bottom += w[i] * b[i];
+  return top / bottom;
+}
+
+// The u in [0,1] with rational_quadratic(x, w, u) = value, by bisection (x increasing).
+double invert(const std::array<double, 3>& x, const std::array<double, 3>& w, double value) {
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (rational_quadratic(x, w, mid) < value ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+} // namespace
+
+// The example nurbs_dome.json: the target cap's nodes on the rational biquadratic dome, evaluated
+// here (its (p, q) depend on u and v alone, so each inverts by bisection), the source cap's on
+// the bilinear saddle, the sides over the profile circle, a valid mesh.
+TEST(Case_file, control_net_caps_put_the_nodes_on_their_surfaces) {
+  const auto c = read_case_file<K>(case_data + "nurbs_dome.json");
+  const auto result = mesh_of(c);
+  EXPECT_EQ(result.report.inverted, 0u);
+  EXPECT_GT(result.report.min_scaled_jacobian, 0.2);
+  const int r = c.volume.levels.layers();
+  const std::array<double, 3> grid = {-1, 0, 1}, weight = {1, 0.8, 1};
+  const double h[3][3] = {{0, 0.5, 0}, {0.5, 1, 0.5}, {0, 0.5, 0}};
+  std::size_t on_target = 0, on_source = 0, on_sides = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < result.mesh.points.size(); ++i) {
+    const int level = result.mesh.node_level[i];
+    const double t = c.volume.levels.levels<double>()[std::size_t(level)];
+    const auto x = frame_coordinates(result.mesh.points[i], std::acos(-1.0) / 2 * t, 2 * t);
+    const double radius = std::hypot(x[0], x[1]);
+    if (level == r) {
+      // The weights are w_i w_j: the surface is the rational curve along u of the rows' curves along v.
+      const double u = invert(grid, weight, x[0]), v = invert(grid, weight, x[1]);
+      std::array<double, 3> column;
+      for (int a = 0; a < 3; ++a) column[a] = rational_quadratic({h[a][0], h[a][1], h[a][2]}, weight, v);
+      const double expected = rational_quadratic(column, weight, u);
+      worst = std::max(worst, std::abs(x[2] - expected));
+      ++on_target;
+    } else if (level == 0) {
+      const double u = (x[0] + 1) / 2, v = (x[1] + 1) / 2;
+      EXPECT_NEAR(x[2], 0.2 * (u * (1 - v) + v * (1 - u)), 1e-12);
+      ++on_source;
+    }
+    if (radius > 1 - 1e-6) {
+      EXPECT_NEAR(radius, 1.0, 1e-12);  // the sides are the profile swept, whatever the caps
+      ++on_sides;
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(on_target, 100u);
+  EXPECT_EQ(on_source, on_target);
+  EXPECT_EQ(on_sides, 32u * (std::size_t(r) + 1));
+}
+
+// A barrel vault as the target cap of a square prism: a NURBS of degree 2 along p, two 45-degree
+// rational arcs joined at a double knot, of the circle p^2 + (h + 1)^2 = 2; linear along q. Its
+// nodes lie on the circle, the sides stay over the square, the volume is 6 + pi.
+TEST(Case_file, a_nurbs_barrel_vault_is_exact_on_its_circle_and_encloses_six_plus_pi) {
+  const double pi = std::acos(-1.0), R = std::sqrt(2.0), alpha = pi / 8;
+  json control = json::array(), weights = json::array();
+  for (int i = 0; i < 5; ++i) {
+    const double angle = 3 * pi / 4 - i * pi / 8;  // from 135 to 45 degrees
+    const double distance = i % 2 ? R / std::cos(alpha) : R;
+    const double p = distance * std::cos(angle), h = -1 + distance * std::sin(angle);
+    control.push_back({{p, -1, h}, {p, 1, h}});
+    const double w = i % 2 ? std::cos(alpha) : 1;
+    weights.push_back({w, w});
+  }
+  json j = json::parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 2] } },
+    "initial_normal": [1, 0, 0],
+    "profile": { "outer": { "polygon": { "vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "segments": 12 } } },
+    "layers": 8,
+    "mesher": { "structured": {} }
+  })");
+  j["caps"]["target_surface"]["nurbs"] = {{"degrees", {2, 1}},
+                                          {"knots", {{0, 0, 0, 0.5, 0.5, 1, 1, 1}, {0, 0, 1, 1}}},
+                                          {"control", control},
+                                          {"weights", weights}};
+  const auto c = parse_case<K>(j, "vault.json");
+  const auto result = mesh_of(c);
+  EXPECT_EQ(result.report.inverted, 0u);
+  const int r = c.volume.levels.layers();
+  const auto levels = c.volume.levels.levels<double>();
+  std::size_t on_sides = 0;
+  for (std::size_t i = 0; i < result.mesh.points.size(); ++i) {
+    const int level = result.mesh.node_level[i];
+    const double t = levels[std::size_t(level)];
+    const auto x = frame_coordinates(result.mesh.points[i], 0, 2 * t);
+    if (level == r) EXPECT_NEAR(x[0] * x[0] + (x[2] + 1) * (x[2] + 1), 2.0, 1e-12) << x[0] << " " << x[1];
+    // The sides stay over the square: a node near it is on it.
+    const double square = std::max(std::abs(x[0]), std::abs(x[1]));
+    if (square > 1 - 1e-6) EXPECT_NEAR(square, 1.0, 1e-12);
+    on_sides += square > 1 - 1e-6;
+  }
+  EXPECT_EQ(on_sides, 48u * std::size_t(r + 1));
+  // The vault adds pi - 2 to the prism's 8. The cap's faces are chords under it: across an
+  // element of width w = 1/6 the circle of radius R rises at most w^2 / (8 R) above the chord.
+  const double volume = mesh_volume(result.mesh), exact = 6 + pi, w = 2.0 / 12;
+  std::cout << "barrel vault: mesh volume " << volume << ", exact " << exact << "\n";
+  EXPECT_GT(exact - volume, 0.0);
+  EXPECT_LT(exact - volume, 4 * w * w / (8 * R));
+}
+
+
+// The example roof_cap.json: the triangle mesh's boundary is the profile (a square with a square
+// hole, each side split where the roof's ridge meets it), its heights 0.3 (1 - |p|) lift the
+// source cap; exact at every cap node, the volume 1.5 x 3.36 less the roof's 0.4464.
+TEST(Case_file, a_triangle_mesh_cap_gives_the_profile_and_the_lift) {
+  const auto c = read_case_file<K>(case_data + "roof_cap.json");
+  ASSERT_EQ(c.volume.source.loops.size(), 2u);
+  EXPECT_EQ(c.volume.chain_starts[0].size(), 6u);  // pieces
+  EXPECT_EQ(c.volume.chain_starts[1].size(), 6u);
+  const auto result = mesh_of(c);
+  EXPECT_EQ(result.report.inverted, 0u);
+  EXPECT_GT(result.report.min_scaled_jacobian, 0.2);
+  const auto levels = c.volume.levels.levels<double>();
+  const double pi = std::acos(-1.0);
+  std::size_t on_cap = 0, on_sides = 0;
+  for (std::size_t i = 0; i < result.mesh.points.size(); ++i) {
+    const int level = result.mesh.node_level[i];
+    const double t = levels[std::size_t(level)];
+    const auto x = frame_coordinates(result.mesh.points[i], pi / 4 * t, 1.5 * t);
+    const double square = std::max(std::abs(x[0]), std::abs(x[1]));
+    if (level != 0 && level != 6) continue;  // inner levels: their t varies along a twisted side
+    EXPECT_LT(square, 1 + 1e-12);
+    EXPECT_GT(square, 0.4 - 1e-12);
+    on_sides += std::abs(square - 1) < 1e-12 || std::abs(square - 0.4) < 1e-12;
+    // The source cap is the roof, the target flat.
+    EXPECT_NEAR(x[2], level == 0 ? 0.3 * (1 - std::abs(x[0])) : 0.0, 1e-12) << "level " << level;
+    on_cap += level == 0;
+  }
+  EXPECT_GT(on_cap, 300u);
+  EXPECT_EQ(on_sides, 2 * (c.volume.source.loops[0].size() + c.volume.source.loops[1].size()));
+  // The flat plate of the same loops: the roof takes its 0.4464 off.
+  json flat = internal_json(case_data + "roof_cap.json");
+  flat.erase("caps");
+  flat["profile"] = json::parse(R"({
+    "outer": { "polygon": { "vertices": [[-1, -1], [0, -1], [1, -1], [1, 1], [0, 1], [-1, 1]] } },
+    "holes": [{ "polygon": { "vertices": [[-0.4, -0.4], [0, -0.4], [0.4, -0.4], [0.4, 0.4], [0, 0.4], [-0.4, 0.4]] } }]
+  })");
+  const auto flat_case = parse_case<K>(flat, "flat.json");
+  for (std::size_t l = 0; l < 2; ++l) EXPECT_EQ(flat_case.volume.source.loops[l].size(), c.volume.source.loops[l].size());
+  const double volume = mesh_volume(result.mesh), flat_volume = mesh_volume(mesh_of(flat_case).mesh);
+  std::cout << "roof cap: mesh volume " << volume << ", flat " << flat_volume << ", difference " << flat_volume - volume
+            << ", exact 0.4464\n";
+  EXPECT_NEAR(flat_volume, 1.5 * 3.36, 0.01 * 1.5 * 3.36);
+  // Faces across the ridge (slopes +-0.3, length 1.2) cut under it: a chord of length at most
+  // 2 w, w = 0.1 the element size, leaves at most 0.3 (2 w)^2 / 4 a unit of ridge.
+  EXPECT_GT(0.4464 - (flat_volume - volume), 0.0);
+  EXPECT_LT(0.4464 - (flat_volume - volume), 1.2 * 0.3 * (0.2 * 0.2) / 4);
+}
+
+TEST(Case_file, bad_control_nets_and_cap_meshes_name_the_field) {
+  json j = base_case();
+  j["caps"] = json::parse(R"({"source_height": "p", "source_surface": {"bezier": {"control": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]}}})");
+  EXPECT_EQ(error_of(j), "/caps: give at most one of source_height, source_surface, source_mesh for the source cap, got "
+                         "source_height, source_surface");
+  j["caps"] = json::parse(R"({"target_surface": {"bezier": {"control": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0]]]}}})");
+  EXPECT_EQ(error_of(j), "/caps/target_surface/bezier/control/1: needs at least 2 control points [p, q, h] (along v), got 1");
+  j["caps"] = json::parse(R"({"target_surface": {"bezier": {"control": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 0.5, 0], [1, 1, 0]]]}}})");
+  EXPECT_EQ(error_of(j), "/caps/target_surface/bezier/control/1: expected 2 control points like row 0, got 3");
+  j["caps"] = json::parse(R"({"target_surface": {"spline": {}}})");
+  EXPECT_EQ(error_of(j), "/caps/target_surface: unknown key 'spline'; expected one of bezier, nurbs");
+
+  // A net whose p runs back (folds) and one whose p stands still at an end (vertical).
+  j["caps"] = json::parse(R"({"target_surface": {"bezier": {"control": [[[-1, -1, 0], [-1, 1, 0]], [[1.8, -1, 0], [1.8, 1, 0]], [[1, -1, 0], [1, 1, 0]]]}}})");
+  EXPECT_EQ(error_of(j), "/caps/target_surface/bezier: Bezier net: the surface folds over (p, q): its (p, q) Jacobian has "
+                         "one sign at (u, v) = (0.000000, 0.000000) and the other at (0.781250, 0.000000); a cap must be "
+                         "a graph h(p, q)");
+  j["caps"]["target_surface"]["bezier"]["control"][1] = json::parse("[[-1, -1, 0], [-1, 1, 0]]");
+  EXPECT_EQ(error_of(j), "/caps/target_surface/bezier: Bezier net: the surface is vertical or singular over (p, q) at "
+                         "(u, v) = (0.000000, 0.000000) (its (p, q) Jacobian vanishes); a cap must be a graph h(p, q)");
+  // A net that does not reach over the profile (the unit circle).
+  j["caps"] = json::parse(R"({"target_surface": {"bezier": {"control": [[[-0.5, -0.5, 0], [-0.5, 0.5, 0]], [[0.5, -0.5, 0], [0.5, 0.5, 0]]]}}})");
+  EXPECT_EQ(error_of(j),
+            "/caps/target_surface: profile sweep: the target cap does not reach over the outer loop, piece 0, at (p, q) = "
+            "(1, 0); a cap given by a surface or a mesh must lie over the whole profile");
+
+  const json net = json::parse(R"([[[-1, -1, 0], [-1, 1, 0]], [[0, -1, 0], [0, 1, 0]], [[1, -1, 0], [1, 1, 0]]])");
+  const auto nurbs = [&](const std::string& fields) {
+    json n = json::parse(fields);
+    if (!n.contains("control")) n["control"] = net;
+    json k = base_case();
+    k["caps"]["source_surface"]["nurbs"] = n;
+    return error_of(k);
+  };
+  EXPECT_EQ(nurbs(R"({"degrees": [3, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 0, 1, 1]]})"),
+            "/caps/source_surface/nurbs/degrees/0: degree 3 along u (rows of the net) needs at least 4 control points that "
+            "way, got 3");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1], [0, 0, 1, 1]]})"),
+            "/caps/source_surface/nurbs/knots/0: expected 6 knots along u (rows of the net) (control points 3 + degree 2 + "
+            "1), got 5");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 1, 0.5, 1]]})"),
+            "/caps/source_surface/nurbs/knots/1/2: the knots must not decrease: 0.5 after 1");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 1, 1, 1]]})"),
+            "/caps/source_surface/nurbs/knots/1: knots 1 to 2 are equal: the net has no domain along v (points of a row)");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 0, 1, 1]], "weights": [[1, 1], [1, 0], [1, 1]]})"),
+            "/caps/source_surface/nurbs/weights/1/1: must be positive, got 0");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 0, 1, 1]], "weights": [[1, 1], [1, 1]]})"),
+            "/caps/source_surface/nurbs/weights: expected 3 rows of weights like the control net, got an array of 2");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1], [0, 0, 1, 1]], "weights": [[1, 1], [1], [1, 1]]})"),
+            "/caps/source_surface/nurbs/weights/1: expected 2 weights like the control net's row, got an array of 1");
+  EXPECT_EQ(nurbs(R"({"degrees": [2, 1], "knots": [[0, 0, 0, 1, 1, 1]]})"),
+            "/caps/source_surface/nurbs/knots: expected [knots along u, knots along v], got an array");
+
+  // Triangle-mesh caps: the file (relative to the case file), the profile given twice, a mesh
+  // that is not a graph over (p, q).
+  j = base_case();
+  j["caps"] = {{"source_mesh", "no_such_cap.off"}};
+  j.erase("profile");
+  const std::string missing = scratch_file("no_such_cap.off").string();
+  EXPECT_EQ(error_of(j), "/caps/source_mesh: cannot read '" + missing + "': No such file or directory");
+  j["caps"]["source_mesh"] = case_data + "roof_with_hole.off";
+  j["profile"] = base_case()["profile"];
+  EXPECT_EQ(error_of(j), "/profile: give either a profile or caps/source_mesh, whose boundary is the profile, not both");
+  j = base_case();
+  j["caps"] = {{"target_mesh", case_data + "roof_with_hole.off"}};
+  j["profile"]["outer"]["circle"]["radius"] = 1.2;  // beyond the roof's square
+  EXPECT_EQ(error_of(j), "/caps/target_mesh: profile sweep: the target cap does not reach over the outer loop, piece 0, "
+                         "at (p, q) = (1.2, 0); a cap given by a surface or a mesh must lie over the whole profile");
+  j["profile"]["outer"]["circle"]["radius"] = 1;
+  const fs::path folded = scratch_file("folded_cap.off");
+  std::ofstream(folded) << "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0.2 0.2 1\n3 0 1 2\n3 1 3 2\n";
+  j["caps"] = {{"target_mesh", "folded_cap.off"}};  // next to bad.json
+  EXPECT_EQ(error_of(j), "/caps/target_mesh: '" + folded.string() + "': face 1 folds over (p, q): its projection runs "
+                         "the other way round from face 0's; a cap mesh must be a graph h(p, q)");
+  const std::string closed = source_dir + "/test/data/caps/closed_tetrahedron.off";
+  j["caps"] = {{"target_mesh", closed}};
+  EXPECT_EQ(error_of(j), "/caps/target_mesh: '" + closed + "': the mesh is a closed surface (it has no boundary); a cap "
+                         "must be a disk, possibly with holes");
+  j["caps"] = {{"target_mesh", ""}};
+  EXPECT_EQ(error_of(j), "/caps/target_mesh: must not be empty");
 }

@@ -231,7 +231,20 @@ void Case_file_parser::volume(const json& j, const std::string& at,
   Profile_sweep_3& s = f.sweep;
   s.path = path(need(j, at, "path"), child(at, "path"), std::nullopt);
   if (const json* v = find(j, "initial_normal")) s.initial_normal = vector3(*v, child(at, "initial_normal"));
-  s.source = profile(need(j, at, "profile"), child(at, "profile"), false);
+  const json* cap_json = find(j, "caps");
+  std::optional<Triangulated_cap> source_mesh;
+  if (cap_json) {
+    only_keys(*cap_json, child(at, "caps"),
+              {"source_height", "target_height", "source_surface", "target_surface", "source_mesh", "target_mesh"});
+    if (const json* m = find(*cap_json, "source_mesh")) source_mesh = triangulated_cap(*m, child(child(at, "caps"), "source_mesh"));
+  }
+  if (source_mesh) {
+    if (find(j, "profile"))
+      fail(child(at, "profile"), "give either a profile or caps/source_mesh, whose boundary is the profile, not both");
+    s.source = build(child(child(at, "caps"), "source_mesh"), [&] { return source_mesh->profile(); });
+  } else {
+    s.source = profile(need(j, at, "profile"), child(at, "profile"), false);
+  }
   if (const json* v = find(j, "target_profile")) s.target = profile(*v, child(at, "target_profile"), true);
   if (const json* v = find(j, "blend")) {
     if (!s.target) fail(child(at, "blend"), "a blend law needs a target_profile");
@@ -239,12 +252,7 @@ void Case_file_parser::volume(const json& j, const std::string& at,
   }
   if (const json* v = find(j, "scale")) s.scale = law(*v, child(at, "scale"));
   if (const json* v = find(j, "twist")) s.twist = twist(*v, child(at, "twist"));
-  if (const json* v = find(j, "caps")) {
-    const std::string cp = child(at, "caps");
-    only_keys(*v, cp, {"source_height", "target_height"});
-    if (const json* h = find(*v, "source_height")) s.source_height = height(*h, child(cp, "source_height"));
-    if (const json* h = find(*v, "target_height")) s.target_height = height(*h, child(cp, "target_height"));
-  }
+  if (cap_json) caps(*cap_json, child(at, "caps"), source_mesh, f);
   f.levels_given = find(j, "layers") || find(j, "levels");
   if (f.levels_given || !levels_optional) s.levels = levels(j, at);
   if (const json* v = find(j, "frame_samples"))
@@ -563,6 +571,110 @@ Profile_sweep_3::Height Case_file_parser::height(const json& j, const std::strin
     }
     return h;
   };
+}
+
+void Case_file_parser::caps(const json& j, const std::string& pointer, const std::optional<Triangulated_cap>& source_mesh,
+                            Case_file_data& f) const {
+  for (const char* end : {"source", "target"}) {
+    const std::string e = end;
+    const bool source = e == "source";
+    const Keys keys = {e + "_height", e + "_surface", e + "_mesh"};
+    std::vector<std::string> given;
+    for (const auto& k : keys)
+      if (find(j, k)) given.push_back(k);
+    if (given.size() > 1) fail(pointer, "give at most one of " + join(keys) + " for the " + e + " cap, got " + join(given));
+    if (given.empty()) continue;
+    const std::string at = child(pointer, given[0]);
+    const json& v = *find(j, given[0]);
+    Profile_cap cap;
+    if (given[0] == keys[0]) {
+      cap.height = height(v, at);
+    } else {
+      cap = given[0] == keys[1] ? cap_surface(v, at) : source ? source_mesh->cap() : triangulated_cap(v, at).cap();
+      f.cap_pointers[source ? 0 : 1] = at;
+    }
+    lift_cap(f.sweep, source ? Sweep_end::source : Sweep_end::target, cap);
+  }
+}
+
+auto Case_file_parser::control_net(const json& j, const std::string& pointer) const -> std::vector<std::vector<P3>> {
+  const json& rows = array(j, pointer, 2, "rows of control points (along u)");
+  std::vector<std::vector<P3>> net;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string rp = child(pointer, i);
+    const json& row = array(rows[i], rp, 2, "control points [p, q, h] (along v)");
+    if (i > 0 && row.size() != net[0].size())
+      fail(rp, "expected " + std::to_string(net[0].size()) + " control points like row 0, got " + std::to_string(row.size()));
+    net.emplace_back();
+    for (std::size_t k = 0; k < row.size(); ++k) net.back().push_back(point3(row[k], child(rp, k)));
+  }
+  return net;
+}
+
+Profile_cap Case_file_parser::cap_surface(const json& j, const std::string& pointer) const {
+  const auto [key, body] = one_of(j, pointer, {"bezier", "nurbs"});
+  const std::string at = child(pointer, key);
+  const json& b = *body;
+  if (key == "bezier") {
+    only_keys(b, at, {"control"});
+    const auto net = control_net(need(b, at, "control"), child(at, "control"));
+    return build(at, [&] { return bezier_cap(net, "Bezier net"); });
+  }
+  only_keys(b, at, {"degrees", "knots", "control", "weights"});
+  const auto net = control_net(need(b, at, "control"), child(at, "control"));
+  const std::size_t counts[2] = {net.size(), net[0].size()};
+  const char* direction[2] = {"u (rows of the net)", "v (points of a row)"};
+  const std::string dp = child(at, "degrees"), kp = child(at, "knots");
+  const json& dj = need(b, at, "degrees");
+  if (!dj.is_array() || dj.size() != 2) fail(dp, "expected [degree along u, degree along v], got " + kind(dj));
+  const json& kj = need(b, at, "knots");
+  if (!kj.is_array() || kj.size() != 2) fail(kp, "expected [knots along u, knots along v], got " + kind(kj));
+  int degree[2];
+  std::vector<double> knots[2];
+  for (std::size_t d = 0; d < 2; ++d) {
+    degree[d] = int(integer(dj[d], child(dp, d), 1, 64));
+    if (std::size_t(degree[d]) >= counts[d])
+      fail(child(dp, d), "degree " + std::to_string(degree[d]) + " along " + direction[d] + " needs at least " +
+                             std::to_string(degree[d] + 1) + " control points that way, got " + std::to_string(counts[d]));
+    const std::string kd = child(kp, d);
+    const json& list = array(kj[d], kd, 0, "knots");
+    const std::size_t expected = counts[d] + std::size_t(degree[d]) + 1;
+    if (list.size() != expected)
+      fail(kd, "expected " + std::to_string(expected) + " knots along " + direction[d] + " (control points " +
+                   std::to_string(counts[d]) + " + degree " + std::to_string(degree[d]) + " + 1), got " +
+                   std::to_string(list.size()));
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      knots[d].push_back(number(list[k], child(kd, k)));
+      if (k > 0 && knots[d][k] < knots[d][k - 1])
+        fail(child(kd, k), "the knots must not decrease: " + list[k].dump() + " after " + list[k - 1].dump());
+    }
+    if (!(knots[d][degree[d]] < knots[d][counts[d]]))
+      fail(kd, "knots " + std::to_string(degree[d]) + " to " + std::to_string(counts[d]) +
+                   " are equal: the net has no domain along " + direction[d]);
+  }
+  std::vector<std::vector<double>> weights(counts[0], std::vector<double>(counts[1], 1.0));
+  if (const json* w = find(b, "weights")) {
+    const std::string wp = child(at, "weights");
+    if (!w->is_array() || w->size() != counts[0])
+      fail(wp, "expected " + std::to_string(counts[0]) + " rows of weights like the control net, got " +
+                   (w->is_array() ? "an array of " + std::to_string(w->size()) : kind(*w)));
+    for (std::size_t i = 0; i < counts[0]; ++i) {
+      const std::string rp = child(wp, i);
+      const json& row = (*w)[i];
+      if (!row.is_array() || row.size() != counts[1])
+        fail(rp, "expected " + std::to_string(counts[1]) + " weights like the control net's row, got " +
+                     (row.is_array() ? "an array of " + std::to_string(row.size()) : kind(row)));
+      for (std::size_t k = 0; k < counts[1]; ++k) weights[i][k] = positive(row[k], child(rp, k));
+    }
+  }
+  return build(at, [&] { return nurbs_cap(degree[0], degree[1], knots[0], knots[1], net, weights, "NURBS net"); });
+}
+
+Triangulated_cap Case_file_parser::triangulated_cap(const json& j, const std::string& pointer) const {
+  const std::filesystem::path name = string(j, pointer);
+  if (name.empty()) fail(pointer, "must not be empty");
+  const std::string file = (name.is_absolute() ? name : std::filesystem::path(source_).parent_path() / name).string();
+  return build(pointer, [&] { return Triangulated_cap::read(file); });
 }
 
 Level_distribution Case_file_parser::levels(const json& j, const std::string& pointer) const {

@@ -8,6 +8,7 @@
 #include "Sweep_case.h"
 
 #include <Sweep_mesher_3/Profile_sweep_3.h>
+#include <Sweep_mesher_3/paths/Profile_cap.h>
 #include <Sweep_mesher_3/Sweep_error.h>
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,7 @@ struct Case_file_data {
   bool corners_given = false;
   bool levels_given = false;               // layers or levels in the file (else: the assembly's matching)
   std::string mesher_pointer = "/mesher";  // where the mesher was given, for later messages
+  std::array<std::string, 2> cap_pointers;  // where a cap with an extent was given (source, target)
 };
 
 // A function of the variables an expression names ("1 - 0.3*cos(2*phi)").
@@ -235,6 +237,16 @@ private:
   // {"degrees": total} turns linearly from 0; an array or an expression is a law in degrees.
   Profile_sweep_3::Law twist(const json& j, const std::string& pointer) const;
   Profile_sweep_3::Height height(const json& j, const std::string& pointer) const;
+  // The caps object at `pointer`: heights, control nets and meshes; a source mesh has given
+  // the profile (`source_mesh`).
+  void caps(const json& j, const std::string& pointer, const std::optional<Triangulated_cap>& source_mesh,
+            Case_file_data& f) const;
+  // {"bezier": {...}} or {"nurbs": {...}}: a control net in (p, q, h).
+  Profile_cap cap_surface(const json& j, const std::string& pointer) const;
+  // control[i][j]: an array (along u) of arrays (along v) of [p, q, h], rows of one length.
+  std::vector<std::vector<P3>> control_net(const json& j, const std::string& pointer) const;
+  // The triangle mesh file named at `pointer`, relative to the case file's folder.
+  Triangulated_cap triangulated_cap(const json& j, const std::string& pointer) const;
   Level_distribution levels(const json& j, const std::string& pointer) const;
 
   std::string source_, label_;

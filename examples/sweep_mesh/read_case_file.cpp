@@ -20,7 +20,13 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
   try {
     map = std::make_shared<const Profile_sweep_map>(f.sweep);
   } catch (const Sweep_error& e) {
-    parser.fail_in(at, e.what());
+    // A profile beyond a cap's extent: reported where the cap was given.
+    const std::string m = e.what();
+    for (std::size_t k = 0; k < 2; ++k)
+      if (!f.cap_pointers[k].empty() &&
+          m.rfind(std::string("profile sweep: the ") + (k == 0 ? "source" : "target") + " cap does not reach", 0) == 0)
+        parser.fail(f.cap_pointers[k], m);
+    parser.fail_in(at, m);
   }
   if (f.structured_cap) {
     // Corners default to the outer loop's four piece starts; given ones must be the indices
