@@ -642,6 +642,8 @@ TEST(Profile_cap, nets_that_are_not_graphs_over_the_profile_plane_are_refused) {
   // A net standing up: (p, q) of one row equal to the next's.
   expect_error([] { bezier_cap({{P3(0, 0, 0), P3(0, 1, 0)}, {P3(0, 0, 1), P3(0, 1, 1)}}, "cap"); },
                Error_code::invalid_surface, "cap: the surface is vertical or singular over (p, q) at (u, v) = (0.000000, 0.000000)");
+  expect_error([] { bezier_cap({{P3(0, 0, 0), P3(0, 1, 0)}, {P3(1, 0, NAN), P3(1, 1, 0)}}, "cap"); },
+               Error_code::invalid_surface, "cap: the surface is NaN or infinite at (u, v) = (0.000000, 0.000000)");
   expect_error([] { nurbs_cap(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, {{P3(0, 0, 0), P3(0, 1, 0)}, {P3(1, 0, 0), P3(1, 1, 0)}},
                               {{1, 1}, {1, -1}}, "cap"); },
                Error_code::invalid_surface, "cap: Nurbs_patch_3: weights must be positive");
@@ -669,6 +671,10 @@ TEST(Profile_cap, a_triangulated_cap_is_its_boundary_and_its_linear_heights) {
 }
 
 TEST(Profile_cap, triangulated_caps_that_are_not_graphs_are_refused) {
+  // Not a disk: the closed surface of a tetrahedron.
+  expect_error([] { Triangulated_cap(cap_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                                              {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}), "cap"); },
+               Error_code::invalid_mesh, "cap: the mesh is a closed surface (it has no boundary)");
   // Vertical: a face standing on the line q = 0.
   expect_error([] { Triangulated_cap(cap_mesh({{0, 0, 0}, {1, 0, 0}, {0.5, 0, 1}, {0.5, -1, 0}}, {{0, 1, 2}, {1, 0, 3}}), "cap"); },
                Error_code::invalid_mesh, "cap: face 0 is vertical: its (p, q) projection has no area");

@@ -190,16 +190,18 @@ class Triangulated_cap {
 public:
   using Point_2 = Path_kernel::Point_2;  ///< a point in (p, q)
 
-  /// The cap of `mesh` (read_triangle_mesh()'s: a triangulated disk with holes).
+  /// The cap of `mesh`, its points (p, q, h).
   /// \throws Sweep_error (`Error_code::invalid_mesh`), the message starting with `what`, when
-  /// the mesh is not a graph over (p, q): a face whose (p, q) projection has no area (vertical),
-  /// faces whose projections run opposite ways (a fold), boundary edges that cross or touch in
-  /// (p, q), or boundary loops that overlap (more than one outer loop).
+  /// the mesh is not a triangulated disk with holes (check_triangle_disk_mesh()) or not a graph
+  /// over (p, q): a face whose (p, q) projection has no area (vertical), faces whose
+  /// projections run opposite ways (a fold), boundary edges that cross or touch in (p, q), or
+  /// several loops enclosing the faces (a guard: the checks before should leave one).
   template <class Point_3>
   Triangulated_cap(const CGAL::Surface_mesh<Point_3>& mesh, const std::string& what)
     : d_(std::make_shared<Data>())
   {
     const auto fail = [&](const std::string& m) { throw Sweep_error(Error_code::invalid_mesh, what + ": " + m); };
+    check_triangle_disk_mesh<typename CGAL::Kernel_traits<Point_3>::Kernel>(mesh, what);
     Data& d = *d_;
     std::vector<std::uint32_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
     for (auto v : mesh.vertices()) {
@@ -339,9 +341,9 @@ private:
     return twice / 2;
   }
 
-  // No two boundary edges meet in (p, q) but at their shared vertex, and no two consecutive
-  // ones fold back: with faces of one orientation and one outer loop, the projection is then
-  // one-to-one. Edges sorted by their least p, each compared with those that start before it ends.
+  // No two boundary edges meet in (p, q) but consecutive ones at their shared vertex: with
+  // faces of one orientation the projection is then one to one. Edges sorted by their least p,
+  // each compared with those that start before it ends.
   template <class Fail>
   void check_boundary_edges(const std::vector<std::vector<std::uint32_t>>& loops, const Fail& fail) const {
     using Segment = CGAL::Epick::Segment_2;
@@ -358,17 +360,9 @@ private:
       for (std::size_t j = i + 1; j < edges.size() && !(high(edges[i]) < low(edges[j])); ++j) {
         const auto &a = edges[i], &b = edges[j];
         const Segment sa(epick(a[0]), epick(a[1])), sb(epick(b[0]), epick(b[1]));
-        const bool adjacent = a[0] == b[1] || a[1] == b[0];
-        if (adjacent) {
-          // Consecutive edges meet at their shared vertex only, unless one turns back along the other.
-          const std::uint32_t shared = a[0] == b[1] ? a[0] : a[1];
-          const std::uint32_t x = a[0] == shared ? a[1] : a[0], y = b[0] == shared ? b[1] : b[0];
-          if (CGAL::orientation(epick(x), epick(shared), epick(y)) == CGAL::COLLINEAR &&
-              !CGAL::collinear_are_ordered_along_line(epick(x), epick(shared), epick(y)))
-            fail("the boundary turns back on itself at vertex " + std::to_string(shared) +
-                 " in (p, q); a cap mesh must be a graph h(p, q)");
-          continue;
-        }
+        // Consecutive edges share a vertex; one that turned back along the other would cross
+        // the edge after it.
+        if (a[0] == b[1] || a[1] == b[0]) continue;
         if (CGAL::do_intersect(sa, sb))
           fail("boundary edges " + name(a) + " and " + name(b) + " (vertex indices) meet in (p, q); a cap mesh must "
                "be a graph h(p, q)");
