@@ -381,6 +381,8 @@ private:
       fail("the path is closed, but the section at t = 1 lies up to " + number_text(gap) + " from the one at t = 0 (" +
            where + "): the ends would overlap; a closed sweep needs the same scale, profile, nodes and cap heights at "
            "both ends");
+  }
+
   // The profile at each end, its nodes and 128 points a piece, under the cap of that end.
   void check_cap_extents() const {
     for (const auto end : {Sweep_end::source, Sweep_end::target}) {
