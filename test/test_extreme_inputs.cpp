@@ -370,10 +370,15 @@ TEST(ClosedSweep, ClosedSplineIsPeriodicThroughItsPoints) {
     for (int i = 0; i <= 20000; ++i) nearest = std::min(nearest, std::sqrt((path.point(i / 20000.0) - p).squared_length()));
     EXPECT_LT(nearest, 1e-3);
   }
-  const double h = 1e-4;
-  const auto curvature = [&](double t) { return (path.tangent(t + h) - path.tangent(t - h)) / (2 * h); };
+  // C1 everywhere: the second derivatives that a wrong cyclic solve gives leave tangent jumps at
+  // the knots, and the closure is a knot like the others.
   EXPECT_LT(std::sqrt((path.tangent(1 - 1e-9) - path.tangent(1e-9)).squared_length()), 1e-6);
-  EXPECT_LT(std::sqrt((curvature(1 - 2 * h) - curvature(2 * h)).squared_length()), 1e-2 * std::sqrt(curvature(2 * h).squared_length()) + 1e-2);
+  double jump = 0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double t = i / 100000.0;
+    jump = std::max(jump, std::sqrt((path.tangent(t + 1e-7) - path.tangent(t - 1e-7)).squared_length()));
+  }
+  EXPECT_LT(jump, 1e-4);
   EXPECT_FALSE(Sweep_path::spline(points).closed());  // natural: the tangent jumps at the ends
   test_support::expect_error([&] { Sweep_path::closed_spline({{0, 0, 0}, {1, 0, 0}}); }, Error_code::invalid_argument, "needs at least 3 points, got 2");
   test_support::expect_error([&] { Sweep_path::closed_spline({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 0}}); }, Error_code::invalid_argument,
@@ -428,8 +433,8 @@ TEST(Fidelity, DescriptionVolumeIsExactWhereKnown) {
 }
 
 TEST(Fidelity, CapFacesAreMeasuredAgainstTheTrueCaps) {
-  // Planar caps: the faces lie on them. A dome of height 0.15 over a coarse cap: the faces'
-  // centres sit below it by about h / 4 per face of width 2/11 (the cap mesh is bilinear).
+  // Planar caps: the faces lie on them. A dome over a coarse cap: the faces' centres sit below
+  // it (the cap mesh is bilinear).
   const auto planar = square_sweep(6, "1", R"("layers": 2)");
   const auto flat = sweep<K>(planar.volume, mesh_source_cap(planar));
   EXPECT_LT(flat.statistics.max_cap_deviation, 1e-12);

@@ -174,7 +174,8 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
   };
   auto c = file ? parse_case<Kernel>(*file, o.case_file, size_guard) : builtin_case<Kernel>(o.case_name);
   const int layers = c.volume.levels.layers();
-  if (o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
+  // Built-in cases are sized here (a case file was, by the guard).
+  if (!file && o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
   const auto mesh_cap = [&] {
     try {
       return mesh_source_cap(c);
@@ -246,6 +247,9 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
       if (std::isfinite(s.max_side_deviation))
         total.max_side_deviation = std::isfinite(total.max_side_deviation) ? std::max(total.max_side_deviation, s.max_side_deviation)
                                                                            : s.max_side_deviation;
+      if (std::isfinite(s.max_cap_deviation))
+        total.max_cap_deviation = std::isfinite(total.max_cap_deviation) ? std::max(total.max_cap_deviation, s.max_cap_deviation)
+                                                                         : s.max_cap_deviation;
       total.level_residual = std::max(total.level_residual, s.level_residual);
       if (std::isfinite(s.min_side_quad_scaled_jacobian))
         total.min_side_quad_scaled_jacobian = std::isfinite(total.min_side_quad_scaled_jacobian)

@@ -703,7 +703,10 @@ Assembly_result<Kernel> Assembly_3<Kernel>::mesh_with(const internal::Sweep_sett
     }
     result.mesh.volume_names.push_back(solver_name(vol.name));
     pipeline.statistics().seconds_hexes = internal::seconds_since(hexes_start);
-    if (settings.compute_quality) pipeline.measure_linking_sides();
+    if (settings.compute_quality) {
+      pipeline.measure_linking_sides();
+      pipeline.measure_cap_deviation();
+    }
     stats.hexes = std::size_t(r) * pipeline.quads().size();
     stats.statistics = pipeline.statistics();
     result.volumes.push_back(stats);

@@ -155,6 +155,9 @@ std::vector<std::pair<std::size_t, Hex_face>> boundary_faces_on_brep_faces(const
                                                                           const Sweep_detection& d) {
   std::vector<std::pair<std::size_t, Hex_face>> out;
   const auto& groups = mesh.boundary_groups;
+  // A ring has no cap groups; two distinct B-rep faces never make one.
+  if (groups.size() < 2 || groups[0].kind != Boundary_group::Kind::source_cap)
+    throw Sweep_error(Error_code::invalid_mesh, "a solid's sweep has no cap groups (a closed sweep?)");
   for (const Hex_face& f : groups.at(0).faces) out.push_back({d.source, f});
   for (const Hex_face& f : groups.at(1).faces) out.push_back({d.target, f});
   std::size_t g = 2;

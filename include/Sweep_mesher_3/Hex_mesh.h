@@ -75,7 +75,7 @@ struct Hex_mesh {
   // Bulk_vector: a std::vector whose large blocks sit on huge pages (internal/Bulk_allocator.h).
   Bulk_vector<Point_3> points;  ///< the nodes, in the user's units
   Bulk_vector<Hexahedron> hexes;  ///< the hexahedra
-  Bulk_vector<std::int32_t> node_level;  ///< per point: 0 on the source cap, r on the target cap
+  Bulk_vector<std::int32_t> node_level;  ///< per point: 0 on the source cap, r on the target cap (a ring: 0 to r - 1)
   Bulk_vector<std::int32_t> hex_layer;   ///< per hex: k for the hexes between levels k and k+1
   Bulk_vector<std::int32_t> hex_volume;  ///< per hex: the sweep volume of an assembly (0 alone)
   /// The named boundary groups: names unique in the mesh, ignoring case (the writers check).

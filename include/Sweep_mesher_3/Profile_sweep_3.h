@@ -10,6 +10,7 @@
 #include <Sweep_mesher_3/paths/Sweep_path.h>
 #include <Sweep_mesher_3/paths/Sweep_profile.h>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -110,7 +111,7 @@ public:
   /// Whether the path is closed (Sweep_path::closed()): the sweep is then a ring.
   bool closed() const { return closed_; }
   /// On a closed path, the angle (radians) by which the rotation-minimising frame comes back
-  /// turned about T (its holonomy, 0 for a planar path); frame() turns back by -t times it, so
+  /// turned about T (its holonomy, 0 for a planar path); frame() turns back by t times it, so
   /// that the frame closes. 0 on an open path.
   double frame_holonomy() const { return holonomy_; }
   double scale(double t) const { return d_.scale ? d_.scale(t) : 1.0; }  ///< the scale factor at t
@@ -543,10 +544,11 @@ Sweep_volume_3<Kernel> make_sweep_volume(const Profile_sweep_3& sweep) {
 /// with X = c + p N' + q B', det(X_t, X_p, X_q) = L (1 - k . (p N' + q B')) (L the path's
 /// length, k its curvature vector), so V = L int_0^1 (A(t) - k . (M_p N' + M_q B')) dt, A(t) and
 /// (M_p, M_q) the area and first moments of the section at t (the scaled, blended profile, by
-/// Green's theorem on 512 points a piece), by 5-point Gauss-Legendre on 32 intervals of t split
-/// at the path's joints. The relative error is below 1e-5 for curved pieces, rounding for
-/// polygons. NaN when the volume is not known this way: lifted caps, or a joint where the
-/// path's tangent jumps.
+/// Green's theorem on chords of each piece, m and m/2 of them extrapolated (Richardson: the
+/// chords' error goes as 1/m^2), m = 1024 shared among the pieces, at least 16 each), by 5-point
+/// Gauss-Legendre on 32 intervals of t split at the path's joints. The relative error is about
+/// 1e-9 for a circle, rounding for polygons. NaN when the volume is not known this way: lifted
+/// caps, or a joint where the path's tangent jumps.
 inline double profile_sweep_volume(const Profile_sweep_map& map) {
   const auto& d = map.description();
   if (d.source_height || d.target_height) return std::numeric_limits<double>::quiet_NaN();
@@ -559,8 +561,24 @@ inline double profile_sweep_volume(const Profile_sweep_map& map) {
   ends.push_back(1.0);
   static const double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640, 0.9061798459386640};
   static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891, 0.2369268850561891};
-  const int samples = 512, intervals = 32;
+  std::size_t pieces = 0;
+  for (std::size_t l = 0; l < map.number_of_loops(); ++l) pieces += map.number_of_pieces(l);
+  const int intervals = 32, chords = 2 * std::max<int>(8, int(512 / std::max<std::size_t>(pieces, 1)));
   const double length = path.length();
+  // Area and first moments of the section at t on n chords a piece.
+  const auto section = [&map](double t, int n) {
+    std::array<double, 3> sums{0, 0, 0};
+    for (std::size_t l = 0; l < map.number_of_loops(); ++l)
+      for (std::size_t c = 0; c < map.number_of_pieces(l); ++c)
+        for (int k = 0; k < n; ++k) {
+          const auto p0 = map.profile_point(l, c, double(k) / n, t), p1 = map.profile_point(l, c, double(k + 1) / n, t);
+          const double cross = p0.x() * p1.y() - p1.x() * p0.y();
+          sums[0] += cross / 2;
+          sums[1] += (p0.x() + p1.x()) * cross / 6;
+          sums[2] += (p0.y() + p1.y()) * cross / 6;
+        }
+    return sums;
+  };
   double volume = 0;
   for (std::size_t e = 0; e + 1 < ends.size(); ++e)
     for (int i = 0; i < intervals; ++i) {
@@ -568,18 +586,9 @@ inline double profile_sweep_volume(const Profile_sweep_map& map) {
       const double b = ends[e] + (ends[e + 1] - ends[e]) * (i + 1) / intervals;
       for (int g = 0; g < 5; ++g) {
         const double t = 0.5 * (a + b) + 0.5 * (b - a) * x[g];
-        // The section's area and first moments: Green's theorem on the closed polygon of samples.
-        double area = 0, mp = 0, mq = 0;
-        for (std::size_t l = 0; l < map.number_of_loops(); ++l)
-          for (std::size_t c = 0; c < map.number_of_pieces(l); ++c)
-            for (int k = 0; k < samples; ++k) {
-              const auto p0 = map.profile_point(l, c, double(k) / samples, t);
-              const auto p1 = map.profile_point(l, c, double(k + 1) / samples, t);
-              const double cross = p0.x() * p1.y() - p1.x() * p0.y();
-              area += cross / 2;
-              mp += (p0.x() + p1.x()) * cross / 6;
-              mq += (p0.y() + p1.y()) * cross / 6;
-            }
+        const auto fine = section(t, chords), coarse = section(t, chords / 2);
+        const double area = (4 * fine[0] - coarse[0]) / 3, mp = (4 * fine[1] - coarse[1]) / 3,
+                     mq = (4 * fine[2] - coarse[2]) / 3;
         const double h = 1e-5;
         const auto kappa = (path.tangent(std::min(t + h, b)) - path.tangent(std::max(t - h, a))) /
                            ((std::min(t + h, b) - std::max(t - h, a)) * length);

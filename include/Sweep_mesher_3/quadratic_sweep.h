@@ -296,6 +296,11 @@ Quadratic_sweep_result<Kernel> sweep_quadratic(const Sweep_volume_3<Kernel>& vol
       internal::refine_for_quadratic<Kernel>(volume, source_mesh, tolerance, max_iterations);
   Quadratic_sweep_result<Kernel> result;
   result.refined = sweep<Kernel>(input.volume, input.source_mesh, np);
+  // The refined ring has 2 r layers; the quadratic one needs 3 of its own.
+  if (result.refined.statistics.closed && volume.levels.layers() < 3)
+    throw Sweep_error(Error_code::invalid_argument,
+                      "a closed sweep (the target cap lies on the source cap) needs at least 3 layers, it has " +
+                          std::to_string(volume.levels.layers()));
   result.mesh = internal::regroup_quadratic<Kernel>(input, result.refined, nodes);
   if (internal::get_parameter<internal_np::compute_quality_t>(np, true)) {
     result.report = quadratic_quality_report(result.mesh, internal::get_parameter<internal_np::worst_count_t>(np, std::size_t(10)));

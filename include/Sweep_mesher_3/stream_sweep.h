@@ -363,6 +363,7 @@ Streamed_sweep run_stream_sweep(const Sweep_volume_3<Kernel>& volume, const Quad
   });
   result.file_->finish(result.scaled_jacobian);
   pipeline.measure_linking_sides();
+  pipeline.measure_cap_deviation();
   stats.seconds_hexes = seconds_since(start) - stats.seconds_layers;
   result.statistics = stats;
   result.report.seconds = stats.seconds_meshing();

@@ -192,7 +192,8 @@ bool caps_coincide(const std::vector<Point_3>& source, const std::vector<Point_3
 [[noreturn]] inline void refuse_closed_sweep(const std::string& front_end) {
   throw Sweep_error(Error_code::invalid_argument,
                     front_end + ": the target cap lies on the source cap (a closed sweep: a revolve by 360 degrees or a "
-                                "closed path), which " + front_end + " does not mesh; sweep() meshes it as one ring");
+                                "closed path), which " + front_end + " does not mesh; mesh it alone and in memory (sweep(), "
+                                "or sweep_mesh without --stream), as one ring");
 }
 
 // A number of degrees as the messages print it.

@@ -316,7 +316,9 @@ public:
         internal::path_error("closed spline path: point " + std::to_string(i) + " is NaN or infinite");
     // A last point repeating the first is the closure the user wrote out.
     std::vector<Point_3> ring = points;
-    if (ring.size() > 3 && ring.back() == ring.front()) ring.pop_back();
+    if (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
+    if (ring.size() < 3)
+      internal::path_error("closed spline path: needs at least 3 distinct points, got " + std::to_string(ring.size()));
     return Sweep_path(std::make_shared<internal::Spline_path>(ring, true));
   }
 
