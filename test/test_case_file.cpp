@@ -298,7 +298,36 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
   j["blend"] = "t*t";
   EXPECT_EQ(error_of(j), "/blend: a blend law needs a target_profile");
   j["target_profile"] = json::parse(R"({"outer": {"circle": {"radius": 2}}, "holes": [{"circle": {"radius": 0.5}}]})");
-  EXPECT_EQ(error_of(j), "profile sweep: the blend target has 2 loops, the source 1");
+  EXPECT_EQ(error_of(j), "/target_profile: profile sweep: the blend target has 2 loops, the source 1");
+
+  // The sweep's own checks point at the field at fault, and name pieces as the file does.
+  j = base_case();
+  j["target_profile"] = json::parse(R"({"outer": {"polygon": {"vertices": [[0, 1], [1, 0], [0, -1], [-1, 0]]}}})");
+  j["profile"] = json::parse(R"({"outer": {"polygon": {"vertices": [[0, 1], [-1, 0], [0, -1], [1, 0]]}}})");
+  EXPECT_EQ(error_of(j).substr(0, 90),
+            "/target_profile/outer: profile sweep: the outer loop of the blend target runs the other wa");
+  j = base_case();
+  j["scale"] = "1 - 2*t";
+  EXPECT_EQ(error_of(j).substr(0, 60), "/scale: profile sweep: the scale law must be positive and fi");
+  j = base_case();
+  j["path"] = json::parse(R"({"arc": {"centre": [0, 0, 0], "start": [3, 0, 0], "axis": [0, 0, 1], "angle_degrees": 360}})");
+  j["twist"] = json::parse(R"({"degrees": 90})");
+  EXPECT_EQ(error_of(j), "/twist: profile sweep: the path is closed, so the twist must be a whole number of turns for the "
+                         "ends to meet; it turns by 90 degrees");
+  j = base_case();
+  j["element_size"] = 1e-8;
+  EXPECT_EQ(error_of(j).substr(0, 69), "/element_size: profile sweep: the outer loop, piece 0: its length 6.28");
+  j = base_case();
+  j["mesher"]["unstructured"]["element_size"] = 1e-8;
+  EXPECT_EQ(error_of(j).substr(0, 57), "/mesher/unstructured/element_size: profile sweep: the out");
+  // A chain given clockwise is reversed inside the sweep; its piece 1 is still piece 1.
+  j = base_case();
+  j["mesher"] = json::parse(R"({"structured": {}})");
+  j["profile"] = json::parse(R"({"outer": {"pieces": [
+      {"segment": {"from": [0, 0], "to": [0, 1], "segments": 2}}, {"segment": {"to": [1, 1]}},
+      {"segment": {"to": [1, 0], "segments": 2}}, {"segment": {"to": [0, 0], "segments": 2}}]}})");
+  EXPECT_EQ(error_of(j), "/profile/outer: profile sweep: the outer loop, piece 1 has no node count and the sweep no "
+                         "element size");
 
   j = base_case();
   j["mesher"] = json::parse(R"({"unstructured": {}})");

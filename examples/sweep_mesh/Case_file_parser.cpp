@@ -229,6 +229,7 @@ void Case_file_parser::volume(const json& j, const std::string& at,
                               const std::pair<const json*, std::string>* default_mesher, bool levels_optional,
                               Case_file_data& f) const {
   Profile_sweep_3& s = f.sweep;
+  f.at = at;
   s.path = path(need(j, at, "path"), child(at, "path"), std::nullopt);
   if (const json* v = find(j, "initial_normal")) s.initial_normal = vector3(*v, child(at, "initial_normal"));
   const json* cap_json = find(j, "caps");
@@ -241,8 +242,10 @@ void Case_file_parser::volume(const json& j, const std::string& at,
   if (source_mesh) {
     if (find(j, "profile"))
       fail(child(at, "profile"), "give either a profile or caps/source_mesh, whose boundary is the profile, not both");
-    s.source = build(child(child(at, "caps"), "source_mesh"), [&] { return source_mesh->profile(); });
+    f.profile_pointer = child(child(at, "caps"), "source_mesh");
+    s.source = build(f.profile_pointer, [&] { return source_mesh->profile(); });
   } else {
+    f.profile_pointer = child(at, "profile");
     s.source = profile(need(j, at, "profile"), child(at, "profile"), false);
   }
   if (const json* v = find(j, "target_profile")) s.target = profile(*v, child(at, "target_profile"), true);
@@ -268,7 +271,11 @@ void Case_file_parser::volume(const json& j, const std::string& at,
     need(j, at, "mesher");
   }
   s.element_size = f.structured_cap ? 0.0 : f.element_size;
-  if (const json* v = find(j, "element_size")) s.element_size = positive(*v, child(at, "element_size"));
+  f.element_size_pointer = f.structured_cap ? child(at, "element_size") : f.mesher_pointer + "/unstructured/element_size";
+  if (const json* v = find(j, "element_size")) {
+    f.element_size_pointer = child(at, "element_size");
+    s.element_size = positive(*v, f.element_size_pointer);
+  }
   s.even_loops = !f.structured_cap;
   if (const json* v = find(j, "even_loops")) s.even_loops = boolean(*v, child(at, "even_loops"));
 }

@@ -42,6 +42,9 @@ struct Case_file_data {
   bool levels_given = false;               // layers or levels in the file (else: the assembly's matching)
   std::string mesher_pointer = "/mesher";  // where the mesher was given, for later messages
   std::array<std::string, 2> cap_pointers;  // where a cap with an extent was given (source, target)
+  // Where the sweep's own errors point (Profile_sweep_error): the volume, its profile (or the
+  // triangle-mesh cap that gives it), its element size (or the mesher's).
+  std::string at, profile_pointer, element_size_pointer;
 };
 
 // A function of the variables an expression names ("1 - 0.3*cos(2*phi)").

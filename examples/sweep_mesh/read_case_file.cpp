@@ -35,6 +35,28 @@ double estimated_cap_quads(const Profile_sweep_map& map, const Case_file_data& f
   return h > 0 ? std::abs(area) * scale * scale / (h * h) : 0.0;
 }
 
+// The JSON pointer of the field a Profile_sweep_error is about.
+std::string pointer_of(const Profile_sweep_error& e, const Case_file_data& f) {
+  using Part = Profile_sweep_part;
+  const auto loop = [&](std::string profile) {
+    if (e.loop() == Profile_sweep_error::whole_profile || (profile != f.at + "/profile" && profile != f.at + "/target_profile"))
+      return profile;
+    return profile + (e.loop() == 0 ? "/outer" : "/holes/" + std::to_string(e.loop() - 1));
+  };
+  switch (e.part()) {
+  case Part::path: return f.at + "/path";
+  case Part::twist: return f.at + "/twist";
+  case Part::scale: return f.at + "/scale";
+  case Part::blend: return f.at + (f.sweep.blend ? "/blend" : "/target_profile");
+  case Part::element_size: return f.element_size_pointer;
+  case Part::source_profile: return loop(f.profile_pointer);
+  case Part::target_profile: return loop(f.at + "/target_profile");
+  case Part::source_cap: return f.cap_pointers[0].empty() ? f.at + "/caps" : f.cap_pointers[0];
+  case Part::target_cap: return f.cap_pointers[1].empty() ? f.at + "/caps" : f.cap_pointers[1];
+  }
+  return f.at;
+}
+
 template <class Kernel>
 Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file_data& f, const std::string& at,
                                        const Case_size_guard& size_guard) {
@@ -48,15 +70,12 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
   };
   try {
     map = std::make_shared<const Profile_sweep_map>(f.sweep, guard);
+  } catch (const Profile_sweep_error& e) {
+    if (refused_by_guard) throw;
+    parser.fail(pointer_of(e, f), e.what());
   } catch (const Sweep_error& e) {
     if (refused_by_guard) throw;
-    // A profile beyond a cap's extent: reported where the cap was given.
-    const std::string m = e.what();
-    for (std::size_t k = 0; k < 2; ++k)
-      if (!f.cap_pointers[k].empty() &&
-          m.rfind(std::string("profile sweep: the ") + (k == 0 ? "source" : "target") + " cap does not reach", 0) == 0)
-        parser.fail(f.cap_pointers[k], m);
-    parser.fail_in(at, m);
+    parser.fail_in(at, e.what());
   }
   if (f.structured_cap) {
     // Corners default to the outer loop's four piece starts; given ones must be the indices

@@ -66,6 +66,29 @@ inline Profile_sweep_3::Law linear_law(double at_0, double at_1) {
 enum class Sweep_end { source, target };
 
 /// \ingroup PkgSweepMesher3Volumes
+/// The part of a Profile_sweep_3 that a Profile_sweep_error is about, for a reader to point at
+/// the field the user wrote.
+enum class Profile_sweep_part { path, twist, scale, blend, element_size, source_profile, target_profile, source_cap, target_cap };
+
+/// \ingroup PkgSweepMesher3Volumes
+/// The Sweep_error of a Profile_sweep_map: its message, and the part of the description at
+/// fault with, for a profile, the loop (0 the outer loop, k hole k, as given; `whole_profile`:
+/// the profile as a whole). Messages name pieces in the order the user gave them.
+class Profile_sweep_error : public Sweep_error {
+public:
+  static constexpr std::size_t whole_profile = std::size_t(-1);  ///< loop(): no one loop
+  /// An error of category `code` about loop `loop` of `part`.
+  Profile_sweep_error(Error_code code, const std::string& message, Profile_sweep_part part, std::size_t loop)
+    : Sweep_error(code, message), part_(part), loop_(loop) {}
+  Profile_sweep_part part() const { return part_; }  ///< the part at fault
+  std::size_t loop() const { return loop_; }  ///< the loop of a profile part, or whole_profile
+
+private:
+  Profile_sweep_part part_;
+  std::size_t loop_;
+};
+
+/// \ingroup PkgSweepMesher3Volumes
 /// The geometry of a Profile_sweep_3 in double precision, validated, loops oriented (outer
 /// counter-clockwise, holes clockwise in (p,q)) and discretized. The surfaces of the
 /// Sweep_volume_3 that make_sweep_volume() builds share one and evaluate it.
@@ -204,8 +227,14 @@ public:
   }
 
 private:
-  [[noreturn]] static void fail(const std::string& m, Error_code code = Error_code::invalid_argument) {
-    throw Sweep_error(code, "profile sweep: " + m);
+  using Part = Profile_sweep_part;
+  [[noreturn]] static void fail(const std::string& m, Part part, std::size_t loop = Profile_sweep_error::whole_profile,
+                                Error_code code = Error_code::invalid_argument) {
+    throw Profile_sweep_error(code, "profile sweep: " + m, part, loop);
+  }
+  // Piece c of oriented loop l, numbered as the user gave the loop's pieces.
+  std::string piece_name(std::size_t l, std::size_t c) const {
+    return loop_name(l) + ", piece " + std::to_string(reversed_[l] ? source_[l].size() - 1 - c : c);
   }
   // Six significant digits: 1e-09, not 0.000000.
   static std::string number_text(double x) {
@@ -216,41 +245,43 @@ private:
   static std::string loop_name(std::size_t l) { return l == 0 ? "the outer loop" : "hole loop " + std::to_string(l); }
 
   static const Sweep_path& checked_path(const Sweep_path& path) {
-    if (path.empty()) fail("no path");
-    if (!(path.length() > 0) || !std::isfinite(path.length())) fail("the path's length is zero or not finite");
+    if (path.empty()) fail("no path", Part::path);
+    if (!(path.length() > 0) || !std::isfinite(path.length())) fail("the path's length is zero or not finite", Part::path);
     return path;
   }
 
   void check_laws() const {
     for (int k = 0; k <= 16; ++k) {
       const double t = k / 16.0;
-      if (!std::isfinite(twist(t))) fail("the twist law is NaN or infinite at t = " + std::to_string(t));
-      if (!std::isfinite(blend(t))) fail("the blend law is NaN or infinite at t = " + std::to_string(t));
+      if (!std::isfinite(twist(t))) fail("the twist law is NaN or infinite at t = " + std::to_string(t), Part::twist);
+      if (!std::isfinite(blend(t))) fail("the blend law is NaN or infinite at t = " + std::to_string(t), Part::blend);
       if (!(scale(t) > 0) || !std::isfinite(scale(t)))
-        fail("the scale law must be positive and finite, it is " + std::to_string(scale(t)) + " at t = " + std::to_string(t));
+        fail("the scale law must be positive and finite, it is " + std::to_string(scale(t)) + " at t = " + std::to_string(t),
+             Part::scale);
     }
-    if (d_.element_size < 0 || !std::isfinite(d_.element_size)) fail("the element size must be a positive number");
+    if (d_.element_size < 0 || !std::isfinite(d_.element_size)) fail("the element size must be a positive number", Part::element_size);
   }
 
   // Outer loop counter-clockwise, holes clockwise (Cap_3's convention), the target alike.
   void orient_and_check_profiles() {
     source_ = d_.source.loops;
-    if (source_.empty()) fail("the source profile has no loop");
+    if (source_.empty()) fail("the source profile has no loop", Part::source_profile);
     if (d_.target) {
       target_ = d_.target->loops;
       if (target_.size() != source_.size())
         fail("the blend target has " + std::to_string(target_.size()) + " loops, the source " +
-             std::to_string(source_.size()), Error_code::loop_mismatch);
+             std::to_string(source_.size()), Part::target_profile, Profile_sweep_error::whole_profile,
+             Error_code::loop_mismatch);
       for (std::size_t l = 0; l < source_.size(); ++l)
         if (target_[l].size() != source_[l].size())
           fail(loop_name(l) + " of the blend target has " + std::to_string(target_[l].size()) +
                " pieces, the source's " + std::to_string(source_[l].size()) + "; a blend needs the same pieces",
-               Error_code::loop_mismatch);
+               Part::target_profile, l, Error_code::loop_mismatch);
     }
     reversed_.assign(source_.size(), false);
     for (std::size_t l = 0; l < source_.size(); ++l) {
       const double area = source_[l].signed_area();
-      if (!(std::abs(area) > 0)) fail(loop_name(l) + " of the source profile encloses no area");
+      if (!(std::abs(area) > 0)) fail(loop_name(l) + " of the source profile encloses no area", Part::source_profile, l);
       const bool want_positive = l == 0;
       if ((area > 0) != want_positive) {
         reversed_[l] = true;
@@ -258,7 +289,7 @@ private:
         if (!target_.empty()) target_[l] = target_[l].reversed();
       }
       if (!target_.empty() && (target_[l].signed_area() > 0) != want_positive)
-        fail(loop_name(l) + " of the blend target runs the other way round from the source's",
+        fail(loop_name(l) + " of the blend target runs the other way round from the source's", Part::target_profile, l,
              Error_code::loop_mismatch);
     }
   }
@@ -275,10 +306,10 @@ private:
         const Profile_piece& a = source_[l].pieces()[c];
         const Profile_piece& b = loop(l, Sweep_end::target).pieces()[c];
         const std::size_t na = a.nodes.segments, nb = target_.empty() ? na : b.nodes.segments;
-        const std::string name = loop_name(l) + ", piece " + std::to_string(c);
+        const std::string name = piece_name(l, c);
         if (na > 0 && nb > 0 && na != nb)
           fail(name + ": the source has " + std::to_string(na) + " segments, the blend target " + std::to_string(nb) +
-               "; both ends need the same count", Error_code::loop_mismatch);
+               "; both ends need the same count", Part::target_profile, l, Error_code::loop_mismatch);
         mean_length[c] = 0.5 * (scale(0) * a.length() + scale(1) * b.length());
         given[c] = na > 0 || nb > 0;
         if (given[c]) count[c] = std::max(na, nb);
@@ -287,10 +318,10 @@ private:
           const double n = mean_length[c] / d_.element_size;
           if (!(n <= 1e7))
             fail(name + ": its length " + number_text(mean_length[c]) + " over the element size " +
-                 number_text(d_.element_size) + " asks for more than 10^7 segments");
+                 number_text(d_.element_size) + " asks for more than 10^7 segments", Part::element_size);
           count[c] = std::max<std::size_t>(1, std::size_t(std::lround(n)));
         }
-        else fail(name + " has no node count and the sweep no element size");
+        else fail(name + " has no node count and the sweep no element size", Part::source_profile, l);
       }
       std::size_t total = 0;
       for (auto n : count) total += n;
@@ -305,7 +336,8 @@ private:
         ++count[best];
         total += 1;
       }
-      if (total < 3) fail(loop_name(l) + " has " + std::to_string(total) + " segments; at least 3 are needed");
+      if (total < 3)
+        fail(loop_name(l) + " has " + std::to_string(total) + " segments; at least 3 are needed", Part::source_profile, l);
       counts_[l] = std::move(count);
     }
   }
@@ -331,8 +363,8 @@ private:
             const Point_2 p = profile_point(l, c, s, t);
             const double h = height(t, p.x(), p.y());
             if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(h))
-              fail(loop_name(l) + ", piece " + std::to_string(c) + ": a NaN or infinite node or cap height at t = " +
-                   std::to_string(t));
+              fail(piece_name(l, c) + ": a NaN or infinite node or cap height at t = " + std::to_string(t),
+                   end == Sweep_end::source ? Part::source_profile : Part::target_profile, l);
           }
         }
       }
@@ -348,7 +380,8 @@ private:
     if (!closed_) {
       const double kink = std::acos(std::clamp(path.tangent(0) * path.tangent(1), -1.0, 1.0)) * 180 / std::acos(-1.0);
       fail("the path ends where it starts but its tangent turns there by " + number_text(kink) +
-           " degrees: the sweep's ends would cross; close the path smoothly (a closed spline, an arc of 360 degrees)");
+               " degrees: the sweep's ends would cross; close the path smoothly (a closed spline, an arc of 360 degrees)",
+           Part::path);
     }
     const Frame f0 = rmf_(0), f1 = rmf_(1);
     holonomy_ = std::atan2(f1.N * f0.B, f1.N * f0.N);
@@ -362,7 +395,8 @@ private:
     const double pi = std::acos(-1.0), turns = (twist(1) - twist(0)) / (2 * pi);
     if (std::abs(turns - std::round(turns)) > 1e-9)
       fail("the path is closed, so the twist must be a whole number of turns for the ends to meet; it turns by " +
-           number_text(turns * 360) + " degrees");
+               number_text(turns * 360) + " degrees",
+           Part::twist);
     double extent = 0, gap = 0;
     std::string where;
     const Point_3 origin = side_point(0, 0, 0.0, 0.0);
@@ -374,13 +408,16 @@ private:
           const Point_3 a = side_point(l, c, s0[k], 0.0), b = side_point(l, c, s1[k], 1.0);
           extent = std::max(extent, internal::norm(a - origin));
           const double d = internal::norm(b - a);
-          if (d > gap) gap = d, where = loop_name(l) + ", piece " + std::to_string(c);
+          if (d > gap) gap = d, where = piece_name(l, c);
         }
       }
     if (gap > 1e-9 * extent)
       fail("the path is closed, but the section at t = 1 lies up to " + number_text(gap) + " from the one at t = 0 (" +
-           where + "): the ends would overlap; a closed sweep needs the same scale, profile, nodes and cap heights at "
-           "both ends");
+               where + "): the ends would overlap; a closed sweep needs the same scale, profile, nodes and cap heights at "
+               "both ends",
+           Part::path);
+  }
+
   // The profile at each end, its nodes and 128 points a piece, under the cap of that end.
   void check_cap_extents() const {
     for (const auto end : {Sweep_end::source, Sweep_end::target}) {
@@ -395,9 +432,9 @@ private:
             const Point_2 p = profile_point(l, c, x, t);
             if (!extent(p.x(), p.y()))
               fail(std::string(end == Sweep_end::source ? "the source" : "the target") + " cap does not reach over " +
-                       loop_name(l) + ", piece " + std::to_string(c) + ", at (p, q) = (" + number_text(p.x()) + ", " +
-                       number_text(p.y()) + "); a cap given by a surface or a mesh must lie over the whole profile",
-                   Error_code::invalid_surface);
+                       piece_name(l, c) + ", at (p, q) = (" + number_text(p.x()) + ", " + number_text(p.y()) +
+                       "); a cap given by a surface or a mesh must lie over the whole profile",
+                   end == Sweep_end::source ? Part::source_cap : Part::target_cap, l, Error_code::invalid_surface);
           }
         }
     }
@@ -428,7 +465,7 @@ private:
         fail("at t = " + std::to_string(t) + " the profile reaches " + std::to_string(reach) +
                  " towards the path's centre of curvature, whose radius there is " + std::to_string(1 / k) +
                  ": the sweep would fold over itself; make the profile smaller or the path bend less",
-             Error_code::invalid_surface);
+             Part::path, Profile_sweep_error::whole_profile, Error_code::invalid_surface);
     }
   }
 
