@@ -47,7 +47,7 @@ std::string pointer_of(const Profile_sweep_error& e, const Case_file_data& f) {
   case Part::path: return f.at + "/path";
   case Part::twist: return f.at + "/twist";
   case Part::scale: return f.at + "/scale";
-  case Part::blend: return f.at + (f.sweep.blend ? "/blend" : "/target_profile");
+  case Part::blend: return f.at + "/blend";
   case Part::element_size: return f.element_size_pointer;
   case Part::source_profile: return loop(f.profile_pointer);
   case Part::target_profile: return loop(f.at + "/target_profile");

@@ -364,7 +364,10 @@ private:
             const double h = height(t, p.x(), p.y());
             if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(h))
               fail(piece_name(l, c) + ": a NaN or infinite node or cap height at t = " + std::to_string(t),
-                   end == Sweep_end::source ? Part::source_profile : Part::target_profile, l);
+                   !std::isfinite(p.x()) || !std::isfinite(p.y())
+                       ? (end == Sweep_end::target && !target_.empty() ? Part::target_profile : Part::source_profile)
+                       : (end == Sweep_end::source ? Part::source_cap : Part::target_cap),
+                   l);
           }
         }
       }
@@ -415,7 +418,7 @@ private:
       fail("the path is closed, but the section at t = 1 lies up to " + number_text(gap) + " from the one at t = 0 (" +
                where + "): the ends would overlap; a closed sweep needs the same scale, profile, nodes and cap heights at "
                "both ends",
-           Part::path);
+           !target_.empty() ? Part::target_profile : scale(1) != scale(0) ? Part::scale : Part::path);
   }
 
   // The profile at each end, its nodes and 128 points a piece, under the cap of that end.
