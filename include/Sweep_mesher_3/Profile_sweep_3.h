@@ -9,11 +9,25 @@
 #include <Sweep_mesher_3/paths/Rotation_minimizing_frame.h>
 #include <Sweep_mesher_3/paths/Sweep_path.h>
 #include <Sweep_mesher_3/paths/Sweep_profile.h>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 namespace Sweep_mesher_3 {
+
+/// \ingroup PkgSweepMesher3Volumes
+/// How a loop of a profile sweep's source corresponds to the same loop of its blend target.
+enum class Blend_by {
+  /// Piece by piece where the loop has as many pieces at both ends, else by arc length.
+  automatic,
+  /// Piece c into piece c at equal piece parameter s: each piece a linking side. The loops
+  /// need as many pieces at both ends.
+  piece,
+  /// The whole loop at equal arc length from its first point, s in [0,1] the fraction of the
+  /// loop's length at each end: the loop is one linking side. Any numbers of pieces.
+  arc_length
+};
 
 /// \ingroup PkgSweepMesher3Volumes
 /// What a profile sweep is made of, the CAD "sweep" feature: a planar profile (p, q) carried
@@ -28,8 +42,21 @@ struct Profile_sweep_3 {
 
   Sweep_path path;  ///< the path c(t), t in [0,1] proportional to arc length
   Profile source;  ///< the profile at t = 0, in (p, q): outer loop then holes, in either direction
-  /// A target of the same piece structure: P_t(s) = (1 - w(t)) P_source(s) + w(t) P_target(s).
+  /// A target with as many loops, each in the same direction:
+  /// P_t(s) = (1 - w(t)) P_source(s) + w(t) P_target(s), s as `blend_by` says. By arc length,
+  /// s runs from each loop's first point (the first vertex of a polygon) at both ends: the user
+  /// aligns the two first points.
   std::optional<Profile> target;
+  /// How the loops correspond to the target's: piece by piece or by arc length (Blend_by).
+  /// By arc length, a loop's segment count is one end's given total, the sum of its pieces'
+  /// counts (an end whose pieces all lack counts gives none; pieces lacking one at an end that
+  /// gives counts take theirs from the element size); when both ends give totals they must be
+  /// equal. Without any, the loop's mean length over the element size. Each end puts its nodes
+  /// on its own pieces: its given counts, or the total split in proportion to the pieces'
+  /// lengths by largest remainder, at least one segment each; so every piece start of either
+  /// end is a node. Each piece spreads its nodes as its Node_distribution says; `as_source` on
+  /// every target piece of a loop puts the target's nodes at the source's s.
+  Blend_by blend_by = Blend_by::automatic;
   Law blend;  ///< w(t); empty: w = t
   Law scale;  ///< the profile scaled about (p,q) = (0,0), a positive factor; empty: 1
   Law twist;  ///< theta(t), radians, turning (N, B) about T; empty: 0
@@ -72,9 +99,11 @@ public:
   /// \throws Sweep_error naming the problem: an empty or zero-length path, an initial normal
   /// that is not finite or is parallel to the path's tangent, a law that is not
   /// finite (or a scale that is not positive) at some t, a negative element size, a profile
-  /// loop that encloses no area, a blend target of another structure or direction, a piece
+  /// loop that encloses no area, a blend target with other loops or another direction, a piece
   /// without a node count when the sweep has no element size, node counts that differ between
-  /// the ends, more than 10^7 segments, a loop of fewer than 3 segments, a NaN node or cap
+  /// the ends (by arc length: totals that differ, fewer segments than an end has pieces,
+  /// `as_source` on some target pieces of a loop only; by piece: loops of other pieces), more
+  /// than 10^7 segments, a loop of fewer than 3 segments, a NaN node or cap
   /// height, or a profile that reaches the path's centre of curvature (the sweep would fold,
   /// `Error_code::invalid_surface`).
   explicit Profile_sweep_map(const Profile_sweep_3& sweep)
@@ -112,13 +141,27 @@ public:
   }
 
   std::size_t number_of_loops() const { return source_.size(); }  ///< outer loop and holes
-  std::size_t number_of_pieces(std::size_t loop) const { return source_.at(loop).size(); }  ///< the pieces of `loop`
+  /// The pieces of `loop`, each a linking side: 1 for a loop blended by arc length.
+  std::size_t number_of_pieces(std::size_t loop) const { return source_.at(loop).size(); }
   /// Whether loop `loop` was reversed to orient it: its pieces are then the user's in reverse
   /// order, each run backwards.
   bool reversed(std::size_t loop) const { return reversed_.at(loop); }
-  /// Loop `l` of the profile at `end`, oriented (the source's without a blend target).
+  /// Whether loop `l` is blended by arc length (Blend_by): one piece through the whole loop.
+  bool blended_by_arc_length(std::size_t l) const { return by_arc_length_.at(l); }
+  /// Loop `l` of the profile at `end`, oriented (the source's without a blend target); for a
+  /// loop blended by arc length, its one piece with s the fraction of the loop's length.
   const Profile_loop& loop(std::size_t l, Sweep_end end) const {
     return end == Sweep_end::target && target_.size() ? target_.at(l) : source_.at(l);
+  }
+  /// Loop `l` of the profile at `end`, oriented, in the user's pieces.
+  const Profile_loop& user_loop(std::size_t l, Sweep_end end) const {
+    return end == Sweep_end::target && target_.size() ? user_[1].at(l) : user_[0].at(l);
+  }
+  /// The index in loop_nodes(l, end) of the node at the start of each of the user's pieces of
+  /// loop `l` at `end`, oriented (user_loop()): chain_starts(l) when blended piece by piece.
+  /// A target whose nodes are the source's (`as_source`) has the source's.
+  const std::vector<std::size_t>& piece_start_nodes(std::size_t l, Sweep_end end) const {
+    return starts_[end == Sweep_end::source ? 0 : 1].at(l);
   }
 
   /// The point at s of piece c of loop l of the profile at t:
@@ -215,11 +258,13 @@ private:
       if (target_.size() != source_.size())
         fail("the blend target has " + std::to_string(target_.size()) + " loops, the source " +
              std::to_string(source_.size()), Error_code::loop_mismatch);
-      for (std::size_t l = 0; l < source_.size(); ++l)
-        if (target_[l].size() != source_[l].size())
-          fail(loop_name(l) + " of the blend target has " + std::to_string(target_[l].size()) +
-               " pieces, the source's " + std::to_string(source_[l].size()) + "; a blend needs the same pieces",
-               Error_code::loop_mismatch);
+      if (d_.blend_by == Blend_by::piece)
+        for (std::size_t l = 0; l < source_.size(); ++l)
+          if (target_[l].size() != source_[l].size())
+            fail(loop_name(l) + " of the blend target has " + std::to_string(target_[l].size()) +
+                 " pieces, the source's " + std::to_string(source_[l].size()) +
+                 "; a blend by piece needs the same pieces (Blend_by::arc_length blends any)",
+                 Error_code::loop_mismatch);
     }
     reversed_.assign(source_.size(), false);
     for (std::size_t l = 0; l < source_.size(); ++l) {
@@ -235,6 +280,105 @@ private:
         fail(loop_name(l) + " of the blend target runs the other way round from the source's",
              Error_code::loop_mismatch);
     }
+    user_[0] = source_;
+    user_[1] = target_;
+    by_arc_length_.assign(source_.size(), false);
+    breaks_[0].assign(source_.size(), {});
+    breaks_[1].assign(source_.size(), {});
+    for (std::size_t l = 0; l < target_.size(); ++l) {
+      by_arc_length_[l] = d_.blend_by == Blend_by::arc_length ||
+                          (d_.blend_by == Blend_by::automatic && target_[l].size() != source_[l].size());
+      if (!by_arc_length_[l]) continue;
+      source_[l] = Profile_loop({arc_length_piece(user_[0][l], breaks_[0][l])});
+      target_[l] = Profile_loop({arc_length_piece(user_[1][l], breaks_[1][l])});
+    }
+  }
+
+  // One piece through the whole of `loop`, s the fraction of its length from its first point;
+  // `starts` gets the s of each piece's start, then 1. At a start's s it gives the piece's first
+  // point exactly, so that the corners of a polygon are exact nodes.
+  static Profile_piece arc_length_piece(const Profile_loop& loop, std::vector<double>& starts) {
+    double length = 0;
+    for (const auto& piece : loop.pieces()) length += piece.length();
+    starts.assign(1, 0.0);
+    double run = 0;
+    for (std::size_t c = 0; c + 1 < loop.size(); ++c) {
+      run += loop.pieces()[c].length();
+      starts.push_back(run / length);
+    }
+    starts.push_back(1.0);
+    const auto pieces = std::make_shared<const Profile_loop>(loop);
+    return Profile_piece([pieces, starts](double s) {
+      const std::size_t c = std::size_t(std::upper_bound(starts.begin() + 1, starts.end() - 1, s) - (starts.begin() + 1));
+      const double f = std::min(std::max((s - starts[c]) / (starts[c + 1] - starts[c]), 0.0), 1.0);
+      const Profile_piece& piece = pieces->pieces()[c];
+      return piece(piece.parameter_at_length_fraction(f));
+    }, Node_distribution{}, true);
+  }
+
+  // The segments of a piece or loop of `length` at the element size, bounded like a given count
+  // (the case file's limit) before any allocation.
+  std::size_t segments_for_length(double length, const std::string& name) const {
+    if (!(d_.element_size > 0)) fail(name + " has no node count and the sweep no element size");
+    const double n = length / d_.element_size;
+    if (!(n <= 1e7))
+      fail(name + ": its length " + number_text(length) + " over the element size " + number_text(d_.element_size) +
+           " asks for more than 10^7 segments");
+    return std::max<std::size_t>(1, std::size_t(std::lround(n)));
+  }
+
+  // One more segment where the segments are longest, preferring counts not given.
+  static void add_a_segment(std::vector<std::size_t>& count, const std::vector<bool>& given,
+                            const std::vector<double>& length) {
+    const std::size_t pieces = count.size();
+    std::size_t best = pieces;
+    for (int pass = 0; pass < 2 && best == pieces; ++pass)
+      for (std::size_t c = 0; c < pieces; ++c)
+        if ((pass == 1 || !given[c]) && (best == pieces || length[c] / count[c] > length[best] / count[best]))
+          best = c;
+    ++count[best];
+  }
+
+  // `total` segments over pieces of `length` in proportion, by largest remainder, at least one
+  // each (total >= the pieces).
+  static std::vector<std::size_t> split_by_length(std::size_t total, const std::vector<double>& length) {
+    double sum = 0;
+    for (double x : length) sum += x;
+    std::vector<double> quota;
+    std::vector<std::size_t> count;
+    std::size_t given = 0;
+    for (double x : length) {
+      quota.push_back(double(total) * x / sum);
+      count.push_back(std::max<std::size_t>(1, std::size_t(std::floor(quota.back()))));
+      given += count.back();
+    }
+    const auto remainder = [&](std::size_t c) { return quota[c] - double(count[c]); };
+    for (; given < total; ++given) {
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < count.size(); ++c)
+        if (remainder(c) > remainder(best)) best = c;
+      ++count[best];
+    }
+    for (; given > total; --given) {  // the pieces raised to one segment took too many
+      std::size_t best = count.size();
+      for (std::size_t c = 0; c < count.size(); ++c)
+        if (count[c] > 1 && (best == count.size() || remainder(c) < remainder(best))) best = c;
+      --count[best];
+    }
+    return count;
+  }
+
+  void check_nodes(std::size_t l, std::size_t c) const {
+    for (const auto end : {Sweep_end::source, Sweep_end::target}) {
+      const double t = end == Sweep_end::source ? 0.0 : 1.0;
+      for (double s : node_parameters(l, c, end)) {
+        const Point_2 p = profile_point(l, c, s, t);
+        const double h = height(t, p.x(), p.y());
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(h))
+          fail(loop_name(l) + ", piece " + std::to_string(c) + ": a NaN or infinite node or cap height at t = " +
+               std::to_string(t));
+      }
+    }
   }
 
   // Node counts per piece (given, or from the element size; the same at both ends), then the
@@ -242,7 +386,13 @@ private:
   void discretize() {
     source_s_.resize(source_.size());
     target_s_.resize(source_.size());
+    starts_[0].resize(source_.size());
+    starts_[1].resize(source_.size());
     for (std::size_t l = 0; l < source_.size(); ++l) {
+      if (by_arc_length_[l]) {
+        discretize_by_arc_length(l);
+        continue;
+      }
       const std::size_t pieces = source_[l].size();
       std::vector<std::size_t> count(pieces);
       std::vector<bool> given(pieces);
@@ -257,28 +407,12 @@ private:
                "; both ends need the same count", Error_code::loop_mismatch);
         mean_length[c] = 0.5 * (scale(0) * a.length() + scale(1) * b.length());
         given[c] = na > 0 || nb > 0;
-        if (given[c]) count[c] = std::max(na, nb);
-        else if (d_.element_size > 0) {
-          // Bounded like a given count (the case file's limit), before any allocation.
-          const double n = mean_length[c] / d_.element_size;
-          if (!(n <= 1e7))
-            fail(name + ": its length " + number_text(mean_length[c]) + " over the element size " +
-                 number_text(d_.element_size) + " asks for more than 10^7 segments");
-          count[c] = std::max<std::size_t>(1, std::size_t(std::lround(n)));
-        }
-        else fail(name + " has no node count and the sweep no element size");
+        count[c] = given[c] ? std::max(na, nb) : segments_for_length(mean_length[c], name);
       }
       std::size_t total = 0;
       for (auto n : count) total += n;
       if (d_.even_loops && total % 2 == 1) {
-        // One more segment where the segments are longest, preferring counts not given.
-        std::size_t best = pieces;
-        for (int pass = 0; pass < 2 && best == pieces; ++pass)
-          for (std::size_t c = 0; c < pieces; ++c)
-            if ((pass == 1 || !given[c]) &&
-                (best == pieces || mean_length[c] / count[c] > mean_length[best] / count[best]))
-              best = c;
-        ++count[best];
+        add_a_segment(count, given, mean_length);
         total += 1;
       }
       if (total < 3) fail(loop_name(l) + " has " + std::to_string(total) + " segments; at least 3 are needed");
@@ -291,18 +425,95 @@ private:
           target_s_[l].push_back(b.nodes.spacing == Node_spacing::as_source ? source_s_[l].back()
                                                                             : b.node_parameters(count[c]));
         }
-        for (const auto end : {Sweep_end::source, Sweep_end::target}) {
-          const double t = end == Sweep_end::source ? 0.0 : 1.0;
-          for (double s : node_parameters(l, c, end)) {
-            const Point_2 p = profile_point(l, c, s, t);
-            const double h = height(t, p.x(), p.y());
-            if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(h))
-              fail(loop_name(l) + ", piece " + std::to_string(c) + ": a NaN or infinite node or cap height at t = " +
-                   std::to_string(t));
-          }
-        }
+        check_nodes(l, c);
+      }
+      starts_[0][l] = starts_[1][l] = chain_starts(l);
+    }
+  }
+
+  // Loop l as one chain: its segment count n, each end's nodes on its own pieces
+  // (Profile_sweep_3::blend_by says how), their s the fraction of the loop's length.
+  void discretize_by_arc_length(std::size_t l) {
+    const std::string name = loop_name(l);
+    const char* end_name[2] = {"the source", "the blend target"};
+    std::array<std::vector<std::size_t>, 2> count;
+    std::array<std::vector<bool>, 2> given;
+    std::array<std::vector<double>, 2> length;
+    std::array<bool, 2> counted{false, false};
+    std::array<std::size_t, 2> total{0, 0};
+    std::size_t as_source = 0;
+    for (int e = 0; e < 2; ++e)
+      for (const auto& piece : user_[e][l].pieces()) {
+        length[e].push_back(scale(double(e)) * piece.length());
+        given[e].push_back(piece.nodes.segments > 0);
+        counted[e] = counted[e] || given[e].back();
+        if (e == 1 && piece.nodes.spacing == Node_spacing::as_source) ++as_source;
+      }
+    if (as_source != 0 && as_source != user_[1][l].size())
+      fail(name + ": " + std::to_string(as_source) + " of the blend target's " + std::to_string(user_[1][l].size()) +
+           " pieces take the source's node parameters; blended by arc length, the whole loop takes them or none");
+    for (int e = 0; e < 2; ++e) {
+      if (!counted[e]) continue;
+      for (std::size_t c = 0; c < length[e].size(); ++c) {
+        const std::size_t n = user_[e][l].pieces()[c].nodes.segments;
+        count[e].push_back(n > 0 ? n : segments_for_length(length[e][c], name + " of " + end_name[e] + ", piece " + std::to_string(c)));
+        total[e] += count[e].back();
       }
     }
+    if (counted[0] && counted[1] && total[0] != total[1])
+      fail(name + ": the source's pieces have " + std::to_string(total[0]) + " segments in all, the blend target's " +
+           std::to_string(total[1]) + "; blended by arc length, the loop has one count: give it at one end, or the same "
+           "total at both", Error_code::loop_mismatch);
+    std::size_t n = counted[0] ? total[0] : total[1];
+    if (!counted[0] && !counted[1]) {
+      double mean = 0;
+      for (int e = 0; e < 2; ++e)
+        for (double x : length[e]) mean += 0.5 * x;
+      n = segments_for_length(mean, name);
+    }
+    if (d_.even_loops && n % 2 == 1) {
+      ++n;
+      for (int e = 0; e < 2; ++e)
+        if (counted[e]) add_a_segment(count[e], given[e], length[e]);
+    }
+    if (n < 3) fail(name + " has " + std::to_string(n) + " segments; at least 3 are needed");
+    for (int e = 0; e < 2; ++e) {
+      if (counted[e] || (e == 1 && as_source)) continue;
+      if (n < length[e].size())
+        fail(name + " of " + end_name[e] + " has " + std::to_string(length[e].size()) + " pieces but the loop " +
+             std::to_string(n) + " segments; blended by arc length, each piece needs one at least");
+      count[e] = split_by_length(n, length[e]);
+    }
+    std::array<std::vector<double>, 2> s;
+    for (int e = 0; e < 2; ++e) {
+      if (e == 1 && as_source) {
+        s[1] = s[0];
+        starts_[1][l] = starts_[0][l];
+        continue;
+      }
+      const auto& b = breaks_[e][l];
+      for (std::size_t c = 0; c < count[e].size(); ++c) {
+        const Profile_piece& piece = user_[e][l].pieces()[c];
+        const std::vector<double> u = piece.node_parameters(count[e][c]);
+        starts_[e][l].push_back(s[e].size());
+        for (std::size_t k = 0; k < count[e][c]; ++k) s[e].push_back(b[c] + piece.length_fraction(u[k]) * (b[c + 1] - b[c]));
+      }
+      s[e].push_back(1.0);
+    }
+    source_s_[l] = {s[0]};
+    target_s_[l] = {s[1]};
+    check_nodes(l, 0);
+  }
+
+  // Where check_curvature() looks at a piece of loop l: 32 points, and for a loop blended by arc
+  // length 32 per user's piece and both ends' piece starts (the blended outline's corners).
+  std::vector<double> curvature_samples(std::size_t l) const {
+    const std::size_t n = by_arc_length_[l] ? 32 * std::max(user_[0][l].size(), user_[1][l].size()) : 32;
+    std::vector<double> s;
+    for (std::size_t m = 0; m < n; ++m) s.push_back(double(m) / double(n));
+    if (by_arc_length_[l])
+      for (int e = 0; e < 2; ++e) s.insert(s.end(), breaks_[e][l].begin(), breaks_[e][l].end());
+    return s;
   }
 
   // X = c + o with o = p N' + q B' has dX/ds = T (1 - kappa . o) + (normal terms): the sweep
@@ -312,6 +523,8 @@ private:
     const std::size_t samples = 512;
     const double h = 0.25 / samples, length = d_.path.length();
     const std::vector<double> joints = d_.path.joints();
+    std::vector<std::vector<double>> profile_samples;
+    for (std::size_t l = 0; l < source_.size(); ++l) profile_samples.push_back(curvature_samples(l));
     for (std::size_t i = 0; i < samples; ++i) {
       const double t = (i + 0.5) / samples;
       if (std::any_of(joints.begin(), joints.end(), [&](double j) { return std::abs(j - t) < 2 * h; })) continue;
@@ -322,8 +535,8 @@ private:
       double reach = 0;
       for (std::size_t l = 0; l < source_.size(); ++l)
         for (std::size_t c = 0; c < source_[l].size(); ++c)
-          for (int m = 0; m < 32; ++m) {
-            const Point_2 p = profile_point(l, c, m / 32.0, t);
+          for (double s : profile_samples[l]) {
+            const Point_2 p = profile_point(l, c, s, t);
             reach = std::max(reach, (p.x() * f.N + p.y() * f.B) * kappa / k);
           }
       if (reach * k >= 1)
@@ -337,7 +550,10 @@ private:
   Profile_sweep_3 d_;
   Rotation_minimizing_frame rmf_;
   std::vector<Profile_loop> source_, target_;  // oriented; target_ empty without a blend
-  std::vector<bool> reversed_;
+  std::array<std::vector<Profile_loop>, 2> user_;  // source_ and target_ in the user's pieces
+  std::vector<bool> reversed_, by_arc_length_;
+  std::array<std::vector<std::vector<double>>, 2> breaks_;  // by arc length: the s of each user piece's start, 1
+  std::array<std::vector<std::vector<std::size_t>>, 2> starts_;  // piece_start_nodes()
   std::vector<std::vector<std::vector<double>>> source_s_, target_s_;
 };
 

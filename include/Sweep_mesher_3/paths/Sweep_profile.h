@@ -149,6 +149,20 @@ public:
     return s;
   }
 
+  /// The s at which the arc length from s = 0 is the fraction `f` of the length, f in [0,1]
+  /// (exactly 0 at f = 0); the inverse of length_fraction().
+  double parameter_at_length_fraction(double f) const {
+    return constant_speed_ ? f : parameter_at_fraction(f);
+  }
+  /// The arc length from s = 0 to `s` as a fraction of the length (the chord table's, linear
+  /// within a chord).
+  double length_fraction(double s) const {
+    if (constant_speed_) return s;
+    const double x = std::min(std::max(s, 0.0), 1.0) * double(table_size);
+    const std::size_t j = std::min(std::size_t(x), table_size - 1);
+    return (cumulative_[j] + (x - double(j)) * (cumulative_[j + 1] - cumulative_[j])) / cumulative_.back();
+  }
+
   Node_distribution nodes;  ///< the piece's node distribution
 
 private:
