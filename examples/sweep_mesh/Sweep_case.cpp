@@ -19,7 +19,8 @@ Quad_mesh<Kernel> mesh_source_cap(const Sweep_case<Kernel>& c) {
                         "case " + c.name + ": a structured cap cannot have holes");
     return mesh_cap_structured<Kernel>(source.surface, source.loops[0], c.cap_corners);
   }
-  return mesh_cap_unstructured<Kernel>(source.surface, source.loops, c.element_size);
+  // The target's loops too: a source corner where the target is straight gets two quads.
+  return mesh_cap_unstructured<Kernel>(source.surface, source.loops, c.element_size, c.volume.target.loops);
 }
 
 template Quad_mesh<CGAL::Epick> mesh_source_cap(const Sweep_case<CGAL::Epick>&);

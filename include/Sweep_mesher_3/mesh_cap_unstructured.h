@@ -157,16 +157,22 @@ void smooth_cap_quads(Quad_cap_work_mesh& m, const Evaluate& evaluate)
 /// midpoints, then smoothing that guards the quality and keeps edges from collapsing. The mesh
 /// boundary is exactly the loop nodes; quads are counter-clockwise in (u,v); edges are about
 /// `element_size` long on the surface, in its units (0: the mean boundary edge length).
+/// `opposite_loops`, empty or the loops at the sweep's other end (the target cap's (u,v) loops,
+/// node for node): a boundary node then gets quads enough for the larger of its interior angles
+/// at both ends, so that a corner here that is straight there (a pentagon blended into a
+/// hexagon) is not the corner of one quad, which would be flat there.
 /// \tparam Kernel a model of `SweepTraits_3`
 /// \tparam Surface a model of `ParametricSurface_3`
 /// \throws Sweep_error naming the loop: no loop, an element size that is negative or not
 /// finite, a loop with too few or an odd number of nodes, a NaN node, a loop in the wrong
-/// direction, a surface that is singular (du x dv = 0) at a node (`Error_code::invalid_surface`),
-/// or quads that could not be untangled (`Error_code::inverted_output`).
+/// direction, opposite loops of other sizes, a surface that is singular (du x dv = 0) at a node
+/// (`Error_code::invalid_surface`), or quads that could not be untangled
+/// (`Error_code::inverted_output`).
 template <class Kernel, class Surface>
 Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
                                         const std::vector<std::vector<typename Kernel::Point_2>>& loops,
-                                        double element_size = 0)
+                                        double element_size = 0,
+                                        const std::vector<std::vector<typename Kernel::Point_2>>& opposite_loops = {})
 {
   using FT = typename Kernel::FT;
   using internal::Uv_2;
@@ -202,6 +208,18 @@ Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
     }
     if (l == 0 && !(area2 > 0)) fail("the outer loop must run counter-clockwise in (u,v)");
     if (l > 0 && !(area2 < 0)) fail(name + " must run clockwise in (u,v), as holes do");
+  }
+  std::vector<Uv_2> opposite_uv;
+  if (!opposite_loops.empty()) {
+    if (opposite_loops.size() != loops.size())
+      fail("mesh_cap_unstructured: " + std::to_string(opposite_loops.size()) + " opposite loops for " +
+           std::to_string(loops.size()) + " loops");
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      if (opposite_loops[l].size() != loops[l].size())
+        fail("mesh_cap_unstructured: the opposite of " + internal::cap_loop_name(l) + " has " +
+             std::to_string(opposite_loops[l].size()) + " nodes, the loop " + std::to_string(loops[l].size()));
+      for (const auto& p : opposite_loops[l]) opposite_uv.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+    }
   }
 
   const auto point_at = [&](double u, double v) -> Xyz_3 {
@@ -279,7 +297,7 @@ Quad_mesh<Kernel> mesh_cap_unstructured(const Surface& surface,
     // Coarse edges twice as long as the final ones; 1.3 turns CGAL's bound on the longest
     // edge into that mean length.
     const auto coarse = internal::coarse_cap_mesh(fine_uv, coarse_loops, skipped_after, scaling,
-                                                  metric, 3.3 * element_size, point_at, 0.4);
+                                                  metric, 3.3 * element_size, point_at, 0.4, opposite_uv);
 
     std::vector<int> node_of_vertex(coarse.uv.size());
     for (std::size_t c = 0; c < coarse.uv.size(); ++c) {

@@ -44,7 +44,8 @@
       const ::Sweep_mesher_3::Hex_mesh<K::Point_3>&, const std::vector<::Sweep_mesher_3::Hex_face>&);          \
   EXTERN template ::Sweep_mesher_3::Quad_mesh<K>                                                               \
   Sweep_mesher_3::mesh_cap_unstructured<K, ::Sweep_mesher_3::Function_surface_3<K>>(                           \
-      const ::Sweep_mesher_3::Function_surface_3<K>&, const std::vector<std::vector<K::Point_2>>&, double);    \
+      const ::Sweep_mesher_3::Function_surface_3<K>&, const std::vector<std::vector<K::Point_2>>&, double,     \
+      const std::vector<std::vector<K::Point_2>>&);                                                            \
   EXTERN template ::Sweep_mesher_3::Sweep_volume_3<K> Sweep_mesher_3::make_sweep_volume<K>(                    \
       std::shared_ptr<const ::Sweep_mesher_3::Profile_sweep_map>);
 

@@ -113,14 +113,16 @@ private:
 // Builds the coarse mesh. `coarse_loops` hold, per loop, the fine indices of the kept nodes in
 // loop order, `skipped_after` the fine node between each kept node and the next; `fine_uv` all
 // fine nodes. `xyz` evaluates the surface; pairs whose quad has a 3D scaled Jacobian below
-// `min_pair_quality` stay triangles.
+// `min_pair_quality` stay triangles. `opposite_uv`, empty or one per fine node: the nodes at the
+// sweep's other end, whose interior angles count too.
 template <class Evaluate>
 Coarse_cap_mesh coarse_cap_mesh(const std::vector<Uv_2>& fine_uv,
                                 const std::vector<std::vector<int>>& coarse_loops,
                                 const std::vector<std::vector<int>>& skipped_after,
                                 const Metric_scaling& scaling,
                                 const Cap_metric& metric,
-                                double size_bound, const Evaluate& xyz, double min_pair_quality)
+                                double size_bound, const Evaluate& xyz, double min_pair_quality,
+                                const std::vector<Uv_2>& opposite_uv = {})
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Vb = CGAL::Triangulation_vertex_base_with_info_2<Cap_vertex_info, K>;
@@ -238,15 +240,20 @@ Coarse_cap_mesh coarse_cap_mesh(const std::vector<Uv_2>& fine_uv,
   // A coarse boundary vertex becomes the corner of one fine quad per incident coarse polygon,
   // each taking a share of the fine interior angle there: ask for enough polygons that no share
   // exceeds 135 degrees (a straight side needs two, where an ear of the triangulation has one).
+  // With the other end's nodes, the larger of the two angles: a corner here that is straight
+  // there must not be the corner of one quad, which would be flat there.
+  const auto interior_angle = [](const Uv_2& a, const Uv_2& b, const Uv_2& c) {
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+    return CGAL_PI - std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  };
   std::vector<std::pair<Vertex_handle, int>> required;  // in loop order, for a repeatable result
   for (std::size_t l = 0; l < handles.size(); ++l) {
     const std::size_t n = handles[l].size();
     for (std::size_t k = 0; k < n; ++k) {
-      const Uv_2 a = scaling.to_scaled(fine_uv[skipped_after[l][(k + n - 1) % n]]);
-      const Uv_2 b = scaling.to_scaled(fine_uv[coarse_loops[l][k]]);
-      const Uv_2 c = scaling.to_scaled(fine_uv[skipped_after[l][k]]);
-      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
-      const double interior = CGAL_PI - std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+      const int a = skipped_after[l][(k + n - 1) % n], b = coarse_loops[l][k], c = skipped_after[l][k];
+      double interior = interior_angle(scaling.to_scaled(fine_uv[a]), scaling.to_scaled(fine_uv[b]),
+                                       scaling.to_scaled(fine_uv[c]));
+      if (!opposite_uv.empty()) interior = std::max(interior, interior_angle(opposite_uv[a], opposite_uv[b], opposite_uv[c]));
       required.push_back({handles[l][k], std::max(1, int(std::ceil(interior / (0.75 * CGAL_PI) - 1e-9)))});
     }
   }
