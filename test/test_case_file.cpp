@@ -5,6 +5,7 @@
 #include <sweep_mesh/Builtin_cases.h>
 #include <sweep_mesh/Sweep_case.h>
 #include <sweep_mesh/read_case_file.h>
+#include <Sweep_mesher_3/Brep_sweep_result.h>
 #include <Sweep_mesher_3/sweep.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -59,6 +60,84 @@ std::string error_of(const std::string& text, Error_code expected) {
 std::string error_of(const json& j) { return error_of(j.dump(2), Error_code::parse_error); }
 
 Sweep_case<K> parse(const std::string& text) { return parse_case<K>(json::parse(text), "features.json"); }
+
+using P2 = std::array<double, 2>;
+
+std::vector<P2> polygon_vertices(const json& loop) { return loop.at("polygon").at("vertices").get<std::vector<P2>>(); }
+
+// The points of the polygons a and b at the fractions `s` of their perimeters from their first
+// vertices, blended: (1 - w) a + w b.
+std::vector<P2> blended_polygon(const std::vector<P2>& a, const std::vector<P2>& b, const std::vector<double>& s, double w) {
+  const auto at = [](const std::vector<P2>& v, double f) {
+    std::vector<double> edge;
+    double perimeter = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const P2& p = v[i];
+      const P2& q = v[(i + 1) % v.size()];
+      edge.push_back(std::hypot(q[0] - p[0], q[1] - p[1]));
+      perimeter += edge.back();
+    }
+    double left = f * perimeter;
+    std::size_t i = 0;
+    for (; i + 1 < v.size() && left > edge[i]; ++i) left -= edge[i];
+    const double g = std::min(left / edge[i], 1.0);
+    const P2& p = v[i];
+    const P2& q = v[(i + 1) % v.size()];
+    return P2{(1 - g) * p[0] + g * q[0], (1 - g) * p[1] + g * q[1]};
+  };
+  std::vector<P2> out;
+  for (double f : s) {
+    const P2 x = at(a, f), y = at(b, f);
+    out.push_back({(1 - w) * x[0] + w * y[0], (1 - w) * x[1] + w * y[1]});
+  }
+  return out;
+}
+
+// The s of the vertices of both polygons (each at its fraction of its perimeter), sorted: the
+// corners of every blended section.
+std::vector<double> blend_corners(const std::vector<P2>& a, const std::vector<P2>& b) {
+  std::vector<double> s;
+  for (const auto* v : {&a, &b}) {
+    double perimeter = 0, run = 0;
+    for (std::size_t i = 0; i < v->size(); ++i)
+      perimeter += std::hypot((*v)[(i + 1) % v->size()][0] - (*v)[i][0], (*v)[(i + 1) % v->size()][1] - (*v)[i][1]);
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      s.push_back(run / perimeter);
+      run += std::hypot((*v)[(i + 1) % v->size()][0] - (*v)[i][0], (*v)[(i + 1) % v->size()][1] - (*v)[i][1]);
+    }
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+double area(const std::vector<P2>& v) {
+  double twice = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) twice += v[i][0] * v[(i + 1) % v.size()][1] - v[(i + 1) % v.size()][0] * v[i][1];
+  return twice / 2;
+}
+
+// The distance from (x, y) to the closed polygon v.
+double distance_to_polygon(const std::vector<P2>& v, double x, double y) {
+  double best = HUGE_VAL;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const P2& p = v[i];
+    const P2& q = v[(i + 1) % v.size()];
+    const double dx = q[0] - p[0], dy = q[1] - p[1];
+    const double f = std::clamp(((x - p[0]) * dx + (y - p[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    best = std::min(best, std::hypot(x - p[0] - f * dx, y - p[1] - f * dy));
+  }
+  return best;
+}
+
+double mesh_volume(const Hex_mesh<K::Point_3>& mesh) {
+  double volume = 0;
+  for (const auto& h : mesh.hexes) {
+    std::array<K::Point_3, 8> p;
+    for (int i = 0; i < 8; ++i) p[i] = mesh.points[h[i]];
+    volume += internal::trilinear_hex_volume(p);
+  }
+  return volume;
+}
 
 } // namespace
 
@@ -191,6 +270,68 @@ TEST(Case_file, a_profile_given_the_other_way_round_is_the_same_volume) {
 
 // Every ```json block of the manual goes through the reader: a whole case as it is, a path,
 // loop, profile or set of top-level keys put into a small case around it.
+// cases/pentagon_to_hexagon.json, blended by arc length (issue 15: refused before): no inverted
+// hex; each cap's corners are nodes; every node of the linking side lies on the blend at its t,
+// (1 - t) pentagon(s) + t hexagon(s), turned by the twist; untwisted, the mesh's volume is the
+// blend's exact volume.
+TEST(Case_file, a_pentagon_into_a_hexagon_meshes_on_the_blended_surface_with_its_volume) {
+  const json file = builtin_case_json("pentagon_to_hexagon");
+  const auto pentagon = polygon_vertices(file.at("profile").at("outer"));
+  const auto hexagon = polygon_vertices(file.at("target_profile").at("outer"));
+  const double length = 2, twist = 30.0 / 180 * std::acos(-1.0);
+  const auto corners = blend_corners(pentagon, hexagon);
+  for (const bool twisted : {true, false}) {
+    SCOPED_TRACE(twisted ? "twisted" : "straight");
+    json j = file;
+    if (!twisted) j.erase("twist");
+    const auto c = parse_case<K>(j, "pentagon_to_hexagon.json");
+    const auto result = sweep<K>(c.volume, mesh_source_cap(c), parameters::edge_nodes(c.edge_nodes));
+    const auto& mesh = result.mesh;
+    EXPECT_EQ(result.report.inverted, 0u);
+    EXPECT_GT(result.report.min_scaled_jacobian, 0.3);
+    EXPECT_EQ(result.boundary.intersecting_pairs, 0u);
+    // The caps' corners: the pentagon's at z = 0 exactly, the hexagon's turned at z = 2.
+    for (const auto& [v, z] : {std::pair{&pentagon, 0.0}, std::pair{&hexagon, length}})
+      for (const auto& p : *v) {
+        const double a = z > 0 && twisted ? twist : 0.0;
+        const K::Point_3 corner(std::cos(a) * p[0] - std::sin(a) * p[1], std::sin(a) * p[0] + std::cos(a) * p[1], z);
+        double nearest = HUGE_VAL;
+        for (const auto& x : mesh.points) nearest = std::min(nearest, distance(x, corner));
+        EXPECT_LE(nearest, z > 0 ? 1e-14 : 0.0) << "corner (" << p[0] << ", " << p[1] << ") at z = " << z;
+      }
+    // The linking side's nodes on the true side: at t = z / length, un-turned, on the section.
+    std::size_t side_nodes = 0;
+    double worst = 0;
+    for (const auto& group : mesh.boundary_groups) {
+      if (group.kind != Boundary_group::Kind::linking_side) continue;
+      for (const auto& f : group.faces)
+        for (int i : outward_hex_faces[f.face]) {
+          const auto& x = mesh.points[mesh.hexes[f.hex][i]];
+          const double t = x.z() / length, a = twisted ? -twist * t : 0.0;
+          const double p = std::cos(a) * x.x() - std::sin(a) * x.y(), q = std::sin(a) * x.x() + std::cos(a) * x.y();
+          worst = std::max(worst, distance_to_polygon(blended_polygon(pentagon, hexagon, corners, t), p, q));
+          ++side_nodes;
+        }
+    }
+    EXPECT_EQ(side_nodes, 4u * 30u * 10u);  // one side of 30 x 10 faces
+    EXPECT_LT(worst, 1e-12);
+    std::cout << "pentagon_to_hexagon" << (twisted ? "" : ", untwisted") << ": " << mesh.hexes.size()
+              << " hexes, min scaled Jacobian " << result.report.min_scaled_jacobian
+              << ", side nodes within " << worst << " of the blended sections\n";
+    if (twisted) continue;
+    // The section's area is quadratic in t (linear blend of two polygons at equal arc length),
+    // so Simpson's rule gives the exact volume. Every corner of every section (the s of both
+    // polygons' vertices, multiples of 1/30) is a node line along the sweep, so each side face
+    // is a bilinear piece of the true ruled side and the hexes' trilinear volume is exact up to
+    // rounding: the tolerance is rounding's, not a discretization's.
+    const double exact = length / 6 * (area(pentagon) + 4 * area(blended_polygon(pentagon, hexagon, corners, 0.5)) +
+                                       area(hexagon));
+    const double meshed = mesh_volume(mesh);
+    EXPECT_NEAR(meshed / exact, 1.0, 1e-12) << meshed << " against " << exact;
+    std::cout << "  volume " << meshed << ", exact " << exact << ", relative error " << meshed / exact - 1 << "\n";
+  }
+}
+
 TEST(Case_file, every_example_in_the_documentation_parses) {
   std::ifstream in(source_dir + "/doc/case_file.md");
   ASSERT_TRUE(in);
@@ -257,7 +398,7 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
   j = base_case();
   j["layer"] = 3;
   EXPECT_EQ(error_of(j), "(top level): unknown key 'layer'; expected one of $schema, name, about, path, initial_normal, "
-                         "profile, target_profile, blend, scale, twist, caps, element_size, even_loops, layers, "
+                         "profile, target_profile, blend, blend_by, scale, twist, caps, element_size, even_loops, layers, "
                          "levels, mesher, edge_nodes, paper_hexes, frame_samples");
   EXPECT_EQ(error_of(std::string("[1, 2]"), Error_code::parse_error), "(top level): expected an object, got an array");
 
@@ -321,6 +462,29 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
   EXPECT_EQ(error_of(j), "/mesher/structured/corners: the corners must follow the outer loop counter-clockwise");
   j["mesher"]["structured"]["corners"] = {0, 2, 4, 8};
   EXPECT_EQ(error_of(j), "/mesher/structured/corners/3: the outer loop has 8 nodes, got index 8");
+
+  // Blends by arc length: counts that disagree, "piece" for loops of other pieces, no target.
+  j = builtin_case_json("pentagon_to_hexagon");
+  j["target_profile"]["outer"]["polygon"]["segments"] = 6;
+  EXPECT_EQ(error_of(j), "/target_profile/outer: has 36 segments in all, /profile/outer 30; blended by arc length, a "
+                         "loop has one count: give segments in one profile only, or the same total in both");
+  j["target_profile"]["outer"]["polygon"]["segments"] = 5;
+  EXPECT_NO_THROW(parse_case<K>(j, "case.json"));
+  j["blend_by"] = "piece";
+  EXPECT_EQ(error_of(j), "/blend_by: \"piece\" needs as many pieces at both ends, but /profile/outer has 5 and "
+                         "/target_profile/outer 6");
+  j["blend_by"] = "length";
+  EXPECT_EQ(error_of(j), "/blend_by: expected one of piece, arc_length, got 'length'");
+  j = base_case();
+  j["blend_by"] = "arc_length";
+  EXPECT_EQ(error_of(j), "/blend_by: a blend correspondence needs a target_profile");
+  // The sweep's own check, when some counts come from the element size: names the loop.
+  j = builtin_case_json("pentagon_to_hexagon");
+  j["target_profile"]["outer"]["polygon"]["segments"] = json::array({8, 8, 8, 8, 8, 0});
+  j["target_profile"]["outer"]["polygon"]["segments"][5] = {{"ratio", 1}};
+  EXPECT_EQ(error_of(j), "profile sweep: the outer loop: the source's pieces have 30 segments in all, the blend "
+                         "target's 44; blended by arc length, the loop has one count: give it at one end, or the "
+                         "same total at both");
 
   j = base_case();
   j["profile"]["outer"]["circle"]["segments"] = "as_source";

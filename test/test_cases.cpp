@@ -92,7 +92,8 @@ TEST_P(Builtin_case, MeshesWithoutInvertedHexesNearThePapersCount) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, Builtin_case,
                          ::testing::Values("twisted_block", "nonplanar_caps", "omega", "twisted_squares",
-                                           "mill_head", "elliptic", "graded_box", "concave_target", "extrusion_1m"));
+                                           "mill_head", "elliptic", "graded_box", "concave_target", "extrusion_1m",
+                                           "pentagon_to_hexagon"));
 
 // The paper's examples 4 and 5 need smoothing (Figs. 7, 8). The published method alone folds
 // the concave target's cap and inverts hexes; the default corrects the affine maps' misfit at

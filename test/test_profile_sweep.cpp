@@ -109,6 +109,67 @@ Profile_sweep_3 straight_square(std::size_t n, double length) {
   return s;
 }
 
+// The regular n-gon of circumradius r, its first vertex at 90 degrees, counter-clockwise.
+std::vector<P2> regular_polygon(int n, double r) {
+  std::vector<P2> v;
+  for (int k = 0; k < n; ++k) {
+    const double a = pi / 2 + 2 * pi * k / n;
+    v.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return v;
+}
+
+// The point of the polygon `v` (closed) at the fraction s of its perimeter from v[0].
+P2 polygon_point(const std::vector<P2>& v, double s) {
+  double perimeter = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) perimeter += std::sqrt(CGAL::squared_distance(v[i], v[(i + 1) % v.size()]));
+  double left = s * perimeter;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const P2& a = v[i];
+    const P2& b = v[(i + 1) % v.size()];
+    const double edge = std::sqrt(CGAL::squared_distance(a, b));
+    if (left <= edge || i + 1 == v.size()) {
+      const double f = std::min(left / edge, 1.0);
+      return P2((1 - f) * a.x() + f * b.x(), (1 - f) * a.y() + f * b.y());
+    }
+    left -= edge;
+  }
+  return v[0];
+}
+
+// A pentagon of circumradius 1 into a hexagon of circumradius 0.8 along a straight path of
+// length 2, the pentagon's edges `segments` each, the hexagon's without counts.
+Profile_sweep_3 pentagon_to_hexagon(std::size_t segments) {
+  Profile_sweep_3 s;
+  s.path = Sweep_path::segment(P3(0, 0, 0), P3(0, 0, 2));
+  s.initial_normal = V3(1, 0, 0);
+  s.source = Profile(Profile_loop::polygon(regular_polygon(5, 1), Node_distribution::uniform(segments)));
+  s.target = Profile(Profile_loop::polygon(regular_polygon(6, 0.8)));
+  return s;
+}
+
+// Every node of loop 0 at `end` on the polygon `v`, at the fraction of its edge that the
+// edge's `per_edge[i]` uniform segments put it, each vertex exactly a node.
+void expect_nodes_on_polygon(const Profile_sweep_map& map, Sweep_end end, const std::vector<P2>& v,
+                             const std::vector<std::size_t>& per_edge) {
+  const auto nodes = map.loop_nodes(0, end);
+  const auto& starts = map.piece_start_nodes(0, end);
+  ASSERT_EQ(starts.size(), v.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    ASSERT_EQ(starts[i], k) << "edge " << i;
+    EXPECT_EQ(nodes.at(k), v[i]) << "vertex " << i;  // exactly
+    const P2& a = v[i];
+    const P2& b = v[(i + 1) % v.size()];
+    for (std::size_t j = 0; j < per_edge[i]; ++j, ++k) {
+      const double f = double(j) / double(per_edge[i]);
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(nodes.at(k), P2((1 - f) * a.x() + f * b.x(), (1 - f) * a.y() + f * b.y()))), 1e-14)
+          << "edge " << i << " node " << j;
+    }
+  }
+  EXPECT_EQ(k, nodes.size());
+}
+
 } // namespace
 
 TEST(Sweep_path, every_kind_is_parameterized_by_arc_length) {
@@ -415,10 +476,116 @@ TEST(Profile_sweep, scale_and_blend_laws) {
   expect_consistent_volume(make_sweep_volume<Epick>(s), "scaled blend");
 }
 
+// A pentagon into a hexagon, the refusal of issue 15: one linking side, parameterised by arc
+// length at both ends; each end's corners are nodes; the sides are the blend at equal arc length.
+TEST(Profile_sweep, a_pentagon_blends_into_a_hexagon_by_arc_length) {
+  const Profile_sweep_3 s = pentagon_to_hexagon(6);
+  const Profile_sweep_map map(s);
+  ASSERT_TRUE(map.blended_by_arc_length(0));
+  EXPECT_EQ(map.number_of_pieces(0), 1u);
+  EXPECT_EQ(map.chain_starts(0), std::vector<std::size_t>{0});
+  EXPECT_EQ(map.user_loop(0, Sweep_end::source).size(), 5u);
+  EXPECT_EQ(map.user_loop(0, Sweep_end::target).size(), 6u);
+  // 30 segments given on the source; the hexagon's equal edges take 5 each.
+  expect_nodes_on_polygon(map, Sweep_end::source, regular_polygon(5, 1), std::vector<std::size_t>(5, 6));
+  expect_nodes_on_polygon(map, Sweep_end::target, regular_polygon(6, 0.8), std::vector<std::size_t>(6, 5));
+  // Equal edges at both ends (to rounding: the vertices come from cos and sin): node k at
+  // s = k/30 at both.
+  const auto& ss = map.node_parameters(0, 0, Sweep_end::source);
+  const auto& ts = map.node_parameters(0, 0, Sweep_end::target);
+  ASSERT_EQ(ss.size(), 31u);
+  for (std::size_t k = 0; k <= 30; ++k) {
+    EXPECT_NEAR(ss[k], k / 30.0, 1e-13);
+    EXPECT_NEAR(ts[k], k / 30.0, 1e-13);
+  }
+  // P_t(s) = (1 - t) pentagon(s) + t hexagon(s), by arc length, and the side over it (to the
+  // rounding of the perimeters, summed here and in the map in other orders).
+  for (double t : {0.0, 0.3, 0.5, 1.0})
+    for (int m = 0; m <= 60; ++m) {
+      const double u = m / 60.0 + (m % 7) * 1e-3;
+      const P2 a = polygon_point(regular_polygon(5, 1), std::min(u, 1.0)), b = polygon_point(regular_polygon(6, 0.8), std::min(u, 1.0));
+      const P2 expected((1 - t) * a.x() + t * b.x(), (1 - t) * a.y() + t * b.y());
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(map.profile_point(0, 0, std::min(u, 1.0), t), expected)), 1e-13)
+          << "t " << t << " s " << u;
+      EXPECT_LT(dist(map.side_point(0, 0, std::min(u, 1.0), t), P3(expected.x(), expected.y(), 2 * t)), 1e-13);
+    }
+  expect_consistent_volume(make_sweep_volume<Epick>(s), "pentagon into hexagon");
+  expect_consistent_volume(make_sweep_volume<Epeck>(s), "pentagon into hexagon, Epeck");
+}
+
+// Unequal edges, counts from the element size: each end spreads the loop's count over its own
+// edges in proportion to their lengths (within one segment), at least one each, corners exact.
+TEST(Profile_sweep, each_end_spreads_the_loop_count_over_its_own_pieces) {
+  const std::vector<P2> source{P2(-1, -0.5), P2(1.5, -0.5), P2(1.2, 0.4), P2(0, 1), P2(-1.1, 0.5)};
+  const std::vector<P2> target{P2(-0.8, -0.8), P2(0.2, -0.9), P2(0.9, -0.7), P2(1, 0.6), P2(0.1, 0.7), P2(-0.7, 0.2)};
+  Profile_sweep_3 s = pentagon_to_hexagon(0);
+  s.source = Profile(Profile_loop::polygon(source));
+  s.target = Profile(Profile_loop::polygon(target));
+  s.element_size = 0.13;
+  s.even_loops = true;
+  const Profile_sweep_map map(s);
+  ASSERT_TRUE(map.blended_by_arc_length(0));
+  const auto perimeter = [](const std::vector<P2>& v) {
+    double p = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) p += std::sqrt(CGAL::squared_distance(v[i], v[(i + 1) % v.size()]));
+    return p;
+  };
+  const std::size_t n = map.loop_nodes(0, Sweep_end::source).size();
+  EXPECT_EQ(n % 2, 0u);
+  EXPECT_NEAR(double(n), 0.5 * (perimeter(source) + perimeter(target)) / 0.13, 1.5);  // rounded, then made even
+  for (const auto end : {Sweep_end::source, Sweep_end::target}) {
+    const auto& v = end == Sweep_end::source ? source : target;
+    const auto& starts = map.piece_start_nodes(0, end);
+    ASSERT_EQ(starts.size(), v.size());
+    std::vector<std::size_t> per_edge;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      per_edge.push_back((i + 1 < v.size() ? starts[i + 1] : n) - starts[i]);
+      const double edge = std::sqrt(CGAL::squared_distance(v[i], v[(i + 1) % v.size()]));
+      EXPECT_GE(per_edge.back(), 1u);
+      EXPECT_LT(std::abs(double(per_edge.back()) - double(n) * edge / perimeter(v)), 1.0) << "edge " << i;
+    }
+    expect_nodes_on_polygon(map, end, v, per_edge);
+  }
+  expect_consistent_volume(make_sweep_volume<Epick>(s), "unequal edges");
+  // Given in full at the target instead (7 + 1 + 1 + 1 + 1 + 1 = 12): the source splits 12.
+  s.target = Profile(Profile_loop::polygon(target, {Node_distribution::uniform(7), Node_distribution::uniform(1),
+                                                    Node_distribution::uniform(1), Node_distribution::uniform(1),
+                                                    Node_distribution::uniform(1), Node_distribution::uniform(1)}));
+  const Profile_sweep_map given(s);
+  EXPECT_EQ(given.loop_nodes(0, Sweep_end::source).size(), 12u);
+  EXPECT_EQ(given.piece_start_nodes(0, Sweep_end::target), (std::vector<std::size_t>{0, 7, 8, 9, 10, 11}));
+}
+
+// Blend_by::arc_length on loops of as many pieces, and a loop given clockwise at both ends:
+// oriented, its first vertex kept, the user's pieces reversed.
+TEST(Profile_sweep, arc_length_on_request_and_clockwise_loops) {
+  Profile_sweep_3 s = straight_square(4, 1);
+  s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(3, 0), P2(3, 1), P2(0, 1)}));
+  s.blend_by = Blend_by::arc_length;
+  const Profile_sweep_map map(s);
+  ASSERT_TRUE(map.blended_by_arc_length(0));
+  // 16 segments: the rectangle's perimeter 8 takes 6, 2, 6, 2.
+  expect_nodes_on_polygon(map, Sweep_end::target, {P2(0, 0), P2(3, 0), P2(3, 1), P2(0, 1)}, {6, 2, 6, 2});
+  // By piece (the default for as many pieces), the rectangle's edges take 4 each.
+  s.blend_by = Blend_by::automatic;
+  EXPECT_FALSE(Profile_sweep_map(s).blended_by_arc_length(0));
+
+  Profile_sweep_3 cw = pentagon_to_hexagon(6);
+  auto pentagon = regular_polygon(5, 1), hexagon = regular_polygon(6, 0.8);
+  std::reverse(pentagon.begin() + 1, pentagon.end());
+  std::reverse(hexagon.begin() + 1, hexagon.end());
+  cw.source = Profile(Profile_loop::polygon(pentagon, Node_distribution::uniform(6)));
+  cw.target = Profile(Profile_loop::polygon(hexagon));
+  const Profile_sweep_map oriented(cw);
+  EXPECT_TRUE(oriented.reversed(0));
+  expect_nodes_on_polygon(oriented, Sweep_end::source, regular_polygon(5, 1), std::vector<std::size_t>(5, 6));
+  expect_nodes_on_polygon(oriented, Sweep_end::target, regular_polygon(6, 0.8), std::vector<std::size_t>(6, 5));
+}
+
 TEST(Builtin_cases, every_case_constructs_consistently_and_near_the_paper_count) {
   const auto names = builtin_case_names();
   EXPECT_EQ(names.front(), "twisted_squares");
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 12u);
   for (const auto& name : names) {
     if (name == "power_chain") {  // the assembly: test_assembly.cpp
       EXPECT_TRUE(is_builtin_assembly(name));
@@ -458,7 +625,9 @@ TEST(Builtin_cases, every_case_constructs_consistently_and_near_the_paper_count)
       double area = 0;
       for (const auto& loop : loops) area += 0.5 * twice_signed_area<Epick>(loop);
       const double estimate = area / (c.element_size * c.element_size) * layers;
-      EXPECT_NEAR(estimate / double(c.paper_hexes), 1.0, 0.1) << name << ": about " << estimate << " hexes";
+      if (c.paper_hexes) {
+        EXPECT_NEAR(estimate / double(c.paper_hexes), 1.0, 0.1) << name << ": about " << estimate << " hexes";
+      }
       // Boundary spacing close to the element size.
       const double perimeter_nodes = double(loops[0].size());
       double perimeter = 0;
@@ -537,8 +706,29 @@ TEST(Errors, bad_paths_profiles_and_names_are_reported) {
   expect_error([] {
     Profile_sweep_3 s = straight_square(4, 1);
     s.target = Profile(Profile_loop({Profile_piece::circle(P2(0.5, 0.5), 0.5, Node_distribution::uniform(16))}));
+    s.blend_by = Blend_by::piece;
     Profile_sweep_map m(s);
-  }, Error_code::loop_mismatch, "1 pieces, the source's 4");
+  }, Error_code::loop_mismatch, "the outer loop of the blend target has 1 pieces, the source's 4; a blend by piece");
+  // By arc length: the totals given at both ends differ; an end with more pieces than the
+  // loop's segments; the source's node parameters on some target pieces only; no count.
+  expect_error([] {
+    Profile_sweep_3 s = pentagon_to_hexagon(6);
+    s.target = Profile(Profile_loop::polygon(regular_polygon(6, 0.8), Node_distribution::uniform(6)));
+    Profile_sweep_map m(s);
+  }, Error_code::loop_mismatch,
+     "the outer loop: the source's pieces have 30 segments in all, the blend target's 36; blended by arc length, the "
+     "loop has one count");
+  expect_error([] { Profile_sweep_map m(pentagon_to_hexagon(1)); }, Error_code::invalid_argument,
+               "the outer loop of the blend target has 6 pieces but the loop 5 segments");
+  expect_error([] {
+    Profile_sweep_3 s = pentagon_to_hexagon(6);
+    std::vector<Node_distribution> nodes(6, Node_distribution::as_source());
+    nodes[2] = Node_distribution::uniform(5);
+    s.target = Profile(Profile_loop::polygon(regular_polygon(6, 0.8), nodes));
+    Profile_sweep_map m(s);
+  }, Error_code::invalid_argument, "5 of the blend target's 6 pieces take the source's node parameters");
+  expect_error([] { Profile_sweep_map m(pentagon_to_hexagon(0)); }, Error_code::invalid_argument,
+               "the outer loop has no node count and the sweep no element size");
   expect_error([] {
     Profile_sweep_3 s = straight_square(4, 1);
     s.target = Profile(Profile_loop::polygon({P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}, Node_distribution::uniform(5)));

@@ -7,7 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The built-in cases, in the order --list-cases prints them; the first is the default.
 set(builtin_cases twisted_squares twisted_block nonplanar_caps omega omega_equidistant extrusion_1m
-    graded_box mill_head elliptic concave_target power_chain)
+    graded_box mill_head elliptic concave_target pentagon_to_hexagon power_chain)
 set(case_files "")
 foreach(name IN LISTS builtin_cases)
   set(file ${PROJECT_SOURCE_DIR}/cases/${name}.json)

@@ -194,8 +194,8 @@ Case_file_data Case_file_parser::parse(const json& root) const {
     fail("/volumes", "this file describes an assembly of sweep volumes; read it with read_assembly_file "
                      "(sweep_mesh/read_assembly_file.h)");
   only_keys(root, "",
-            {"$schema", "name", "about", "path", "initial_normal", "profile", "target_profile", "blend", "scale",
-             "twist", "caps", "element_size", "even_loops", "layers", "levels", "mesher", "edge_nodes",
+            {"$schema", "name", "about", "path", "initial_normal", "profile", "target_profile", "blend", "blend_by",
+             "scale", "twist", "caps", "element_size", "even_loops", "layers", "levels", "mesher", "edge_nodes",
              "paper_hexes", "frame_samples"});
   Case_file_data f;
   read_title(root, f.header);
@@ -237,6 +237,12 @@ void Case_file_parser::volume(const json& j, const std::string& at,
     if (!s.target) fail(child(at, "blend"), "a blend law needs a target_profile");
     s.blend = law(*v, child(at, "blend"));
   }
+  if (const json* v = find(j, "blend_by")) {
+    const std::string bp = child(at, "blend_by");
+    if (!s.target) fail(bp, "a blend correspondence needs a target_profile");
+    s.blend_by = choice(*v, bp, {"piece", "arc_length"}) == "piece" ? Blend_by::piece : Blend_by::arc_length;
+  }
+  if (s.target) check_blend_counts(s, at);
   if (const json* v = find(j, "scale")) s.scale = law(*v, child(at, "scale"));
   if (const json* v = find(j, "twist")) s.twist = twist(*v, child(at, "twist"));
   if (const json* v = find(j, "caps")) {
@@ -263,6 +269,39 @@ void Case_file_parser::volume(const json& j, const std::string& at,
   if (const json* v = find(j, "element_size")) s.element_size = positive(*v, child(at, "element_size"));
   s.even_loops = !f.structured_cap;
   if (const json* v = find(j, "even_loops")) s.even_loops = boolean(*v, child(at, "even_loops"));
+}
+
+// The loops that cannot blend, named by their place in the file: by piece with other pieces, or
+// by arc length with other totals of segments given in full at both ends (Blend_by's rule; the
+// sweep's own checks catch the rest, naming the loop).
+void Case_file_parser::check_blend_counts(const Profile_sweep_3& s, const std::string& at) const {
+  const auto loops = std::min(s.source.loops.size(), s.target->loops.size());
+  for (std::size_t l = 0; l < loops; ++l) {
+    const std::string where = child(child(at, "target_profile"), l == 0 ? std::string("outer") : "holes/" + std::to_string(l - 1));
+    const std::string source_where = child(child(at, "profile"), l == 0 ? std::string("outer") : "holes/" + std::to_string(l - 1));
+    const auto& a = s.source.loops[l].pieces();
+    const auto& b = s.target->loops[l].pieces();
+    if (s.blend_by == Blend_by::piece) {
+      if (a.size() != b.size())
+        fail(child(at, "blend_by"), "\"piece\" needs as many pieces at both ends, but " + source_where + " has " +
+                                        std::to_string(a.size()) + " and " + where + " " + std::to_string(b.size()));
+      continue;
+    }
+    if (s.blend_by == Blend_by::automatic && a.size() == b.size()) continue;
+    const auto total = [](const std::vector<Profile_piece>& pieces) {
+      std::size_t n = 0;
+      for (const auto& piece : pieces) {
+        if (piece.nodes.segments == 0) return std::size_t(0);
+        n += piece.nodes.segments;
+      }
+      return n;
+    };
+    const std::size_t na = total(a), nb = total(b);
+    if (na > 0 && nb > 0 && na != nb)
+      fail(where, "has " + std::to_string(nb) + " segments in all, " + source_where + " " + std::to_string(na) +
+                      "; blended by arc length, a loop has one count: give segments in one profile only, or the "
+                      "same total in both");
+  }
 }
 
 double Case_file_parser::radians(double degrees) { return degrees / 180 * pi(); }

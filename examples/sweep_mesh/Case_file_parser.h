@@ -87,6 +87,8 @@ public:
   // levels is fine (an assembly's interval matching chooses the count).
   void volume(const json& j, const std::string& at, const std::pair<const json*, std::string>* default_mesher,
               bool levels_optional, Case_file_data& f) const;
+  // The blend's loops that cannot correspond as `s.blend_by` says, named by their pointers.
+  void check_blend_counts(const Profile_sweep_3& s, const std::string& at) const;
   // {"structured": {...}} or {"unstructured": {...}} into f's cap fields.
   void mesher(const json& j, const std::string& pointer, Case_file_data& f) const;
 

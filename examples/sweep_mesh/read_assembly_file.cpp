@@ -103,7 +103,8 @@ private:
     volumes_.push_back({name, at, Case_file_parser(top_.source(), " (volume '" + name + "')"), {}});
     Volume& v = volumes_.back();
     const Case_file_parser& p = v.parser;
-    p.only_keys(j, at, {"name", "path", "initial_normal", "profile", "target_profile", "blend", "scale", "twist", "caps",
+    p.only_keys(j, at, {"name", "path", "initial_normal", "profile", "target_profile", "blend", "blend_by", "scale", "twist",
+                        "caps",
                         "element_size", "layers", "levels", "mesher", "frame_samples", "source_cap", "target_cap",
                         "source_loops", "target_loops"});
     v.file.header.name = name;

@@ -23,12 +23,13 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
     parser.fail_in(at, e.what());
   }
   if (f.structured_cap) {
-    // Corners default to the outer loop's four piece starts; given ones must be the indices
-    // of distinct loop nodes in counter-clockwise order.
+    // Corners default to the nodes at the outer loop's four piece starts (the source's, for a
+    // loop blended by arc length); given ones must be the indices of distinct loop nodes in
+    // counter-clockwise order.
     const std::string corners = f.mesher_pointer + "/structured/corners";
     const std::size_t nodes = map->loop_nodes(0, Sweep_end::source).size();
     if (!f.corners_given) {
-      const auto starts = map->chain_starts(0);
+      const auto& starts = map->piece_start_nodes(0, Sweep_end::source);
       if (starts.size() != 4)
         parser.fail(corners, "missing; the outer loop has " + std::to_string(starts.size()) +
                                  " pieces, so there are no four piece corners to take");
