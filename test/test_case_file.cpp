@@ -6,6 +6,7 @@
 #include <sweep_mesh/Sweep_case.h>
 #include <sweep_mesh/read_case_file.h>
 #include <Sweep_mesher_3/Brep_sweep_result.h>
+#include <Sweep_mesher_3/mesh_cap_unstructured.h>
 #include <Sweep_mesher_3/sweep.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -285,7 +286,21 @@ TEST(Case_file, a_pentagon_into_a_hexagon_meshes_on_the_blended_surface_with_its
     json j = file;
     if (!twisted) j.erase("twist");
     const auto c = parse_case<K>(j, "pentagon_to_hexagon.json");
-    const auto result = sweep<K>(c.volume, mesh_source_cap(c), parameters::edge_nodes(c.edge_nodes));
+    const auto cap = mesh_source_cap(c);
+    // Each pentagon corner but the first lies on a hexagon's edge: two quads of the source cap
+    // there (one would be flat on the target).
+    const auto uv = uv_map<K>(cap);
+    for (std::size_t m = 1; m < pentagon.size(); ++m) {
+      std::size_t quads = 0, found = 0;
+      for (const auto v : cap.vertices())
+        if (uv[v] == K::Point_2(pentagon[m][0], pentagon[m][1])) {
+          ++found;
+          for (const auto f : CGAL::faces_around_target(cap.halfedge(v), cap)) quads += f != cap.null_face();
+        }
+      EXPECT_EQ(found, 1u) << "pentagon corner " << m;
+      EXPECT_EQ(quads, 2u) << "pentagon corner " << m;
+    }
+    const auto result = sweep<K>(c.volume, cap, parameters::edge_nodes(c.edge_nodes));
     const auto& mesh = result.mesh;
     EXPECT_EQ(result.report.inverted, 0u);
     EXPECT_GT(result.report.min_scaled_jacobian, 0.3);
@@ -478,6 +493,15 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
   j = base_case();
   j["blend_by"] = "arc_length";
   EXPECT_EQ(error_of(j), "/blend_by: a blend correspondence needs a target_profile");
+  // The cap mesher's loops at the other end must match its loops.
+  {
+    const auto c = builtin_case<K>("pentagon_to_hexagon");
+    auto opposite = c.volume.target.loops;
+    opposite[0].pop_back();
+    test_support::expect_error([&] { mesh_cap_unstructured<K>(c.volume.source.surface, c.volume.source.loops, 0.19, opposite); },
+                               Error_code::invalid_argument,
+                               "mesh_cap_unstructured: the opposite of the outer loop has 29 nodes, the loop 30");
+  }
   // The sweep's own check, when some counts come from the element size: names the loop.
   j = builtin_case_json("pentagon_to_hexagon");
   j["target_profile"]["outer"]["polygon"]["segments"] = json::array({8, 8, 8, 8, 8, 0});
