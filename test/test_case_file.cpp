@@ -347,6 +347,53 @@ TEST(Case_file, a_pentagon_into_a_hexagon_meshes_on_the_blended_surface_with_its
   }
 }
 
+// Loop by loop: a square outer loop blended by piece into a square, a round hole by arc length
+// into a diamond (one side); a square into an octagon with a structured cap, whose default
+// corners are the square's piece starts.
+TEST(Case_file, blends_choose_loop_by_loop_and_structured_caps_take_the_source_corners) {
+  const auto holed = parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+    "profile": { "outer": { "polygon": { "vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]] } },
+                 "holes": [{ "circle": { "radius": 0.3 } }] },
+    "target_profile": { "outer": { "polygon": { "vertices": [[-1.2, -1], [1.2, -1], [1.2, 1], [-1.2, 1]] } },
+                        "holes": [{ "polygon": { "vertices": [[0.4, 0], [0, 0.4], [-0.4, 0], [0, -0.4]] } }] },
+    "layers": 4,
+    "mesher": { "unstructured": { "element_size": 0.15 } }
+  })");
+  ASSERT_EQ(holed.volume.sides.size(), 2u);
+  EXPECT_EQ(holed.volume.sides[0].size(), 4u);
+  EXPECT_EQ(holed.volume.sides[1].size(), 1u);
+  // The hole, clockwise, from (0.3, 0) at the source and (0.4, 0) at the target; the diamond's
+  // corners are nodes.
+  const auto& hole = holed.volume.target.loops[1];
+  EXPECT_EQ(holed.volume.source.loops[1][0], K::Point_2(0.3, 0));
+  EXPECT_EQ(hole[0], K::Point_2(0.4, 0));
+  for (const K::Point_2 corner : {K::Point_2(0, 0.4), K::Point_2(-0.4, 0), K::Point_2(0, -0.4)})
+    EXPECT_EQ(std::count(hole.begin(), hole.end(), corner), 1) << corner;
+  const auto holed_result = sweep<K>(holed.volume, mesh_source_cap(holed));
+  EXPECT_EQ(holed_result.report.inverted, 0u);
+  EXPECT_GT(holed_result.report.min_scaled_jacobian, 0.3);
+
+  const auto octagon = parse(R"({
+    "path": { "segment": { "from": [0, 0, 0], "to": [0, 0, 1] } },
+    "profile": { "outer": { "polygon": { "vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "segments": 8 } } },
+    "target_profile": { "outer": { "polygon": { "vertices": [
+      [-0.8, -0.8], [0, -1.1313708498984762], [0.8, -0.8], [1.1313708498984762, 0],
+      [0.8, 0.8], [0, 1.1313708498984762], [-0.8, 0.8], [-1.1313708498984762, 0]] } } },
+    "layers": 4,
+    "mesher": { "structured": {} }
+  })");
+  EXPECT_TRUE(octagon.structured_cap);
+  EXPECT_EQ(octagon.cap_corners, (std::array<std::size_t, 4>{0, 8, 16, 24}));
+  EXPECT_EQ(octagon.volume.target.loops[0][4], K::Point_2(0, -1.1313708498984762));
+  const auto octagon_result = sweep<K>(octagon.volume, mesh_source_cap(octagon));
+  EXPECT_EQ(octagon_result.report.inverted, 0u);
+  EXPECT_GT(octagon_result.report.min_scaled_jacobian, 0.3);
+  std::cout << "square with a round hole into a wider one with a diamond hole: min scaled Jacobian "
+            << holed_result.report.min_scaled_jacobian << "; square into octagon, structured: "
+            << octagon_result.report.min_scaled_jacobian << "\n";
+}
+
 TEST(Case_file, every_example_in_the_documentation_parses) {
   std::ifstream in(source_dir + "/doc/case_file.md");
   ASSERT_TRUE(in);

@@ -277,8 +277,8 @@ void Case_file_parser::volume(const json& j, const std::string& at,
 void Case_file_parser::check_blend_counts(const Profile_sweep_3& s, const std::string& at) const {
   const auto loops = std::min(s.source.loops.size(), s.target->loops.size());
   for (std::size_t l = 0; l < loops; ++l) {
-    const std::string where = child(child(at, "target_profile"), l == 0 ? std::string("outer") : "holes/" + std::to_string(l - 1));
-    const std::string source_where = child(child(at, "profile"), l == 0 ? std::string("outer") : "holes/" + std::to_string(l - 1));
+    const std::string loop = l == 0 ? std::string("outer") : "holes/" + std::to_string(l - 1);
+    const std::string where = child(child(at, "target_profile"), loop), source_where = child(child(at, "profile"), loop);
     const auto& a = s.source.loops[l].pieces();
     const auto& b = s.target->loops[l].pieces();
     if (s.blend_by == Blend_by::piece) {
