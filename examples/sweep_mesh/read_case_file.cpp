@@ -20,6 +20,12 @@ double estimated_cap_quads(const Profile_sweep_map& map, const Case_file_data& f
   if (f.structured_cap) {
     if (f.corners_given)
       return double(f.cap_corners[1] - f.cap_corners[0]) * double(f.cap_corners[2] - f.cap_corners[1]);
+    // The default corners are the source's piece starts (known already for a loop blended by
+    // arc length, whose nodes come with its count).
+    if (map.blended_by_arc_length(0)) {
+      const auto& k = map.piece_start_nodes(0, Sweep_end::source);
+      return k.size() == 4 ? double(k[1] - k[0]) * double(k[2] - k[1]) : 0.0;
+    }
     return map.number_of_pieces(0) == 4 ? double(map.segments(0, 0)) * double(map.segments(0, 1)) : 0.0;
   }
   double area = 0, length = 0, segments = 0;
@@ -78,12 +84,13 @@ Sweep_case<Kernel> make_case_from_file(const Case_file_parser& parser, Case_file
     parser.fail_in(at, e.what());
   }
   if (f.structured_cap) {
-    // Corners default to the outer loop's four piece starts; given ones must be the indices
-    // of distinct loop nodes in counter-clockwise order.
+    // Corners default to the nodes at the outer loop's four piece starts (the source's, for a
+    // loop blended by arc length); given ones must be the indices of distinct loop nodes in
+    // counter-clockwise order.
     const std::string corners = f.mesher_pointer + "/structured/corners";
     const std::size_t nodes = map->loop_nodes(0, Sweep_end::source).size();
     if (!f.corners_given) {
-      const auto starts = map->chain_starts(0);
+      const auto& starts = map->piece_start_nodes(0, Sweep_end::source);
       if (starts.size() != 4)
         parser.fail(corners, "missing; the outer loop has " + std::to_string(starts.size()) +
                                  " pieces, so there are no four piece corners to take");
