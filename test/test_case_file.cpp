@@ -626,18 +626,6 @@ std::array<double, 3> frame_coordinates(const K::Point_3& x, double theta, doubl
   return {x.x() * c + x.y() * s, -x.x() * s + x.y() * c, x.z() - z0};
 }
 
-// The hex's volume from the six tetrahedra around its 0-6 diagonal.
-double mesh_volume(const Hex_mesh<K::Point_3>& mesh) {
-  double v = 0;
-  for (const auto& x : mesh.hexes) {
-    const auto p = [&](int i) { return mesh.points[x[i]]; };
-    for (int k = 1; k <= 6; ++k) {
-      static const int ring[7] = {1, 2, 3, 7, 4, 5, 1};
-      v += CGAL::to_double(CGAL::volume(p(0), p(ring[k - 1]), p(ring[k]), p(6)));
-    }
-  }
-  return v;
-}
 
 Sweep_result<K> mesh_of(const Sweep_case<K>& c) { return sweep<K>(c.volume, mesh_source_cap(c)); }
 
@@ -887,6 +875,7 @@ TEST(Case_file, bad_control_nets_and_cap_meshes_name_the_field) {
                          "must be a disk, possibly with holes");
   j["caps"] = {{"target_mesh", ""}};
   EXPECT_EQ(error_of(j), "/caps/target_mesh: must not be empty");
+}
 
 // cases/examples/ holds case files that show the vocabulary (not built-in cases): each meshes
 // through the tool, passes the quality gate, and has no inverted hex nor crossing boundary.
