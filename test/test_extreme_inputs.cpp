@@ -439,8 +439,8 @@ TEST(Fidelity, CapFacesAreMeasuredAgainstTheTrueCaps) {
   const auto flat = sweep<K>(planar.volume, mesh_source_cap(planar));
   EXPECT_LT(flat.statistics.max_cap_deviation, 1e-12);
   const auto domed = parse(R"({"path": {"segment": {"from": [0, 0, 0], "to": [0, 0, 2]}}, "profile": {)" +
-                           std::string(unit_square) + R"(4}}}, "caps": {"target_height": "2*(0.5 - p*p - q*q)"},
-                           "mesher": {"structured": {}}, "layers": 4})");
+                           std::string(unit_square) + R"js(4}}}, "caps": {"target_height": "2*(0.5 - p*p - q*q)"},
+                           "mesher": {"structured": {}}, "layers": 4})js");
   const auto result = sweep<K>(domed.volume, mesh_source_cap(domed));
   // A face of width 1/4 on the dome h = 1 - 2 (p^2 + q^2): its centre is below the surface by
   // 2 (1/8)^2 * 2 = 1/16 at most (the bilinear interpolant's error), 1/4 of its size.
