@@ -143,10 +143,12 @@ double mesh_volume(const Hex_mesh<K::Point_3>& mesh) {
 
 } // namespace
 
-// The built-in cases are the shipped files, each as the build embedded it.
+// The built-in cases are the shipped files, each as the build embedded it (cases/examples/
+// holds examples that are not built in).
 TEST(Case_file, the_builtin_cases_are_the_files_of_the_cases_directory) {
   std::set<std::string> files, names;
-  for (const auto& entry : fs::directory_iterator(source_dir + "/cases")) files.insert(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(source_dir + "/cases"))
+    if (entry.is_regular_file()) files.insert(entry.path().filename().string());
   for (const auto& n : builtin_case_names()) names.insert(n + ".json");
   EXPECT_EQ(files, names);
   EXPECT_EQ(builtin_case_names().front(), "twisted_squares");  // the tool's default
@@ -519,7 +521,7 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
                          "ends to meet; it turns by 90 degrees");
   j = base_case();
   j["element_size"] = 1e-8;
-  EXPECT_EQ(error_of(j).substr(0, 69), "/element_size: profile sweep: the outer loop, piece 0: its length 6.28");
+  EXPECT_EQ(error_of(j).substr(0, 70), "/element_size: profile sweep: the outer loop, piece 0: its length 6.28");
   j = base_case();
   j["mesher"]["unstructured"]["element_size"] = 1e-8;
   EXPECT_EQ(error_of(j).substr(0, 57), "/mesher/unstructured/element_size: profile sweep: the out");
@@ -585,8 +587,8 @@ TEST(Case_file, bad_files_name_the_field_and_what_was_expected) {
   j = builtin_case_json("pentagon_to_hexagon");
   j["target_profile"]["outer"]["polygon"]["segments"] = json::array({8, 8, 8, 8, 8, 0});
   j["target_profile"]["outer"]["polygon"]["segments"][5] = {{"ratio", 1}};
-  EXPECT_EQ(error_of(j), "profile sweep: the outer loop: the source's pieces have 30 segments in all, the blend "
-                         "target's 44; blended by arc length, the loop has one count: give it at one end, or the "
+  EXPECT_EQ(error_of(j), "/target_profile/outer: profile sweep: the outer loop: the source's pieces have 30 segments "
+                         "in all, the blend target's 44; blended by arc length, the loop has one count: give it at one end, or the "
                          "same total at both");
 
   j = base_case();

@@ -413,7 +413,10 @@ TEST(Fidelity, DescriptionVolumeIsExactWhereKnown) {
     d.initial_normal = Path_kernel::Vector_3(0, 0, 1);
     d.source = Profile(Profile_loop::polygon({{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}, Node_distribution::uniform(4)),
                        {Profile_loop({Profile_piece::circle({0, 0}, 0.2, Node_distribution::uniform(16))})});
-    if (j.contains("straight")) d.path = Sweep_path::segment({0, 0, 0}, {0, 0, 3});
+    if (j.contains("straight")) {
+      d.path = Sweep_path::segment({0, 0, 0}, {0, 0, 3});
+      d.initial_normal = Path_kernel::Vector_3(1, 0, 0);
+    }
     if (j.contains("scale")) d.scale = linear_law(1, 0.5);
     if (j.contains("twist")) d.twist = linear_law(0, pi / 2);
     if (j.contains("offset")) d.source = Profile(Profile_loop({Profile_piece::circle({0.3, 0}, 0.5, Node_distribution::uniform(24))}));
@@ -429,7 +432,7 @@ TEST(Fidelity, DescriptionVolumeIsExactWhereKnown) {
   EXPECT_NEAR(volume_of(R"({"straight": 1, "scale": 1})") / (3 * section * 7 / 12), 1, 1e-6);
   EXPECT_NEAR(volume_of(R"({"straight": 1, "scale": 1, "twist": 1})") / (3 * section * 7 / 12), 1, 1e-6);
   EXPECT_NEAR(volume_of(R"({"offset": 1})") / (2 * pi * 2 * pi * 0.25), 1, 1e-6);
-  EXPECT_TRUE(std::isnan(volume_of(R"({"height": 1})")));
+  EXPECT_TRUE(std::isnan(volume_of(R"({"straight": 1, "height": 1})")));
 }
 
 TEST(Fidelity, CapFacesAreMeasuredAgainstTheTrueCaps) {
