@@ -660,8 +660,8 @@ TEST(BadTwist, LayerThatTurnsByMoreThanHalfATurnIsRefusedSayingHowManyLayersWoul
   const auto r = run_tool(twisted_case_file("twist270/case.json", 270, 1).string() + " --quiet -o " +
                           (dir / "mesh.vtu").string());
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("layer 0 turns by 270 degrees about the sweep (a layer must turn by less than 180); "
-                       "2 layers or more would mesh this twist"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'" + (dir / "case.json").string() + "', /layers: layer 0 turns by 270 degrees about the sweep (a "
+                       "layer must turn by less than 180); 2 layers or more would mesh this twist"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir), std::vector<std::string>{"case.json"});
 }
 

@@ -265,51 +265,59 @@ Meshed mesh_input(const Options& o, const Progress& progress) {
     total.min_scaled_jacobian_before_smoothing = meshed.min_scaled_jacobian_before_smoothing;
     return result;
   }
-  progress("source cap", 0);
-  auto [c, source] = load_case(o, file);
-  const double seconds_cap = seconds_since(start);
-  const auto parameters = step_parameters(o.edge_nodes_given ? o.edge_nodes : c.edge_nodes);
-  result.name = c.name;
-  result.about = c.about;
-  result.paper_hexes = c.paper_hexes;
-  result.seconds_cap = seconds_cap;
-  if (o.order == 2) {
-    auto swept = sweep_quadratic<Kernel>(c.volume, source, Quadratic_hex(o.quadratic_nodes), parameters);
-    result.quadratic = std::move(swept.mesh);
-    result.mesh = std::move(swept.refined.mesh);
+  // A layer that turns too far is said where the layers are set.
+  try {
+    progress("source cap", 0);
+    auto [c, source] = load_case(o, file);
+    const double seconds_cap = seconds_since(start);
+    const auto parameters = step_parameters(o.edge_nodes_given ? o.edge_nodes : c.edge_nodes);
+    result.name = c.name;
+    result.about = c.about;
+    result.paper_hexes = c.paper_hexes;
+    result.seconds_cap = seconds_cap;
+    if (o.order == 2) {
+      auto swept = sweep_quadratic<Kernel>(c.volume, source, Quadratic_hex(o.quadratic_nodes), parameters);
+      result.quadratic = std::move(swept.mesh);
+      result.mesh = std::move(swept.refined.mesh);
+      result.report = std::move(swept.report);
+      result.boundary = std::move(swept.refined.boundary);
+      result.statistics = swept.refined.statistics;
+      result.report.seconds = seconds_since(start);
+      return result;
+    }
+    const int layers = c.volume.levels.layers();
+    if (streams(o, double(source.number_of_faces()) * layers)) {
+      if (!o.streamable_output())
+        usage_error("this mesh is streamed (--stream, or too large for memory): -o must be a binary .msh or a .vtu");
+      auto streamed = stream_sweep<Kernel>(c.volume, source, o.output, parameters);
+      result.report = streamed.report;
+      result.boundary = streamed.boundary;
+      result.statistics = streamed.statistics;
+      result.report.seconds += seconds_cap;
+      result.streamed_hexes_per_layer = std::size_t(source.number_of_faces());
+      result.streamed = std::move(streamed);
+      return result;
+    }
+    auto swept = sweep<Kernel>(c.volume, source, parameters);
+    result.exact_volume = c.exact_volume;
+    result.mesh_volume = 0;
+    for (const auto& h : swept.mesh.hexes) {
+      std::array<Kernel::Point_3, 8> p;
+      for (int i = 0; i < 8; ++i) p[std::size_t(i)] = swept.mesh.points[h[std::size_t(i)]];
+      result.mesh_volume += internal::trilinear_hex_volume(p);
+    }
+    result.mesh = std::move(swept.mesh);
     result.report = std::move(swept.report);
-    result.boundary = std::move(swept.refined.boundary);
-    result.statistics = swept.refined.statistics;
-    result.report.seconds = seconds_since(start);
-    return result;
-  }
-  const int layers = c.volume.levels.layers();
-  if (streams(o, double(source.number_of_faces()) * layers)) {
-    if (!o.streamable_output())
-      usage_error("this mesh is streamed (--stream, or too large for memory): -o must be a binary .msh or a .vtu");
-    auto streamed = stream_sweep<Kernel>(c.volume, source, o.output, parameters);
-    result.report = streamed.report;
-    result.boundary = streamed.boundary;
-    result.statistics = streamed.statistics;
+    result.boundary = std::move(swept.boundary);
     result.report.seconds += seconds_cap;
-    result.streamed_hexes_per_layer = std::size_t(source.number_of_faces());
-    result.streamed = std::move(streamed);
+    result.statistics = swept.statistics;
     return result;
+  } catch (const Layer_turn_error& e) {
+    const std::string where = o.caps() ? std::string("--layers")
+                              : file   ? "'" + o.case_file + "', " + (file->contains("levels") ? "/levels" : "/layers")
+                                       : "built-in case " + o.case_name + ", /layers";
+    throw Layer_turn_error(where + ": " + e.what(), e.layers_needed());
   }
-  auto swept = sweep<Kernel>(c.volume, source, parameters);
-  result.exact_volume = c.exact_volume;
-  result.mesh_volume = 0;
-  for (const auto& h : swept.mesh.hexes) {
-    std::array<Kernel::Point_3, 8> p;
-    for (int i = 0; i < 8; ++i) p[std::size_t(i)] = swept.mesh.points[h[std::size_t(i)]];
-    result.mesh_volume += internal::trilinear_hex_volume(p);
-  }
-  result.mesh = std::move(swept.mesh);
-  result.report = std::move(swept.report);
-  result.boundary = std::move(swept.boundary);
-  result.report.seconds += seconds_cap;
-  result.statistics = swept.statistics;
-  return result;
 }
 
 } // namespace tool

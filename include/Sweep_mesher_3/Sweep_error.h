@@ -38,6 +38,21 @@ private:
   Error_code code_;
 };
 
+/// \ingroup PkgSweepMesher3Sweep
+/// The Sweep_error of a layer that turns by 180 degrees or more about the sweep (its straight
+/// hex edges would mesh another twist): the layers that would mesh it, for a front-end to
+/// point at the field that sets the layers.
+class Layer_turn_error : public Sweep_error {
+public:
+  /// `message`, and the number of layers that would mesh the twist.
+  Layer_turn_error(const std::string& message, long long layers_needed)
+    : Sweep_error(Error_code::invalid_argument, message), layers_needed_(layers_needed) {}
+  long long layers_needed() const { return layers_needed_; }  ///< layers that would do
+
+private:
+  long long layers_needed_;
+};
+
 } // namespace Sweep_mesher_3
 
 #endif

@@ -141,8 +141,8 @@ Sweep_result<Kernel> run_sweep(const Sweep_volume_3<Kernel>& volume, const Quad_
 /// \throws Sweep_error naming the problem: loops that do not correspond, a source mesh that is
 /// not all quads or does not run through the loops, a cap surface that folds, linking sides that
 /// do not fit the loops, an edge mesher that cannot advance, a layer whose cross-section turns
-/// by 180 degrees or more about the sweep (its straight hex edges would mesh another twist; the
-/// message gives the turn and the layers that would do), more than 2^32 nodes, a named
+/// by 180 degrees or more about the sweep (its straight hex edges would mesh another twist; a
+/// Layer_turn_error, whose message gives the turn and the layers that would do), more than 2^32 nodes, a named
 /// parameter out of range.
 template <class Kernel, class NamedParameters = No_parameters>
 Sweep_result<Kernel> sweep(const Sweep_volume_3<Kernel>& volume, const Quad_mesh<Kernel>& source_mesh,

@@ -213,10 +213,10 @@ inline void check_layer_turns(const std::vector<double>& turns) {
   // The layers at which the worst layer's share would turn by less than 180.
   const double r = double(turns.size());
   const double needed = std::floor(std::abs(turns[worst]) * r / 180 + 1e-6) + 1;
-  throw Sweep_error(Error_code::invalid_argument,
-                    "layer " + std::to_string(worst) + " turns by " + degrees_text(std::abs(turns[worst])) +
-                        " degrees about the sweep (a layer must turn by less than 180); " +
-                        std::to_string(static_cast<long long>(needed)) + " layers or more would mesh this twist");
+  throw Layer_turn_error("layer " + std::to_string(worst) + " turns by " + degrees_text(std::abs(turns[worst])) +
+                             " degrees about the sweep (a layer must turn by less than 180); " +
+                             std::to_string(static_cast<long long>(needed)) + " layers or more would mesh this twist",
+                         static_cast<long long>(needed));
 }
 
 // Per layer, the largest distance from a linking-side face's centre (the mean of its corners)
