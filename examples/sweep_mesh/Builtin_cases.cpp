@@ -54,8 +54,8 @@ nlohmann::json builtin_case_json(const std::string& name) {
 bool is_builtin_assembly(const std::string& name) { return find_case(name) && is_assembly(builtin_case_json(name)); }
 
 template <class Kernel>
-Sweep_case<Kernel> builtin_case(const std::string& name) {
-  return parse_case<Kernel>(single_volume_json(name), source_name(name));
+Sweep_case<Kernel> builtin_case(const std::string& name, const Case_size_guard& size_guard) {
+  return parse_case<Kernel>(single_volume_json(name), source_name(name), size_guard);
 }
 
 template <class Kernel>
@@ -71,8 +71,8 @@ Profile_sweep_3 builtin_profile_sweep(const std::string& name) {
   return internal::Case_file_parser(source_name(name)).parse(single_volume_json(name)).sweep;
 }
 
-template Sweep_case<CGAL::Epick> builtin_case<CGAL::Epick>(const std::string&);
-template Sweep_case<CGAL::Epeck> builtin_case<CGAL::Epeck>(const std::string&);
+template Sweep_case<CGAL::Epick> builtin_case<CGAL::Epick>(const std::string&, const Case_size_guard&);
+template Sweep_case<CGAL::Epeck> builtin_case<CGAL::Epeck>(const std::string&, const Case_size_guard&);
 template Assembly_case<CGAL::Epick> builtin_assembly<CGAL::Epick>(const std::string&);
 
 } // namespace Sweep_mesher_3

@@ -28,12 +28,13 @@ nlohmann::json builtin_case_json(const std::string& name);
 // Whether `name` is a built-in assembly; false for a name that is not built in.
 bool is_builtin_assembly(const std::string& name);
 
-// A built-in single-volume case, or a built-in assembly. An unknown name: as builtin_case_json;
-// a case of the other kind: Sweep_error(invalid_argument) that names the function to call.
+// A built-in single-volume case (sized by `size_guard`, as parse_case does), or a built-in
+// assembly. An unknown name: as builtin_case_json; a case of the other kind:
+// Sweep_error(invalid_argument) that names the function to call.
 // builtin_case is defined for CGAL::Epick and CGAL::Epeck, builtin_assembly for CGAL::Epick
 // (Builtin_cases.cpp), as the readers are.
 template <class Kernel>
-Sweep_case<Kernel> builtin_case(const std::string& name);
+Sweep_case<Kernel> builtin_case(const std::string& name, const Case_size_guard& size_guard = {});
 template <class Kernel>
 Assembly_case<Kernel> builtin_assembly(const std::string& name);
 

@@ -107,33 +107,6 @@ void check_size(const Options& o, double cap_quads, int layers, const std::strin
                                                              : ""));
 }
 
-// The quads a cap mesher makes of `c`'s source cap, estimated from its loops: the structured
-// grid's count, or the loops' area in (u,v) over the square of the element size there.
-template <class Case>
-double estimated_cap_quads(const Case& c) {
-  const auto& cap = c.volume.source;
-  if (cap.loops.empty()) return 0;
-  if (c.structured_cap) {
-    const auto& k = c.cap_corners;
-    return double(k[1] - k[0]) * double(k[2] - k[1]);
-  }
-  double area = 0, uv_length = 0, length = 0;
-  std::size_t nodes = 0;
-  for (const auto& loop : cap.loops) {
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const auto& a = loop[i];
-      const auto& b = loop[(i + 1) % loop.size()];
-      area += (CGAL::to_double(a.x()) * CGAL::to_double(b.y()) - CGAL::to_double(b.x()) * CGAL::to_double(a.y())) / 2;
-      uv_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
-      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(cap.surface(a.x(), a.y()), cap.surface(b.x(), b.y()))));
-    }
-    nodes += loop.size();
-  }
-  // The element size in (u,v): the given one scaled as the loops are, else the loops' spacing.
-  const double h = c.element_size > 0 && length > 0 ? c.element_size * uv_length / length : uv_length / double(nodes);
-  return h > 0 ? std::abs(area) / (h * h) : 0;
-}
-
 // The single volume to mesh and its source cap mesh: between two caps, from the case file
 // already read (`file`), or built in.
 std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, const std::optional<nlohmann::json>& file) {
@@ -168,14 +141,12 @@ std::pair<Sweep_case<Kernel>, Quad_mesh<Kernel>> load_case(const Options& o, con
     check_size(o, double(mesh.number_of_faces()), o.layers, "cap quads");
     return {std::move(c), std::move(mesh)};
   }
-  // A case file is sized before its nodes are placed: a huge request is refused at once.
+  // A case is sized before its nodes are placed: a huge request is refused at once.
   const auto size_guard = [&o](double cap_quads, int layers) {
     if (o.source_mesh.empty()) check_size(o, cap_quads, layers, "cap quads, estimated from the loops");
   };
-  auto c = file ? parse_case<Kernel>(*file, o.case_file, size_guard) : builtin_case<Kernel>(o.case_name);
+  auto c = file ? parse_case<Kernel>(*file, o.case_file, size_guard) : builtin_case<Kernel>(o.case_name, size_guard);
   const int layers = c.volume.levels.layers();
-  // Built-in cases are sized here (a case file was, by the guard).
-  if (!file && o.source_mesh.empty()) check_size(o, estimated_cap_quads(c), layers, "cap quads, estimated from the loops");
   const auto mesh_cap = [&] {
     try {
       return mesh_source_cap(c);
